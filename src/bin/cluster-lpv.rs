@@ -1,0 +1,68 @@
+//! `cluster-lpv`: build the FMUs, write their model descriptions, and (later issues) synthesise
+//! controllers and co-simulate.
+
+use clap::{Parser, Subcommand};
+use cluster_lpv::fmu;
+use cluster_lpv::models;
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+#[derive(Parser)]
+#[command(name = "cluster-lpv", version, about = "Cluster-space LPV formation control as FMI 2.0 co-simulation FMUs")]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Package the FMUs (TwoRoverPlant.fmu) into a folder.
+    BuildFmus {
+        /// Output folder.
+        #[arg(long, default_value = "dist")]
+        out: PathBuf,
+        /// The FMU runtime library (cdylib built without the synth feature).
+        #[arg(long)]
+        runtime: Option<PathBuf>,
+    },
+    /// Write the modelDescription.xml of every FMU into a folder (the committed copies live in
+    /// model-description/; a test checks them against the generator).
+    ModelDescriptions {
+        #[arg(long, default_value = "model-description")]
+        out: PathBuf,
+    },
+}
+
+fn run(cli: Cli) -> Result<(), String> {
+    match cli.command {
+        Command::BuildFmus { out, runtime } => {
+            let runtime = fmu::runtime::locate_runtime(runtime.as_deref())?;
+            let info = models::plant::info();
+            let path = fmu::write_fmu(
+                &fmu::FmuContents { info, binary: &runtime, resources: vec![] },
+                &out,
+            )?;
+            let size = std::fs::metadata(&path).map(|m| m.len()).unwrap_or(0);
+            println!("wrote {} ({:.1} KiB, GUID {})", path.display(), size as f64 / 1024.0, info.guid());
+            Ok(())
+        }
+        Command::ModelDescriptions { out } => {
+            std::fs::create_dir_all(&out).map_err(|e| format!("{}: {e}", out.display()))?;
+            let info = models::plant::info();
+            let p = out.join(format!("{}.xml", info.model_identifier));
+            std::fs::write(&p, fmu::model_description_xml(info)).map_err(|e| format!("{}: {e}", p.display()))?;
+            println!("wrote {}", p.display());
+            Ok(())
+        }
+    }
+}
+
+fn main() -> ExitCode {
+    match run(Cli::parse()) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("error: {e}");
+            ExitCode::FAILURE
+        }
+    }
+}

@@ -1,0 +1,213 @@
+//! Cluster-space kinematics of the two-rover formation (paper eqs. 1-10, with NOTES.md).
+//!
+//! Robot space `r = [x1, y1, th1, x2, y2, th2]` (eq. 1); cluster space
+//! `c = [xc, yc, theta_c, d, phi1, phi2]` (eqs. 3-7) where `d` is HALF the rover-to-rover
+//! distance, `theta_c = atan2(y1 - y2, x1 - x2)` and `phi_i = th_i - theta_c`.
+//!
+//! The paper's printed Jacobian (eq. 10) does not match eqs. 5-7 (column order, swapped rows,
+//! full instead of half distance; see NOTES.md). [`jacobian`] is derived from eqs. 5-7 directly
+//! and its determinant is `1/(4d)` in magnitude, not the `1/d` of eq. (19).
+
+use nalgebra::Matrix6;
+use std::f64::consts::PI;
+use std::fmt;
+
+/// Smallest half-distance `d` (m) at which the cluster heading is still defined. Below it the
+/// formation is singular (eq. 19: `J` loses rank at `d = 0`).
+pub const D_MIN: f64 = 1e-9;
+
+/// Index of each cluster variable in `c` (eq. 4).
+pub mod idx {
+    pub const XC: usize = 0;
+    pub const YC: usize = 1;
+    pub const THETA_C: usize = 2;
+    pub const D: usize = 3;
+    pub const PHI1: usize = 4;
+    pub const PHI2: usize = 5;
+}
+
+/// Which cluster components are angles (wrapped to (-pi, pi] in every error).
+pub const CLUSTER_IS_ANGLE: [bool; 6] = [false, false, true, false, true, true];
+
+#[derive(Debug, Clone, PartialEq)]
+pub enum KinematicsError {
+    /// The rovers coincide (or nearly): the cluster heading and the Jacobian are undefined.
+    Singular { d: f64 },
+    /// An input coordinate is NaN or infinite.
+    NonFinite,
+    /// A cluster vector with `d < 0`.
+    NegativeDistance { d: f64 },
+}
+
+impl fmt::Display for KinematicsError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            KinematicsError::Singular { d } => write!(
+                f,
+                "singular formation: half-distance d = {d:e} m is below {D_MIN:e} m, so the cluster heading and the Jacobian are undefined"
+            ),
+            KinematicsError::NonFinite => write!(f, "a coordinate is NaN or infinite"),
+            KinematicsError::NegativeDistance { d } => {
+                write!(f, "half-distance d = {d} m is negative")
+            }
+        }
+    }
+}
+
+impl std::error::Error for KinematicsError {}
+
+/// Wraps an angle to (-pi, pi].
+pub fn wrap_angle(a: f64) -> f64 {
+    if !a.is_finite() {
+        return a;
+    }
+    let mut w = a.rem_euclid(2.0 * PI); // [0, 2 pi)
+    if w > PI {
+        w -= 2.0 * PI;
+    }
+    w
+}
+
+/// Cluster-space error `w - c` with angle components wrapped to (-pi, pi] (NOTES: every error
+/// between two angles is wrapped before a controller sees it).
+pub fn cluster_error(reference: &[f64; 6], c: &[f64; 6]) -> [f64; 6] {
+    let mut e = [0.0; 6];
+    for k in 0..6 {
+        e[k] = reference[k] - c[k];
+        if CLUSTER_IS_ANGLE[k] {
+            e[k] = wrap_angle(e[k]);
+        }
+    }
+    e
+}
+
+fn all_finite(v: &[f64; 6]) -> bool {
+    v.iter().all(|x| x.is_finite())
+}
+
+/// Forward kinematics `c = f(r)` (eqs. 2-7). Relative headings `phi_i` are wrapped.
+pub fn forward(r: &[f64; 6]) -> Result<[f64; 6], KinematicsError> {
+    if !all_finite(r) {
+        return Err(KinematicsError::NonFinite);
+    }
+    let [x1, y1, th1, x2, y2, th2] = *r;
+    let (dx, dy) = (x1 - x2, y1 - y2);
+    let d = 0.5 * dx.hypot(dy);
+    if d < D_MIN {
+        return Err(KinematicsError::Singular { d });
+    }
+    let thc = dy.atan2(dx);
+    Ok([
+        0.5 * (x1 + x2),
+        0.5 * (y1 + y2),
+        thc,
+        d,
+        wrap_angle(th1 - thc),
+        wrap_angle(th2 - thc),
+    ])
+}
+
+/// Inverse kinematics `r = f^-1(c)` in closed form (NOTES): `x1 = xc + d cos thc`,
+/// `x2 = xc - d cos thc`, likewise for `y`, `th_i = phi_i + thc`.
+pub fn inverse(c: &[f64; 6]) -> Result<[f64; 6], KinematicsError> {
+    if !all_finite(c) {
+        return Err(KinematicsError::NonFinite);
+    }
+    let [xc, yc, thc, d, phi1, phi2] = *c;
+    if d < 0.0 {
+        return Err(KinematicsError::NegativeDistance { d });
+    }
+    let (s, co) = thc.sin_cos();
+    Ok([xc + d * co, yc + d * s, phi1 + thc, xc - d * co, yc - d * s, phi2 + thc])
+}
+
+/// Jacobian `J = df/dr` (eq. 8) at the configuration `r`, derived from eqs. 5-7.
+pub fn jacobian(r: &[f64; 6]) -> Result<Matrix6<f64>, KinematicsError> {
+    let c = forward(r)?;
+    jacobian_at(c[idx::D], c[idx::THETA_C])
+}
+
+/// Jacobian as a function of the scheduling parameters `rho = (d, theta_c)` only: `J` depends
+/// on `r` through them alone (eq. 10's observation, section II.B).
+///
+/// Rows `[xc, yc, theta_c, d, phi1, phi2]`, columns `[x1, y1, th1, x2, y2, th2]`.
+pub fn jacobian_at(d: f64, thc: f64) -> Result<Matrix6<f64>, KinematicsError> {
+    if !d.is_finite() || !thc.is_finite() {
+        return Err(KinematicsError::NonFinite);
+    }
+    if d < D_MIN {
+        return Err(KinematicsError::Singular { d });
+    }
+    let (s, c) = thc.sin_cos();
+    let a = s / (2.0 * d);
+    let b = c / (2.0 * d);
+    #[rustfmt::skip]
+    let j = Matrix6::new(
+        0.5,      0.0,      0.0, 0.5,      0.0,      0.0,
+        0.0,      0.5,      0.0, 0.0,      0.5,      0.0,
+        -a,       b,        0.0, a,        -b,       0.0,
+        0.5 * c,  0.5 * s,  0.0, -0.5 * c, -0.5 * s, 0.0,
+        a,        -b,       1.0, -a,       b,        0.0,
+        a,        -b,       0.0, -a,       b,        1.0,
+    );
+    Ok(j)
+}
+
+/// Inverse Jacobian `J^-1 = d f^-1 / dc`, from the closed-form inverse kinematics.
+/// Rows `[x1, y1, th1, x2, y2, th2]`, columns `[xc, yc, theta_c, d, phi1, phi2]`.
+pub fn jacobian_inverse_at(d: f64, thc: f64) -> Result<Matrix6<f64>, KinematicsError> {
+    if !d.is_finite() || !thc.is_finite() {
+        return Err(KinematicsError::NonFinite);
+    }
+    if d < D_MIN {
+        return Err(KinematicsError::Singular { d });
+    }
+    let (s, c) = thc.sin_cos();
+    #[rustfmt::skip]
+    let ji = Matrix6::new(
+        1.0, 0.0, -d * s, c,   0.0, 0.0,
+        0.0, 1.0, d * c,  s,   0.0, 0.0,
+        0.0, 0.0, 1.0,    0.0, 1.0, 0.0,
+        1.0, 0.0, d * s,  -c,  0.0, 0.0,
+        0.0, 1.0, -d * c, -s,  0.0, 0.0,
+        0.0, 0.0, 1.0,    0.0, 0.0, 1.0,
+    );
+    Ok(ji)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn wrap_is_half_open() {
+        assert_eq!(wrap_angle(PI), PI);
+        assert!((wrap_angle(-PI) - PI).abs() < 1e-15);
+        assert!((wrap_angle(3.0 * PI) - PI).abs() < 1e-12);
+        assert!((wrap_angle(0.5) - 0.5).abs() < 1e-15);
+        assert!((wrap_angle(-0.5 - 4.0 * PI) + 0.5).abs() < 1e-12);
+    }
+
+    #[test]
+    fn singular_formation_is_a_typed_error() {
+        assert_eq!(
+            forward(&[1.0, 2.0, 0.0, 1.0, 2.0, 0.0]),
+            Err(KinematicsError::Singular { d: 0.0 })
+        );
+        assert!(matches!(jacobian_at(0.0, 0.3), Err(KinematicsError::Singular { .. })));
+        assert!(matches!(jacobian_at(1e-12, 0.3), Err(KinematicsError::Singular { .. })));
+        assert!(matches!(jacobian_at(f64::NAN, 0.3), Err(KinematicsError::NonFinite)));
+        assert!(matches!(forward(&[f64::NAN; 6]), Err(KinematicsError::NonFinite)));
+        assert!(matches!(
+            inverse(&[0.0, 0.0, 0.0, -1.0, 0.0, 0.0]),
+            Err(KinematicsError::NegativeDistance { .. })
+        ));
+    }
+
+    #[test]
+    fn default_formation() {
+        // d = 1, theta_c = 0, centred at the origin: rover 1 at (1, 0), rover 2 at (-1, 0).
+        let r = inverse(&[0.0, 0.0, 0.0, 1.0, 0.0, 0.0]).unwrap();
+        assert_eq!(r, [1.0, 0.0, 0.0, -1.0, 0.0, 0.0]);
+    }
+}

@@ -1,0 +1,585 @@
+//! One FMU instance: the FMI 2.0 co-simulation state machine around a [`Model`].
+//!
+//! Every public method is one FMI call, already past the C boundary's pointer checks. A call the
+//! state machine does not allow returns `Status::Error` and logs which call, in which state; any
+//! `Status::Error` puts the instance in the standard's Error state, from which only the calls the
+//! standard allows there (get, reset, set/get FMU state, free) are accepted. Arguments are
+//! validated before anything changes, so a refused call leaves the model's values as they were.
+
+use super::logging::Logger;
+use super::model::{ModelInfo, SetPhase, VarType, Values};
+use super::state;
+use super::types::Status;
+use std::collections::HashSet;
+use std::ffi::CString;
+
+/// Model behaviour: each model only says its variables (in [`ModelInfo`]), its equations and
+/// its step. The instance does the rest.
+pub trait Model: Send {
+    fn info(&self) -> &ModelInfo;
+    fn values(&self) -> &Values;
+    fn values_mut(&mut self) -> &mut Values;
+    /// `fmi2ExitInitializationMode`: parameters and inputs are final; validate them, set up
+    /// the internal state and compute the outputs.
+    fn initialize(&mut self, start_time: f64, log: &Logger) -> Result<(), String>;
+    /// Recomputes outputs that depend directly on inputs (called before a get after a set).
+    fn update_outputs(&mut self, _log: &Logger) -> Result<(), String> {
+        Ok(())
+    }
+    /// Advances from `t` to `t + h` with inputs held. `Ok(Status::Warning)` after a logged
+    /// warning. On `Err` the model's values must be those from before the call.
+    fn do_step(&mut self, t: f64, h: f64, log: &Logger) -> Result<Status, String>;
+    /// Internal state beyond the variable values (for FMU state save/restore/serialise).
+    fn internal_state(&self) -> Vec<f64>;
+    fn set_internal_state(&mut self, s: &[f64]) -> Result<(), String>;
+    fn clone_box(&self) -> Box<dyn Model>;
+}
+
+/// States of the FMI 2.0 co-simulation state machine (section 4.2.4). `StepInProgress` and
+/// `StepCanceled` are never entered: `fmi2DoStep` always completes synchronously.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum FmiState {
+    Instantiated,
+    InitializationMode,
+    StepComplete,
+    StepFailed,
+    Terminated,
+    Error,
+    Fatal,
+}
+
+impl FmiState {
+    pub fn name(self) -> &'static str {
+        match self {
+            FmiState::Instantiated => "Instantiated",
+            FmiState::InitializationMode => "InitializationMode",
+            FmiState::StepComplete => "StepComplete",
+            FmiState::StepFailed => "StepFailed",
+            FmiState::Terminated => "Terminated",
+            FmiState::Error => "Error",
+            FmiState::Fatal => "Fatal",
+        }
+    }
+    fn bit(self) -> u32 {
+        1 << (self as u32)
+    }
+    pub(crate) fn to_u8(self) -> u8 {
+        self as u8
+    }
+    pub(crate) fn from_u8(x: u8) -> Option<Self> {
+        Some(match x {
+            0 => FmiState::Instantiated,
+            1 => FmiState::InitializationMode,
+            2 => FmiState::StepComplete,
+            3 => FmiState::StepFailed,
+            4 => FmiState::Terminated,
+            5 => FmiState::Error,
+            6 => FmiState::Fatal,
+            _ => return None,
+        })
+    }
+}
+
+const I: u32 = 1 << 0;
+const INIT: u32 = 1 << 1;
+const SC: u32 = 1 << 2;
+const SF: u32 = 1 << 3;
+const T: u32 = 1 << 4;
+const E: u32 = 1 << 5;
+
+/// The states in which each call is allowed (FMI 2.0 co-simulation table, section 4.2.4).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Call {
+    SetDebugLogging,
+    SetupExperiment,
+    EnterInitializationMode,
+    ExitInitializationMode,
+    Terminate,
+    Reset,
+    Get,
+    Set,
+    FmuState,
+    DirectionalDerivative,
+    SetRealInputDerivatives,
+    GetRealOutputDerivatives,
+    DoStep,
+    CancelStep,
+    GetStatus,
+}
+
+impl Call {
+    fn mask(self) -> u32 {
+        match self {
+            Call::SetDebugLogging => I | INIT | SC | SF | T | E,
+            Call::SetupExperiment | Call::EnterInitializationMode => I,
+            Call::ExitInitializationMode => INIT,
+            Call::Terminate => SC | SF,
+            Call::Reset | Call::FmuState => I | INIT | SC | SF | T | E,
+            Call::Get | Call::DirectionalDerivative => INIT | SC | SF | T | E,
+            Call::Set => I | INIT | SC,
+            Call::SetRealInputDerivatives => I | INIT | SC,
+            Call::GetRealOutputDerivatives => SC | SF | T | E,
+            Call::DoStep => SC,
+            Call::CancelStep => 0, // only in StepInProgress, which this FMU never enters
+            Call::GetStatus => SC | SF | T,
+        }
+    }
+}
+
+/// A saved FMU state (`fmi2FMUstate` points at one of these).
+pub struct SavedState {
+    pub(crate) model: Box<dyn Model>,
+    pub(crate) fmi_state: FmiState,
+    pub(crate) time: f64,
+    pub(crate) start_time: f64,
+    pub(crate) stop_time: Option<f64>,
+    pub(crate) outputs_dirty: bool,
+}
+
+pub struct Instance {
+    pub(crate) logger: Logger,
+    pub(crate) state: FmiState,
+    pub(crate) model: Box<dyn Model>,
+    /// The model as freshly instantiated, for `fmi2Reset`.
+    fresh: Box<dyn Model>,
+    pub(crate) time: f64,
+    pub(crate) start_time: f64,
+    pub(crate) stop_time: Option<f64>,
+    pub(crate) outputs_dirty: bool,
+    last_step_status: Status,
+    /// FMU states this instance handed out: a pointer not in here is refused, never read.
+    pub(crate) saved_states: HashSet<usize>,
+    /// Strings returned by `fmi2GetString`, valid until the next call (FMI 2.0 section 2.1.7).
+    pub(crate) string_buffer: Vec<CString>,
+}
+
+/// Relative tolerance when comparing `currentCommunicationPoint` with the instance's time:
+/// importers accumulate `t += h` in floating point, so exact equality would be too strict.
+const TIME_RTOL: f64 = 1e-9;
+
+impl Instance {
+    pub fn new(model: Box<dyn Model>, logger: Logger) -> Self {
+        let fresh = model.clone_box();
+        Instance {
+            logger,
+            state: FmiState::Instantiated,
+            model,
+            fresh,
+            time: 0.0,
+            start_time: 0.0,
+            stop_time: None,
+            outputs_dirty: true,
+            last_step_status: Status::Ok,
+            saved_states: HashSet::new(),
+            string_buffer: Vec::new(),
+        }
+    }
+
+    pub fn info(&self) -> &ModelInfo {
+        self.model.info()
+    }
+
+    /// Checks that `call` is allowed now; if not, logs and enters the Error state.
+    pub fn check_state(&mut self, call: Call, fn_name: &str) -> Result<(), Status> {
+        if self.state == FmiState::Fatal {
+            self.logger.fatal(&format!(
+                "{fn_name}: the instance is in state Fatal after an earlier fatal error; only fmi2FreeInstance is possible"
+            ));
+            return Err(Status::Fatal);
+        }
+        if call.mask() & self.state.bit() == 0 {
+            let msg = format!(
+                "{fn_name} is not allowed in state {} (FMI 2.0 co-simulation state machine)",
+                self.state.name()
+            );
+            return Err(self.fail(&msg));
+        }
+        Ok(())
+    }
+
+    /// Logs an error and moves to the Error state (FMI 2.0: after fmi2Error the simulation
+    /// can only go on through fmi2SetFMUstate or fmi2Reset).
+    pub fn fail(&mut self, msg: &str) -> Status {
+        self.logger.error(msg);
+        self.state = FmiState::Error;
+        Status::Error
+    }
+
+    pub fn fatal(&mut self, msg: &str) -> Status {
+        self.logger.fatal(msg);
+        self.state = FmiState::Fatal;
+        Status::Fatal
+    }
+
+    pub fn set_debug_logging(&mut self, on: bool, categories: &[String]) -> Status {
+        if let Err(s) = self.check_state(Call::SetDebugLogging, "fmi2SetDebugLogging") {
+            return s;
+        }
+        match self.logger.set_debug_logging(on, categories) {
+            Ok(()) => Status::Ok,
+            Err(e) => self.fail(&format!("fmi2SetDebugLogging: {e}")),
+        }
+    }
+
+    pub fn setup_experiment(
+        &mut self,
+        tolerance: Option<f64>,
+        start_time: f64,
+        stop_time: Option<f64>,
+    ) -> Status {
+        if let Err(s) = self.check_state(Call::SetupExperiment, "fmi2SetupExperiment") {
+            return s;
+        }
+        self.logger.call(&format!(
+            "fmi2SetupExperiment(tolerance={tolerance:?}, startTime={start_time}, stopTime={stop_time:?})"
+        ));
+        if !start_time.is_finite() {
+            return self.fail(&format!("fmi2SetupExperiment: startTime = {start_time} is not finite"));
+        }
+        if let Some(tol) = tolerance {
+            if !(tol.is_finite() && tol > 0.0) {
+                return self.fail(&format!("fmi2SetupExperiment: tolerance = {tol} must be finite and > 0"));
+            }
+        }
+        if let Some(stop) = stop_time {
+            if !(stop.is_finite() && stop >= start_time) {
+                return self.fail(&format!(
+                    "fmi2SetupExperiment: stopTime = {stop} must be finite and >= startTime = {start_time}"
+                ));
+            }
+        }
+        self.start_time = start_time;
+        self.time = start_time;
+        self.stop_time = stop_time;
+        Status::Ok
+    }
+
+    pub fn enter_initialization_mode(&mut self) -> Status {
+        if let Err(s) = self.check_state(Call::EnterInitializationMode, "fmi2EnterInitializationMode") {
+            return s;
+        }
+        self.logger.call("fmi2EnterInitializationMode()");
+        self.state = FmiState::InitializationMode;
+        self.outputs_dirty = true;
+        Status::Ok
+    }
+
+    pub fn exit_initialization_mode(&mut self) -> Status {
+        if let Err(s) = self.check_state(Call::ExitInitializationMode, "fmi2ExitInitializationMode") {
+            return s;
+        }
+        self.logger.call("fmi2ExitInitializationMode()");
+        let backup = self.model.clone_box();
+        match self.model.initialize(self.start_time, &self.logger) {
+            Ok(()) => {
+                self.state = FmiState::StepComplete;
+                self.outputs_dirty = false;
+                Status::Ok
+            }
+            Err(e) => {
+                self.model = backup;
+                self.fail(&format!("fmi2ExitInitializationMode: {e}"))
+            }
+        }
+    }
+
+    /// Brings the outputs up to date with the inputs (lazy: only after a set).
+    fn refresh_outputs(&mut self) -> Result<(), Status> {
+        if !self.outputs_dirty {
+            return Ok(());
+        }
+        // In Instantiated and InitializationMode the outputs are computed at exit; before, a
+        // get of an output returns its (not yet computed) current value.
+        if self.state == FmiState::InitializationMode {
+            let backup = self.model.clone_box();
+            if let Err(e) = self.model.initialize(self.start_time, &self.logger) {
+                self.model = backup;
+                return Err(self.fail(&format!("fmi2Get*: cannot evaluate the model during initialisation: {e}")));
+            }
+            // initialize() may be called again at exit; it recomputes from the same parameters.
+        } else if let Err(e) = self.model.update_outputs(&self.logger) {
+            return Err(self.fail(&format!("fmi2Get*: {e}")));
+        }
+        self.outputs_dirty = false;
+        Ok(())
+    }
+
+    fn check_vrs(&mut self, fn_name: &str, t: VarType, vrs: &[u32]) -> Result<(), Status> {
+        let n = self.model.info().variables.count(t);
+        if let Some(bad) = vrs.iter().find(|&&vr| vr as usize >= n) {
+            let msg = format!(
+                "{fn_name}: value reference {bad} is not a {t:?} variable of this model (valid: 0..{})",
+                n.saturating_sub(1)
+            );
+            return Err(self.fail(&msg));
+        }
+        Ok(())
+    }
+
+    /// Common part of every fmi2Get*: state, value references, fresh outputs.
+    pub fn prepare_get(&mut self, fn_name: &str, t: VarType, vrs: &[u32]) -> Result<(), Status> {
+        self.check_state(Call::Get, fn_name)?;
+        self.check_vrs(fn_name, t, vrs)?;
+        if matches!(self.state, FmiState::InitializationMode | FmiState::StepComplete) {
+            self.refresh_outputs()?;
+        }
+        Ok(())
+    }
+
+    /// Common part of every fmi2Set*: state, value references and writability of each one.
+    pub fn prepare_set(&mut self, fn_name: &str, t: VarType, vrs: &[u32]) -> Result<(), Status> {
+        self.check_state(Call::Set, fn_name)?;
+        self.check_vrs(fn_name, t, vrs)?;
+        let phase = match self.state {
+            FmiState::Instantiated => SetPhase::Instantiated,
+            FmiState::InitializationMode => SetPhase::Initialization,
+            _ => SetPhase::Step,
+        };
+        for &vr in vrs {
+            let v = self.model.info().variables.get(t, vr).expect("checked above");
+            if !v.settable(phase) {
+                let msg = format!(
+                    "{fn_name}: variable '{}' (causality {:?}, variability {:?}) cannot be set in state {}",
+                    v.name,
+                    v.causality,
+                    v.variability,
+                    self.state.name()
+                );
+                return Err(self.fail(&msg));
+            }
+        }
+        Ok(())
+    }
+
+    pub fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> Status {
+        if let Err(s) = self.prepare_get("fmi2GetReal", VarType::Real, vrs) {
+            return s;
+        }
+        let vals = &self.model.values().real;
+        for (o, &vr) in out.iter_mut().zip(vrs) {
+            *o = vals[vr as usize];
+        }
+        Status::Ok
+    }
+
+    pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Status {
+        if let Err(s) = self.prepare_set("fmi2SetReal", VarType::Real, vrs) {
+            return s;
+        }
+        if let Some((k, x)) = values.iter().enumerate().find(|(_, x)| !x.is_finite()) {
+            let name = self.model.info().variables.get(VarType::Real, vrs[k]).map(|v| v.name.clone());
+            return self.fail(&format!(
+                "fmi2SetReal: value {x} for '{}' is not finite; nothing was set",
+                name.unwrap_or_default()
+            ));
+        }
+        let vals = &mut self.model.values_mut().real;
+        for (&vr, &x) in vrs.iter().zip(values) {
+            vals[vr as usize] = x;
+        }
+        self.outputs_dirty = true;
+        Status::Ok
+    }
+
+    pub fn get_integer(&mut self, vrs: &[u32], out: &mut [i32]) -> Status {
+        if let Err(s) = self.prepare_get("fmi2GetInteger", VarType::Integer, vrs) {
+            return s;
+        }
+        let vals = &self.model.values().integer;
+        for (o, &vr) in out.iter_mut().zip(vrs) {
+            *o = vals[vr as usize];
+        }
+        Status::Ok
+    }
+
+    pub fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> Status {
+        if let Err(s) = self.prepare_set("fmi2SetInteger", VarType::Integer, vrs) {
+            return s;
+        }
+        let vals = &mut self.model.values_mut().integer;
+        for (&vr, &x) in vrs.iter().zip(values) {
+            vals[vr as usize] = x;
+        }
+        self.outputs_dirty = true;
+        Status::Ok
+    }
+
+    pub fn get_boolean(&mut self, vrs: &[u32], out: &mut [i32]) -> Status {
+        if let Err(s) = self.prepare_get("fmi2GetBoolean", VarType::Boolean, vrs) {
+            return s;
+        }
+        let vals = &self.model.values().boolean;
+        for (o, &vr) in out.iter_mut().zip(vrs) {
+            *o = vals[vr as usize] as i32;
+        }
+        Status::Ok
+    }
+
+    pub fn set_boolean(&mut self, vrs: &[u32], values: &[i32]) -> Status {
+        if let Err(s) = self.prepare_set("fmi2SetBoolean", VarType::Boolean, vrs) {
+            return s;
+        }
+        if let Some(x) = values.iter().find(|&&x| x != 0 && x != 1) {
+            return self.fail(&format!(
+                "fmi2SetBoolean: {x} is neither fmi2True (1) nor fmi2False (0); nothing was set"
+            ));
+        }
+        let vals = &mut self.model.values_mut().boolean;
+        for (&vr, &x) in vrs.iter().zip(values) {
+            vals[vr as usize] = x == 1;
+        }
+        self.outputs_dirty = true;
+        Status::Ok
+    }
+
+    pub fn get_string(&mut self, vrs: &[u32]) -> Result<Vec<*const std::os::raw::c_char>, Status> {
+        self.prepare_get("fmi2GetString", VarType::String, vrs)?;
+        self.string_buffer = vrs
+            .iter()
+            .map(|&vr| super::logging::c_string(&self.model.values().string[vr as usize]))
+            .collect();
+        Ok(self.string_buffer.iter().map(|s| s.as_ptr()).collect())
+    }
+
+    pub fn set_string(&mut self, vrs: &[u32], values: &[String]) -> Status {
+        if let Err(s) = self.prepare_set("fmi2SetString", VarType::String, vrs) {
+            return s;
+        }
+        let vals = &mut self.model.values_mut().string;
+        for (&vr, x) in vrs.iter().zip(values) {
+            vals[vr as usize] = x.clone();
+        }
+        self.outputs_dirty = true;
+        Status::Ok
+    }
+
+    pub fn do_step(&mut self, t: f64, h: f64, no_set_prior: bool) -> Status {
+        if let Err(s) = self.check_state(Call::DoStep, "fmi2DoStep") {
+            return s;
+        }
+        self.logger.call(&format!(
+            "fmi2DoStep(currentCommunicationPoint={t}, communicationStepSize={h}, noSetFMUStatePriorToCurrentPoint={no_set_prior})"
+        ));
+        // `!(h > 0)` and not `h <= 0`: a NaN step must be refused too.
+        if !(h > 0.0 && h.is_finite()) {
+            return self.fail(&format!(
+                "fmi2DoStep: communicationStepSize = {h} must be finite and > 0"
+            ));
+        }
+        let tol = TIME_RTOL * self.time.abs().max(1.0);
+        if !(t.is_finite() && (t - self.time).abs() <= tol) {
+            return self.fail(&format!(
+                "fmi2DoStep: currentCommunicationPoint = {t} does not match the instance's time {}",
+                self.time
+            ));
+        }
+        if let Some(stop) = self.stop_time {
+            let tol_stop = TIME_RTOL * stop.abs().max(1.0);
+            if self.time + h > stop + tol_stop {
+                return self.fail(&format!(
+                    "fmi2DoStep: a step of {h} from {} goes past the stop time {stop} declared in fmi2SetupExperiment",
+                    self.time
+                ));
+            }
+        }
+        if self.outputs_dirty {
+            if let Err(s) = self.refresh_outputs() {
+                return s;
+            }
+        }
+        match self.model.do_step(self.time, h, &self.logger) {
+            Ok(status) => {
+                self.time += h;
+                self.last_step_status = status;
+                status
+            }
+            Err(e) => {
+                self.logger.error(&format!("fmi2DoStep at t = {}: {e}", self.time));
+                self.state = FmiState::StepFailed;
+                self.last_step_status = Status::Error;
+                Status::Error
+            }
+        }
+    }
+
+    pub fn terminate(&mut self) -> Status {
+        if let Err(s) = self.check_state(Call::Terminate, "fmi2Terminate") {
+            return s;
+        }
+        self.logger.call("fmi2Terminate()");
+        self.state = FmiState::Terminated;
+        Status::Ok
+    }
+
+    /// `fmi2Reset`: back to the freshly instantiated state with start values (section 2.1.6).
+    pub fn reset(&mut self) -> Status {
+        if let Err(s) = self.check_state(Call::Reset, "fmi2Reset") {
+            return s;
+        }
+        self.logger.call("fmi2Reset()");
+        self.model = self.fresh.clone_box();
+        self.state = FmiState::Instantiated;
+        self.time = 0.0;
+        self.start_time = 0.0;
+        self.stop_time = None;
+        self.outputs_dirty = true;
+        self.last_step_status = Status::Ok;
+        Status::Ok
+    }
+
+    pub fn save_state(&self) -> SavedState {
+        SavedState {
+            model: self.model.clone_box(),
+            fmi_state: self.state,
+            time: self.time,
+            start_time: self.start_time,
+            stop_time: self.stop_time,
+            outputs_dirty: self.outputs_dirty,
+        }
+    }
+
+    pub fn restore_state(&mut self, s: &SavedState) {
+        self.model = s.model.clone_box();
+        self.state = s.fmi_state;
+        self.time = s.time;
+        self.start_time = s.start_time;
+        self.stop_time = s.stop_time;
+        self.outputs_dirty = s.outputs_dirty;
+    }
+
+    pub fn serialize_state(&self, s: &SavedState) -> Vec<u8> {
+        state::serialize(self.model.info(), s)
+    }
+
+    pub fn deserialize_state(&self, bytes: &[u8]) -> Result<SavedState, String> {
+        state::deserialize(self.model.as_ref(), bytes)
+    }
+
+    pub fn status_real(&mut self, kind: i32) -> Result<f64, Status> {
+        self.check_state(Call::GetStatus, "fmi2GetRealStatus")?;
+        if kind == super::types::FMI2_LAST_SUCCESSFUL_TIME {
+            Ok(self.time)
+        } else {
+            Err(self.fail(&format!("fmi2GetRealStatus: status kind {kind} has no Real value (only fmi2LastSuccessfulTime)")))
+        }
+    }
+
+    pub fn status(&mut self, kind: i32) -> Result<Status, Status> {
+        self.check_state(Call::GetStatus, "fmi2GetStatus")?;
+        if kind == super::types::FMI2_DO_STEP_STATUS {
+            Ok(self.last_step_status)
+        } else {
+            Err(self.fail(&format!("fmi2GetStatus: status kind {kind} has no fmi2Status value (only fmi2DoStepStatus)")))
+        }
+    }
+
+    pub fn status_boolean(&mut self, kind: i32) -> Result<bool, Status> {
+        self.check_state(Call::GetStatus, "fmi2GetBooleanStatus")?;
+        if kind == super::types::FMI2_TERMINATED {
+            // The slave never asks to end the simulation on its own.
+            Ok(false)
+        } else {
+            Err(self.fail(&format!("fmi2GetBooleanStatus: status kind {kind} has no Boolean value (only fmi2Terminated)")))
+        }
+    }
+}

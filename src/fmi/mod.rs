@@ -1,0 +1,53 @@
+//! The FMI 2.0 co-simulation runtime shared by every model of this crate: the C ABI
+//! ([`capi`]), the state machine ([`instance`]), logging, FMU-state serialisation and the
+//! variable table ([`model`]) from which both get/set dispatch and `modelDescription.xml`
+//! follow. It knows nothing of the models' equations: each model implements
+//! [`instance::Model`] and is found through a [`ModelFactory`].
+
+pub mod capi;
+pub mod instance;
+pub mod logging;
+pub mod model;
+pub mod state;
+pub mod types;
+pub mod uri;
+
+pub use instance::{FmiState, Instance, Model};
+pub use logging::Logger;
+pub use model::{ModelInfo, Variable, VariableTable};
+pub use types::Status;
+
+use std::path::Path;
+
+/// Builds a model for `fmi2Instantiate` when the GUID is its own.
+pub trait ModelFactory: Sync {
+    /// Short name for error messages.
+    fn name(&self) -> &str;
+    /// `None` when the GUID (and resources) are not this factory's; `Some(Err)` when they are
+    /// but the model cannot be built (e.g. a corrupt resource), with the reason.
+    fn try_instantiate(
+        &self,
+        guid: &str,
+        resources: Option<&Path>,
+        log: &Logger,
+    ) -> Option<Result<Box<dyn Model>, String>>;
+}
+
+/// Finds the model of this binary whose GUID is `guid`.
+pub fn instantiate_model(
+    guid: &str,
+    resources: Option<&Path>,
+    log: &Logger,
+) -> Result<Box<dyn Model>, String> {
+    let factories = crate::models::factories();
+    for f in factories {
+        if let Some(r) = f.try_instantiate(guid, resources, log) {
+            return r;
+        }
+    }
+    let names: Vec<&str> = factories.iter().map(|f| f.name()).collect();
+    Err(format!(
+        "fmuGUID {guid} matches no model in this binary (it implements: {}); is the FMU's modelDescription.xml from another build?",
+        names.join(", ")
+    ))
+}

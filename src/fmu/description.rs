@@ -1,0 +1,337 @@
+//! `modelDescription.xml` generated from a model's [`ModelInfo`] (FMI 2.0 section 2.2).
+//!
+//! Serialised with serde and quick-xml; element order follows the schema
+//! (`fmi2ModelDescription.xsd`): CoSimulation, UnitDefinitions, LogCategories,
+//! DefaultExperiment, ModelVariables, ModelStructure.
+
+use crate::fmi::model::{
+    Causality, Initial, ModelInfo, Start, VarType, Variability, Variable, LOG_CATEGORIES, UNITS,
+};
+use serde::Serialize;
+
+pub const GENERATION_TOOL: &str = concat!("cluster-lpv ", env!("CARGO_PKG_VERSION"));
+
+#[derive(Serialize)]
+#[serde(rename = "fmiModelDescription")]
+struct Md {
+    #[serde(rename = "@fmiVersion")]
+    fmi_version: &'static str,
+    #[serde(rename = "@modelName")]
+    model_name: String,
+    #[serde(rename = "@guid")]
+    guid: String,
+    #[serde(rename = "@description")]
+    description: String,
+    #[serde(rename = "@generationTool")]
+    generation_tool: &'static str,
+    #[serde(rename = "@variableNamingConvention")]
+    naming: &'static str,
+    #[serde(rename = "@numberOfEventIndicators")]
+    event_indicators: u32,
+    #[serde(rename = "CoSimulation")]
+    co_simulation: Cs,
+    #[serde(rename = "UnitDefinitions")]
+    units: Units,
+    #[serde(rename = "LogCategories")]
+    log_categories: LogCats,
+    #[serde(rename = "DefaultExperiment")]
+    default_experiment: DefExp,
+    #[serde(rename = "ModelVariables")]
+    model_variables: ModelVariables,
+    #[serde(rename = "ModelStructure")]
+    model_structure: ModelStructure,
+}
+
+#[derive(Serialize)]
+struct Cs {
+    #[serde(rename = "@modelIdentifier")]
+    model_identifier: String,
+    #[serde(rename = "@needsExecutionTool")]
+    needs_execution_tool: bool,
+    #[serde(rename = "@canHandleVariableCommunicationStepSize")]
+    variable_step: bool,
+    #[serde(rename = "@canInterpolateInputs")]
+    interpolate_inputs: bool,
+    #[serde(rename = "@maxOutputDerivativeOrder")]
+    max_output_derivative_order: u32,
+    #[serde(rename = "@canRunAsynchronuously")]
+    asynchronous: bool,
+    #[serde(rename = "@canBeInstantiatedOnlyOncePerProcess")]
+    once_per_process: bool,
+    #[serde(rename = "@canNotUseMemoryManagementFunctions")]
+    no_memory_functions: bool,
+    #[serde(rename = "@canGetAndSetFMUstate")]
+    get_set_state: bool,
+    #[serde(rename = "@canSerializeFMUstate")]
+    serialize_state: bool,
+    #[serde(rename = "@providesDirectionalDerivative")]
+    directional_derivative: bool,
+}
+
+#[derive(Serialize)]
+struct Units {
+    #[serde(rename = "Unit")]
+    unit: Vec<UnitXml>,
+}
+
+#[derive(Serialize)]
+struct UnitXml {
+    #[serde(rename = "@name")]
+    name: &'static str,
+    #[serde(rename = "BaseUnit")]
+    base: BaseUnit,
+}
+
+#[derive(Serialize)]
+struct BaseUnit {
+    #[serde(rename = "@kg", skip_serializing_if = "is_zero")]
+    kg: i32,
+    #[serde(rename = "@m", skip_serializing_if = "is_zero")]
+    m: i32,
+    #[serde(rename = "@s", skip_serializing_if = "is_zero")]
+    s: i32,
+    #[serde(rename = "@rad", skip_serializing_if = "is_zero")]
+    rad: i32,
+}
+
+fn is_zero(x: &i32) -> bool {
+    *x == 0
+}
+
+#[derive(Serialize)]
+struct LogCats {
+    #[serde(rename = "Category")]
+    category: Vec<Cat>,
+}
+
+#[derive(Serialize)]
+struct Cat {
+    #[serde(rename = "@name")]
+    name: &'static str,
+    #[serde(rename = "@description")]
+    description: &'static str,
+}
+
+#[derive(Serialize)]
+struct DefExp {
+    #[serde(rename = "@startTime")]
+    start_time: f64,
+    #[serde(rename = "@stopTime")]
+    stop_time: f64,
+    #[serde(rename = "@tolerance", skip_serializing_if = "Option::is_none")]
+    tolerance: Option<f64>,
+    #[serde(rename = "@stepSize")]
+    step_size: f64,
+}
+
+#[derive(Serialize)]
+struct ModelVariables {
+    #[serde(rename = "ScalarVariable")]
+    vars: Vec<Sv>,
+}
+
+#[derive(Serialize)]
+struct Sv {
+    #[serde(rename = "@name")]
+    name: String,
+    #[serde(rename = "@valueReference")]
+    vr: u32,
+    #[serde(rename = "@description")]
+    description: String,
+    #[serde(rename = "@causality")]
+    causality: &'static str,
+    #[serde(rename = "@variability")]
+    variability: &'static str,
+    #[serde(rename = "@initial", skip_serializing_if = "Option::is_none")]
+    initial: Option<&'static str>,
+    #[serde(rename = "Real", skip_serializing_if = "Option::is_none")]
+    real: Option<RealXml>,
+    #[serde(rename = "Integer", skip_serializing_if = "Option::is_none")]
+    integer: Option<StartOnly<i32>>,
+    #[serde(rename = "Boolean", skip_serializing_if = "Option::is_none")]
+    boolean: Option<StartOnly<bool>>,
+    #[serde(rename = "String", skip_serializing_if = "Option::is_none")]
+    string: Option<StartOnly<String>>,
+}
+
+#[derive(Serialize)]
+struct RealXml {
+    #[serde(rename = "@unit", skip_serializing_if = "Option::is_none")]
+    unit: Option<&'static str>,
+    #[serde(rename = "@min", skip_serializing_if = "Option::is_none")]
+    min: Option<f64>,
+    #[serde(rename = "@max", skip_serializing_if = "Option::is_none")]
+    max: Option<f64>,
+    #[serde(rename = "@start", skip_serializing_if = "Option::is_none")]
+    start: Option<f64>,
+}
+
+#[derive(Serialize)]
+struct StartOnly<T> {
+    #[serde(rename = "@start", skip_serializing_if = "Option::is_none")]
+    start: Option<T>,
+}
+
+#[derive(Serialize)]
+struct ModelStructure {
+    #[serde(rename = "Outputs", skip_serializing_if = "Option::is_none")]
+    outputs: Option<Unknowns>,
+    #[serde(rename = "InitialUnknowns", skip_serializing_if = "Option::is_none")]
+    initial_unknowns: Option<Unknowns>,
+}
+
+#[derive(Serialize)]
+struct Unknowns {
+    #[serde(rename = "Unknown")]
+    unknown: Vec<Unknown>,
+}
+
+#[derive(Serialize)]
+struct Unknown {
+    #[serde(rename = "@index")]
+    index: usize,
+    #[serde(rename = "@dependencies")]
+    dependencies: String,
+}
+
+fn causality(c: Causality) -> &'static str {
+    match c {
+        Causality::Parameter => "parameter",
+        Causality::CalculatedParameter => "calculatedParameter",
+        Causality::Input => "input",
+        Causality::Output => "output",
+        Causality::Local => "local",
+    }
+}
+
+fn variability(v: Variability) -> &'static str {
+    match v {
+        Variability::Constant => "constant",
+        Variability::Fixed => "fixed",
+        Variability::Tunable => "tunable",
+        Variability::Discrete => "discrete",
+        Variability::Continuous => "continuous",
+    }
+}
+
+fn initial(i: Initial) -> &'static str {
+    match i {
+        Initial::Exact => "exact",
+        Initial::Approx => "approx",
+        Initial::Calculated => "calculated",
+    }
+}
+
+fn scalar(v: &Variable) -> Sv {
+    let mut sv = Sv {
+        name: v.name.clone(),
+        vr: v.vr,
+        description: v.description.clone(),
+        causality: causality(v.causality),
+        variability: variability(v.variability),
+        initial: v.initial.map(initial),
+        real: None,
+        integer: None,
+        boolean: None,
+        string: None,
+    };
+    match (v.vtype, &v.start) {
+        (VarType::Real, s) => {
+            sv.real = Some(RealXml {
+                unit: v.unit,
+                min: v.min,
+                max: v.max,
+                start: match s {
+                    Some(Start::Real(x)) => Some(*x),
+                    _ => None,
+                },
+            })
+        }
+        (VarType::Integer, s) => {
+            sv.integer = Some(StartOnly { start: if let Some(Start::Integer(x)) = s { Some(*x) } else { None } })
+        }
+        (VarType::Boolean, s) => {
+            sv.boolean = Some(StartOnly { start: if let Some(Start::Boolean(x)) = s { Some(*x) } else { None } })
+        }
+        (VarType::String, s) => {
+            sv.string = Some(StartOnly { start: if let Some(Start::String(x)) = s { Some(x.clone()) } else { None } })
+        }
+    }
+    sv
+}
+
+fn deps(list: &[usize]) -> String {
+    list.iter().map(|i| (i + 1).to_string()).collect::<Vec<_>>().join(" ")
+}
+
+/// The complete `modelDescription.xml` text of a model.
+pub fn model_description_xml(info: &ModelInfo) -> String {
+    let vars = info.variables.variables();
+    let used_units: std::collections::BTreeSet<&str> = vars.iter().filter_map(|v| v.unit).collect();
+    let outputs: Vec<Unknown> = vars
+        .iter()
+        .enumerate()
+        .filter(|(_, v)| v.causality == Causality::Output)
+        .map(|(i, v)| Unknown { index: i + 1, dependencies: deps(&v.output_dependencies) })
+        .collect();
+    // FMI 2.0 section 2.2.8: InitialUnknowns lists the outputs with initial approx/calculated
+    // and the calculated parameters, in the order of ModelVariables.
+    let initial_unknowns: Vec<Unknown> = vars
+        .iter()
+        .enumerate()
+        .filter(|(_, v)| {
+            (v.causality == Causality::Output
+                && matches!(v.initial, Some(Initial::Approx) | Some(Initial::Calculated)))
+                || v.causality == Causality::CalculatedParameter
+        })
+        .map(|(i, v)| Unknown { index: i + 1, dependencies: deps(&v.initial_dependencies) })
+        .collect();
+    let md = Md {
+        fmi_version: "2.0",
+        model_name: info.model_name.clone(),
+        guid: info.guid(),
+        description: info.description.clone(),
+        generation_tool: GENERATION_TOOL,
+        naming: "structured",
+        event_indicators: 0,
+        co_simulation: Cs {
+            model_identifier: info.model_identifier.clone(),
+            needs_execution_tool: false,
+            variable_step: info.variable_step,
+            interpolate_inputs: false,
+            max_output_derivative_order: 0,
+            asynchronous: false,
+            once_per_process: false,
+            no_memory_functions: true,
+            get_set_state: true,
+            serialize_state: true,
+            directional_derivative: false,
+        },
+        units: Units {
+            unit: UNITS
+                .iter()
+                .filter(|u| used_units.contains(u.name))
+                .map(|u| UnitXml { name: u.name, base: BaseUnit { kg: u.kg, m: u.m, s: u.s, rad: u.rad } })
+                .collect(),
+        },
+        log_categories: LogCats {
+            category: LOG_CATEGORIES.iter().map(|c| Cat { name: c.name, description: c.description }).collect(),
+        },
+        default_experiment: DefExp {
+            start_time: info.default_experiment.start_time,
+            stop_time: info.default_experiment.stop_time,
+            tolerance: info.default_experiment.tolerance,
+            step_size: info.default_experiment.step_size,
+        },
+        model_variables: ModelVariables { vars: vars.iter().map(scalar).collect() },
+        model_structure: ModelStructure {
+            outputs: (!outputs.is_empty()).then_some(Unknowns { unknown: outputs }),
+            initial_unknowns: (!initial_unknowns.is_empty()).then_some(Unknowns { unknown: initial_unknowns }),
+        },
+    };
+    let mut body = String::new();
+    let mut ser = quick_xml::se::Serializer::new(&mut body);
+    ser.indent(' ', 2);
+    md.serialize(ser).expect("model description serialises");
+    format!("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n{body}\n")
+}
