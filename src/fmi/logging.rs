@@ -80,10 +80,11 @@ impl Logger {
         self.logging_on && (all || category_index(category).map(|i| self.enabled[i]).unwrap_or(false))
     }
 
-    /// Sends one message. Errors and fatal errors are always reported, so that a refused call
-    /// never goes unexplained; warnings and call traces only when their category is on.
+    /// Sends one message. Warnings, errors and fatal errors are always reported (FMI 2.0
+    /// section 2.1.3: a call returning them has called the logger), so a refused call never
+    /// goes unexplained; call traces only when logging is on for their category.
     pub fn log(&self, status: Status, category: &str, message: &str) {
-        let always = matches!(status, Status::Error | Status::Fatal);
+        let always = matches!(status, Status::Warning | Status::Error | Status::Fatal);
         if !(always || self.enabled(category)) {
             return;
         }

@@ -34,7 +34,7 @@ pub fn index_html(info: &ModelInfo) -> String {
 {doc}\n<h2>Variables</h2>\n<table><tr><th>name</th><th>value reference</th><th>causality</th><th>variability</th><th>start</th><th>unit</th><th>description</th></tr>\n{rows}</table>\n\
 <h2>Interface notes</h2>\n<ul><li>fmi2DoStep holds the inputs constant over the step (canInterpolateInputs = false) and accepts any positive finite step (canHandleVariableCommunicationStepSize = {var}).</li>\n\
 <li>FMU state get/set and serialisation are supported; directional derivatives and output derivatives are not.</li>\n\
-<li>Errors and fatal errors are always reported through the logger; warnings and call traces when logging is on for their category.</li></ul>\n\
+<li>Warnings, errors and fatal errors are always reported through the logger; call traces (logCalls) when logging is on for that category.</li></ul>\n\
 </body></html>\n",
         id = esc(&info.model_identifier),
         desc = esc(&info.description),

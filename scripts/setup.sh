@@ -1,0 +1,34 @@
+#!/usr/bin/env bash
+# Installs what the project needs on a fresh Debian machine with Rust and Python 3.11:
+# system packages (as root, with apt-get), the Python venv (.venv) with the harness and fmpy.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+pkgs=(libopenblas-dev gfortran binutils gcc)
+missing=()
+for p in "${pkgs[@]}"; do
+  dpkg -s "$p" >/dev/null 2>&1 || missing+=("$p")
+done
+if ! python3 -c 'import venv, ensurepip' >/dev/null 2>&1; then missing+=(python3-venv); fi
+if [ ${#missing[@]} -gt 0 ]; then
+  if [ "$(id -u)" = 0 ]; then
+    echo "== apt-get install ${missing[*]}"
+    apt-get update -qq
+    DEBIAN_FRONTEND=noninteractive apt-get install -y -qq "${missing[@]}" >/dev/null
+  else
+    echo "missing system packages: ${missing[*]} (run as root, or: sudo apt-get install ${missing[*]})" >&2
+    exit 1
+  fi
+fi
+
+if [ ! -x .venv/bin/python ]; then
+  echo "== python venv .venv"
+  python3 -m venv .venv
+fi
+if ! .venv/bin/python -c 'import cluster_lpv_harness, fmpy, pytest' >/dev/null 2>&1 \
+   || [ python_harness/pyproject.toml -nt .venv/.harness-installed ]; then
+  echo "== pip install python_harness"
+  .venv/bin/pip install -q --upgrade pip
+  .venv/bin/pip install -q -e "python_harness[test]"
+  touch .venv/.harness-installed
+fi

@@ -1,0 +1,34 @@
+//! Shared by the integration tests: package the FMUs from the runtime library once per process.
+#![allow(dead_code)]
+
+use cluster_lpv::fmu;
+use std::path::PathBuf;
+use std::sync::OnceLock;
+
+/// Folder holding freshly packaged FMUs for this test process.
+pub fn fmu_dir() -> &'static PathBuf {
+    static DIR: OnceLock<PathBuf> = OnceLock::new();
+    DIR.get_or_init(|| {
+        let runtime = fmu::runtime::locate_runtime(None).unwrap_or_else(|e| {
+            panic!("{e}\n(the README's test command, scripts/test.sh, builds it first)")
+        });
+        let dir = std::env::temp_dir().join(format!("cluster-lpv-test-fmus-{}", std::process::id()));
+        fmu::write_fmu(
+            &fmu::FmuContents { info: cluster_lpv::models::plant::info(), binary: &runtime, resources: vec![] },
+            &dir,
+        )
+        .expect("package TwoRoverPlant.fmu");
+        dir
+    })
+}
+
+pub fn plant_fmu() -> PathBuf {
+    fmu_dir().join("TwoRoverPlant.fmu")
+}
+
+pub const ROBOT: [&str; 6] = ["x1", "y1", "theta1", "x2", "y2", "theta2"];
+pub const CLUSTER: [&str; 6] = ["xc", "yc", "theta_c", "d", "phi1", "phi2"];
+
+pub fn names(prefix: &str, parts: &[&str]) -> Vec<String> {
+    parts.iter().map(|p| format!("{prefix}.{p}")).collect()
+}
