@@ -9,5 +9,6 @@ pub mod cluster;
 pub mod cosim;
 pub mod fmi;
 pub mod fmu;
+pub mod lpv;
 pub mod models;
 pub mod plant;

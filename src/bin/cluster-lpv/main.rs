@@ -7,6 +7,8 @@ use cluster_lpv::models;
 use std::path::PathBuf;
 use std::process::ExitCode;
 
+mod synth;
+
 #[derive(Parser)]
 #[command(name = "cluster-lpv", version, about = "Cluster-space LPV formation control as FMI 2.0 co-simulation FMUs")]
 struct Cli {
@@ -24,6 +26,21 @@ enum Command {
         /// The FMU runtime library (cdylib built without the synth feature).
         #[arg(long)]
         runtime: Option<PathBuf>,
+    },
+    /// Synthesise a controller from a design file and write its artifact (JSON).
+    Synth {
+        /// Design file (designs/lpv1.toml, designs/lpv2.toml, designs/pi.toml, ...).
+        #[arg(long)]
+        design: PathBuf,
+        /// Output artifact, e.g. lpv1.controller.json.
+        #[arg(long)]
+        out: PathBuf,
+        /// Reuse `--out` if it exists and was made from the same design file (hash match).
+        #[arg(long)]
+        reuse: bool,
+        /// Skip the verification on the 3x denser check grid (the design grid is always checked).
+        #[arg(long)]
+        quick: bool,
     },
     /// Write the modelDescription.xml of every FMU into a folder (the committed copies live in
     /// model-description/; a test checks them against the generator).
@@ -46,6 +63,7 @@ fn run(cli: Cli) -> Result<(), String> {
             println!("wrote {} ({:.1} KiB, GUID {})", path.display(), size as f64 / 1024.0, info.guid());
             Ok(())
         }
+        Command::Synth { design, out, reuse, quick } => synth::run(&design, &out, reuse, quick),
         Command::ModelDescriptions { out } => {
             std::fs::create_dir_all(&out).map_err(|e| format!("{}: {e}", out.display()))?;
             let info = models::plant::info();

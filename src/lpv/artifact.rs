@@ -1,0 +1,164 @@
+//! The controller artifact (JSON, versioned): everything the controller FMU needs at run time,
+//! plus the design it came from and what was proved about it.
+
+use super::controller::LpvController;
+use super::grid::Grid;
+use super::plant::{DesignModel, Subsystem};
+use nalgebra::DMatrix;
+use serde::{Deserialize, Serialize};
+
+pub const FORMAT: &str = "cluster-lpv-controller";
+pub const VERSION: u32 = 1;
+
+/// The box of scheduling values the guarantee covers.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct SchedulingBox {
+    pub d_min: f64,
+    pub d_max: f64,
+    pub theta_c_min: f64,
+    pub theta_c_max: f64,
+}
+
+/// One subsystem's Lyapunov pair, row-major.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct PairData {
+    pub subsystem: Subsystem,
+    pub n: usize,
+    pub r: Vec<f64>,
+    pub s: Vec<f64>,
+    pub gamma_opt: f64,
+}
+
+/// What `synth` proved, for the record.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct VerificationSummary {
+    pub design_grid_points: usize,
+    pub design_worst_eq27: f64,
+    pub check_grid_points: usize,
+    pub check_worst_eq27: f64,
+    pub check_worst_at: (f64, f64),
+    pub all_stable: bool,
+    pub all_hinf_below_gamma: bool,
+    pub hinf_at_worst: Option<f64>,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct LpvData {
+    pub model: DesignModel,
+    pub gamma_opt: f64,
+    pub gamma: f64,
+    pub backoff: f64,
+    pub pairs: Vec<PairData>,
+    pub grid: Grid,
+    pub scheduling_box: SchedulingBox,
+    pub verification: Option<VerificationSummary>,
+}
+
+/// The paper's hand-tuned cluster-space PI: `v_cluster = Kp e + Ki int(e)`, `v_cmd = J^-1 v_cluster`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct PiData {
+    pub kp: [f64; 6],
+    pub ki: [f64; 6],
+    pub tuning: String,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "kind", rename_all = "lowercase")]
+pub enum ControllerData {
+    Lpv(LpvData),
+    Pi(PiData),
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Artifact {
+    pub format: String,
+    pub version: u32,
+    /// Short name (`LPV1`, `LPV2`, `PI`): the FMU is `ClusterLpv_<name>`.
+    pub name: String,
+    pub description: String,
+    /// SHA-256 of the design file's text: a cached artifact is reused only if it matches.
+    pub design_hash: String,
+    pub controller: ControllerData,
+}
+
+fn check_finite(what: &str, v: &[f64]) -> Result<(), String> {
+    if let Some(x) = v.iter().find(|x| !x.is_finite()) {
+        return Err(format!("{what} contains the non-finite value {x}"));
+    }
+    Ok(())
+}
+
+impl Artifact {
+    pub fn to_json(&self) -> String {
+        serde_json::to_string_pretty(self).expect("artifact serialises")
+    }
+
+    /// Parses and validates: format, version, dimensions, finiteness, and that the LPV
+    /// controller can be built from it.
+    pub fn from_json(text: &str) -> Result<Self, String> {
+        let v: serde_json::Value = serde_json::from_str(text).map_err(|e| format!("controller artifact is not valid JSON: {e}"))?;
+        let format = v.get("format").and_then(|f| f.as_str()).unwrap_or("");
+        if format != FORMAT {
+            return Err(format!("not a cluster-lpv controller artifact (format '{format}', expected '{FORMAT}')"));
+        }
+        let version = v.get("version").and_then(|f| f.as_u64()).unwrap_or(0);
+        if version != VERSION as u64 {
+            return Err(format!("controller artifact version {version}; this build reads version {VERSION}"));
+        }
+        let a: Artifact = serde_json::from_value(v).map_err(|e| format!("controller artifact: {e}"))?;
+        if a.name.is_empty() || !a.name.chars().all(|c| c.is_ascii_alphanumeric() || c == '_' || c == '-') {
+            return Err(format!("controller name '{}' must be non-empty ASCII letters, digits, '_' or '-'", a.name));
+        }
+        match &a.controller {
+            ControllerData::Lpv(l) => {
+                if l.pairs.len() != 2 {
+                    return Err(format!("LPV artifact has {} Lyapunov pairs, expected 2 (centre, shape)", l.pairs.len()));
+                }
+                for p in &l.pairs {
+                    let n = p.subsystem.size() * 4;
+                    if p.n != n || p.r.len() != n * n || p.s.len() != n * n {
+                        return Err(format!("{:?} pair: expected {n} x {n} matrices", p.subsystem));
+                    }
+                    check_finite("R", &p.r)?;
+                    check_finite("S", &p.s)?;
+                }
+                if !(l.gamma.is_finite() && l.gamma > 0.0) {
+                    return Err(format!("gamma = {} must be finite and > 0", l.gamma));
+                }
+                let b = &l.scheduling_box;
+                if !(b.d_min > 0.0 && b.d_max >= b.d_min && b.theta_c_max >= b.theta_c_min) {
+                    return Err("scheduling box is empty or has d_min <= 0".into());
+                }
+                l.controller().map_err(|e| format!("the controller cannot be built from the artifact: {e}"))?;
+            }
+            ControllerData::Pi(p) => {
+                check_finite("kp", &p.kp)?;
+                check_finite("ki", &p.ki)?;
+            }
+        }
+        Ok(a)
+    }
+}
+
+impl LpvData {
+    pub fn matrices(&self) -> Vec<(Subsystem, DMatrix<f64>, DMatrix<f64>)> {
+        self.pairs
+            .iter()
+            .map(|p| (p.subsystem, DMatrix::from_row_slice(p.n, p.n, &p.r), DMatrix::from_row_slice(p.n, p.n, &p.s)))
+            .collect()
+    }
+
+    pub fn controller(&self) -> Result<LpvController, String> {
+        LpvController::new(&self.model, self.gamma, &self.matrices()).map_err(|e| e.0)
+    }
+}
+
+pub fn row_major(m: &DMatrix<f64>) -> Vec<f64> {
+    let mut v = Vec::with_capacity(m.len());
+    for i in 0..m.nrows() {
+        for j in 0..m.ncols() {
+            v.push(m[(i, j)]);
+        }
+    }
+    v
+}

@@ -1,0 +1,169 @@
+//! Design files (TOML): the design model, the weights, the grid and solver options. A bad file
+//! gets an error naming the field and the reason.
+
+use super::grid::{colon, logspace, Grid};
+use super::plant::DesignModel;
+use super::synth::SynthOptions;
+use super::weights::{Affine, FirstOrderWeight};
+use serde::Deserialize;
+use sha2::{Digest, Sha256};
+
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct PlantToml {
+    #[serde(rename = "K")]
+    k: f64,
+}
+
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct WeightToml {
+    /// `W(s) = (n1 s + n0)/(s + p)`; each coefficient `{ c0 = .., c1 = .. }` means `c0 + c1 d`.
+    #[serde(default)]
+    n1: Option<Affine>,
+    #[serde(default)]
+    n0: Option<Affine>,
+    p: Affine,
+}
+
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct WeightsToml {
+    #[serde(rename = "W1")]
+    w1: WeightToml,
+    #[serde(rename = "W2")]
+    w2: WeightToml,
+}
+
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct GridToml {
+    /// `[a, b, n]`: `d = logspace(a, b, n)` (m).
+    d_logspace: (f64, f64, usize),
+    /// `[from, step, to]` in degrees, inclusive.
+    theta_c_deg: (f64, f64, f64),
+}
+
+#[derive(Debug, Clone, Deserialize, Default)]
+#[serde(deny_unknown_fields)]
+struct SolverToml {
+    backoff: Option<f64>,
+    eps: Option<f64>,
+    beta: Option<f64>,
+}
+
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct PiToml {
+    kp: [f64; 6],
+    ki: [f64; 6],
+    tuning: String,
+}
+
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct DesignToml {
+    name: String,
+    #[serde(default)]
+    description: String,
+    kind: String,
+    plant: Option<PlantToml>,
+    weights: Option<WeightsToml>,
+    grid: Option<GridToml>,
+    #[serde(default)]
+    solver: SolverToml,
+    pi: Option<PiToml>,
+}
+
+/// A parsed, validated design.
+#[derive(Debug, Clone)]
+pub enum Design {
+    Lpv { name: String, description: String, model: DesignModel, grid: Grid, options: SynthOptions, hash: String },
+    Pi { name: String, description: String, kp: [f64; 6], ki: [f64; 6], tuning: String, hash: String },
+}
+
+impl Design {
+    pub fn name(&self) -> &str {
+        match self {
+            Design::Lpv { name, .. } | Design::Pi { name, .. } => name,
+        }
+    }
+    pub fn hash(&self) -> &str {
+        match self {
+            Design::Lpv { hash, .. } | Design::Pi { hash, .. } => hash,
+        }
+    }
+}
+
+fn weight(name: &str, w: &WeightToml) -> FirstOrderWeight {
+    let _ = name;
+    FirstOrderWeight {
+        n1: w.n1.unwrap_or(Affine::constant(0.0)),
+        n0: w.n0.unwrap_or(Affine::constant(0.0)),
+        p: w.p,
+    }
+}
+
+/// Parses a design file's text (`source` names it in errors).
+pub fn parse(text: &str, source: &str) -> Result<Design, String> {
+    let t: DesignToml = toml::from_str(text).map_err(|e| format!("{source}: {e}"))?;
+    let hash = format!("{:x}", Sha256::digest(text.as_bytes()));
+    if t.name.is_empty() || !t.name.chars().all(|c| c.is_ascii_alphanumeric() || c == '_' || c == '-') {
+        return Err(format!("{source}: field 'name' = '{}' must be ASCII letters, digits, '_' or '-'", t.name));
+    }
+    match t.kind.as_str() {
+        "lpv" => {
+            let p = t.plant.ok_or_else(|| format!("{source}: kind = \"lpv\" needs a [plant] table with K"))?;
+            let w = t.weights.ok_or_else(|| format!("{source}: kind = \"lpv\" needs [weights.W1] and [weights.W2]"))?;
+            let g = t.grid.ok_or_else(|| format!("{source}: kind = \"lpv\" needs a [grid] table"))?;
+            let (a, b, n) = g.d_logspace;
+            if n == 0 || !(a.is_finite() && b.is_finite()) || b < a {
+                return Err(format!("{source}: grid.d_logspace = [{a}, {b}, {n}] must have n >= 1 and a <= b"));
+            }
+            let (from, step, to) = g.theta_c_deg;
+            if !(step > 0.0) || to < from || !from.is_finite() || !to.is_finite() {
+                return Err(format!("{source}: grid.theta_c_deg = [{from}, {step}, {to}] must have step > 0 and from <= to"));
+            }
+            let grid = Grid {
+                d: logspace(a, b, n),
+                theta_c: colon(from, step, to + 1e-9).iter().map(|x| x.to_radians()).collect(),
+            };
+            let model = DesignModel { k: p.k, w1: weight("W1", &w.w1), w2: weight("W2", &w.w2) };
+            let (d0, d1) = grid.d_range();
+            if d0 <= 0.0 {
+                return Err(format!("{source}: grid.d_logspace gives d = {d0}; d must be > 0"));
+            }
+            model.validate(d0, d1).map_err(|e| format!("{source}: {e}"))?;
+            let mut options = SynthOptions::default();
+            if let Some(x) = t.solver.backoff {
+                if !(x >= 1.0 && x.is_finite()) {
+                    return Err(format!("{source}: solver.backoff = {x} must be >= 1"));
+                }
+                options.backoff = x;
+            }
+            if let Some(x) = t.solver.eps {
+                if !(x > 0.0 && x.is_finite()) {
+                    return Err(format!("{source}: solver.eps = {x} must be > 0"));
+                }
+                options.eps = x;
+            }
+            if let Some(x) = t.solver.beta {
+                if !(x > 1.0 && x.is_finite()) {
+                    return Err(format!("{source}: solver.beta = {x} must be > 1"));
+                }
+                options.beta = x;
+            }
+            Ok(Design::Lpv { name: t.name, description: t.description, model, grid, options, hash })
+        }
+        "pi" => {
+            let p = t.pi.ok_or_else(|| format!("{source}: kind = \"pi\" needs a [pi] table with kp, ki, tuning"))?;
+            for (field, v) in [("pi.kp", &p.kp), ("pi.ki", &p.ki)] {
+                if let Some(x) = v.iter().find(|x| !(x.is_finite() && **x >= 0.0)) {
+                    return Err(format!("{source}: {field} has {x}; gains must be finite and >= 0"));
+                }
+            }
+            Ok(Design::Pi { name: t.name, description: t.description, kp: p.kp, ki: p.ki, tuning: p.tuning, hash })
+        }
+        other => Err(format!("{source}: field 'kind' = '{other}' must be \"lpv\" or \"pi\"")),
+    }
+}

@@ -1,0 +1,355 @@
+//! Gridded LPV gamma-performance synthesis with one constant Lyapunov pair (section II).
+//!
+//! 1. Minimum gamma: the LMIs of [`super::lmi`] on an active subset of the grid; every grid
+//!    point is then checked, the violated ones join the subset, and the SDP is solved again
+//!    until no point of the grid is violated (the final answer holds on ALL points).
+//! 2. Back-off: at `gamma = backoff * gamma_opt` (default 1.2, as LPV toolboxes do) the pair
+//!    `(R, S)` is re-solved to be centred (`[R I; I S] >= t I`, `t` maximal, `R, S <= beta I`),
+//!    so that the explicit controller formula is well conditioned; again on all points.
+
+use super::grid::{Grid, GridPoint};
+use super::lmi::{self, ProjectedLmi};
+use super::plant::{DesignModel, Subsystem};
+use super::sdp::{self, Mode, SdpOutcome};
+use clarabel::solver::SolverStatus;
+use nalgebra::DMatrix;
+
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SynthOptions {
+    pub backoff: f64,
+    pub eps: f64,
+    pub beta: f64,
+    pub max_rounds: usize,
+    pub add_per_round: usize,
+}
+
+impl Default for SynthOptions {
+    fn default() -> Self {
+        SynthOptions { backoff: 1.2, eps: 1e-7, beta: 1e3, max_rounds: 30, add_per_round: 4 }
+    }
+}
+
+/// One SDP solve, for the report.
+#[derive(Debug, Clone)]
+pub struct SolveRecord {
+    pub phase: &'static str,
+    pub active_points: usize,
+    pub status: String,
+    pub value: f64,
+    pub iterations: u32,
+    pub time_s: f64,
+    pub r_prim: f64,
+    pub r_dual: f64,
+    pub n_vars: usize,
+    pub n_cones: usize,
+    pub n_rows: usize,
+    pub nnz: usize,
+    pub worst_violation: f64,
+}
+
+#[derive(Debug, Clone)]
+pub struct SynthResult {
+    pub gamma_opt: f64,
+    pub gamma: f64,
+    pub subs: Vec<SubsystemSolution>,
+    pub solves: Vec<SolveRecord>,
+    /// Largest eigenvalue of the synthesis LMIs over all grid points at `gamma` (< 0).
+    pub worst_synthesis_eig: f64,
+    pub coupling_min_eig: f64,
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub enum SynthError {
+    /// The LMIs have no solution on the grid.
+    Infeasible { reason: String },
+    /// The solver did not reach a solution: a failure, never a result.
+    Solver { phase: &'static str, status: String, iterations: u32 },
+    /// Bad design data.
+    Design(String),
+    /// The active-set loop did not converge.
+    NotConverged { rounds: usize, worst: f64 },
+}
+
+impl std::fmt::Display for SynthError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            SynthError::Infeasible { reason } => write!(f, "infeasible: {reason}"),
+            SynthError::Solver { phase, status, iterations } => {
+                write!(f, "solver failure in the {phase} solve: Clarabel stopped with {status} after {iterations} iterations (no result is reported)")
+            }
+            SynthError::Design(e) => write!(f, "design: {e}"),
+            SynthError::NotConverged { rounds, worst } => {
+                write!(f, "the active-set loop did not converge in {rounds} rounds (worst violation {worst:e})")
+            }
+        }
+    }
+}
+
+/// Progress events for a progress bar.
+pub enum Progress<'a> {
+    Solving { phase: &'static str, round: usize, active: usize, total: usize },
+    Solved(&'a SolveRecord),
+}
+
+fn status_ok(s: SolverStatus) -> bool {
+    matches!(s, SolverStatus::Solved)
+}
+
+fn status_infeasible(s: SolverStatus) -> bool {
+    matches!(s, SolverStatus::PrimalInfeasible | SolverStatus::AlmostPrimalInfeasible)
+}
+
+/// Why a heading grid containing antipodal pairs is infeasible, in a control engineer's words.
+pub fn antipodal_explanation(grid: &Grid) -> Option<String> {
+    let pairs = grid.antipodal_pairs();
+    if pairs.is_empty() {
+        return None;
+    }
+    let shown: Vec<String> = pairs
+        .iter()
+        .take(3)
+        .map(|(a, b)| format!("{:.0} and {:.0} deg", a.to_degrees(), b.to_degrees()))
+        .collect();
+    Some(format!(
+        "the heading grid contains {} antipodal pair(s) of headings ({}{}). With the control in robot space (u = v_cmd), \
+         the theta_c and d rows of the Jacobian change sign when theta_c -> theta_c + 180 deg (the rovers swap roles), \
+         while one constant Lyapunov matrix cannot: the synthesis LMI that must be negative at one heading is then positive \
+         at the other (NOTES.md, 'The paper's grid is infeasible as stated'). No quadratically stabilising controller with a \
+         single Lyapunov function exists for both headings, whatever the weights. Use a heading window narrower than 180 deg \
+         (designs/lpv1.toml: 0..90 deg) or a rotating-frame (any-heading) design.",
+        pairs.len(),
+        shown.join(", "),
+        if pairs.len() > 3 { ", ..." } else { "" }
+    ))
+}
+
+/// A solver-independent proof of infeasibility (NOTES.md): two grid points with the same `d`
+/// whose plant rows for `theta_c` (or `d`) in `c' = J v` are exact negatives of each other. The
+/// unit vector of that cluster state lies in the kernel used by the state-feedback LMI, where
+/// the LMI reads `2 (A R)_kk = 2 sum_j A_kj R_jk`: the two points' values sum to zero for
+/// EVERY `R`, so they cannot both be negative.
+pub fn antipodal_certificate(model: &DesignModel, grid: &Grid) -> Option<(GridPoint, GridPoint, &'static str)> {
+    let pts = grid.points();
+    for (i, p) in pts.iter().enumerate() {
+        for q in &pts[i + 1..] {
+            if p.d != q.d {
+                continue;
+            }
+            let (Ok(gp), Ok(gq)) = (model.subsystem_plant(Subsystem::Shape, p.d, p.theta_c), model.subsystem_plant(Subsystem::Shape, q.d, q.theta_c)) else {
+                continue;
+            };
+            // shape states: c = [theta_c, d, phi1, phi2] first
+            for (row, name) in [(0usize, "theta_c"), (1, "d")] {
+                let n = gp.a.ncols();
+                let mut sum = 0.0;
+                let mut mag = 0.0;
+                for j in 0..n {
+                    sum += (gp.a[(row, j)] + gq.a[(row, j)]).abs();
+                    mag += gp.a[(row, j)].abs();
+                }
+                if mag > 0.0 && sum <= 1e-12 * mag {
+                    return Some((*p, *q, name));
+                }
+            }
+        }
+    }
+    None
+}
+
+struct PointLmis {
+    point: GridPoint,
+    x: ProjectedLmi,
+    y: ProjectedLmi,
+}
+
+fn violation(p: &PointLmis, r: &DMatrix<f64>, s: &DMatrix<f64>, gamma: f64) -> f64 {
+    let ex = super::analysis::max_eig_sym(&p.x.at(r, gamma));
+    let ey = super::analysis::max_eig_sym(&p.y.at(s, gamma));
+    ex.max(ey)
+}
+
+fn initial_subset(grid: &Grid, pts: &[PointLmis]) -> Vec<usize> {
+    let (d0, d1) = grid.d_range();
+    let (t0, t1) = grid.theta_range();
+    let tm = grid.theta_c[grid.theta_c.len() / 2];
+    let dm = grid.d[grid.d.len() / 2];
+    let wanted = [(d0, t0), (d0, t1), (d1, t0), (d1, t1), (d0, tm), (d1, tm), (dm, tm)];
+    let mut idx: Vec<usize> = Vec::new();
+    for (d, t) in wanted {
+        if let Some(i) = pts.iter().position(|p| p.point.d == d && p.point.theta_c == t) {
+            if !idx.contains(&i) {
+                idx.push(i);
+            }
+        }
+    }
+    idx
+}
+
+fn record(phase: &'static str, active: usize, o: &SdpOutcome, worst: f64) -> SolveRecord {
+    SolveRecord {
+        phase,
+        active_points: active,
+        status: format!("{:?}", o.status),
+        value: o.value,
+        iterations: o.iterations,
+        time_s: o.solve_time,
+        r_prim: o.r_prim,
+        r_dual: o.r_dual,
+        n_vars: o.n_vars,
+        n_cones: o.n_cones,
+        n_rows: o.n_rows,
+        nnz: o.nnz,
+        worst_violation: worst,
+    }
+}
+
+/// Runs one phase of the active-set loop; returns the outcome valid on all points.
+#[allow(clippy::too_many_arguments)]
+fn active_set_phase(
+    phase: &'static str,
+    n: usize,
+    mode_of: &dyn Fn() -> Mode,
+    gamma_of: &dyn Fn(&SdpOutcome) -> f64,
+    pts: &[PointLmis],
+    active: &mut Vec<usize>,
+    opts: &SynthOptions,
+    solves: &mut Vec<SolveRecord>,
+    progress: &mut dyn FnMut(Progress),
+) -> Result<SdpOutcome, SynthError> {
+    for round in 0..opts.max_rounds {
+        progress(Progress::Solving { phase, round, active: active.len(), total: pts.len() });
+        let pairs: Vec<(&ProjectedLmi, &ProjectedLmi)> = active.iter().map(|&i| (&pts[i].x, &pts[i].y)).collect();
+        let o = sdp::solve(&pairs, n, mode_of());
+        if status_infeasible(o.status) {
+            solves.push(record(phase, active.len(), &o, f64::NAN));
+            return Err(SynthError::Infeasible {
+                reason: format!(
+                    "Clarabel proves the LMIs infeasible ({:?}) on {} of the grid points",
+                    o.status,
+                    active.len()
+                ),
+            });
+        }
+        if !status_ok(o.status) {
+            solves.push(record(phase, active.len(), &o, f64::NAN));
+            return Err(SynthError::Solver { phase, status: format!("{:?}", o.status), iterations: o.iterations });
+        }
+        let gamma = gamma_of(&o);
+        let mut viol: Vec<(usize, f64)> = pts
+            .iter()
+            .enumerate()
+            .filter(|(i, _)| !active.contains(i))
+            .map(|(i, p)| (i, violation(p, &o.r, &o.s, gamma)))
+            .filter(|(_, v)| *v > 0.0)
+            .collect();
+        viol.sort_by(|a, b| b.1.partial_cmp(&a.1).unwrap());
+        let worst = viol.first().map(|v| v.1).unwrap_or(0.0);
+        let rec = record(phase, active.len(), &o, worst);
+        progress(Progress::Solved(&rec));
+        solves.push(rec);
+        if viol.is_empty() {
+            return Ok(o);
+        }
+        for (i, _) in viol.iter().take(opts.add_per_round) {
+            active.push(*i);
+        }
+    }
+    Err(SynthError::NotConverged { rounds: opts.max_rounds, worst: f64::NAN })
+}
+
+/// The Lyapunov pair of one subsystem.
+#[derive(Debug, Clone)]
+pub struct SubsystemSolution {
+    pub subsystem: Subsystem,
+    /// The subsystem's own minimum gamma.
+    pub gamma_opt: f64,
+    pub r: DMatrix<f64>,
+    pub s: DMatrix<f64>,
+    /// Grid points whose LMIs were posed in the final solve (all others checked after it).
+    pub active: Vec<GridPoint>,
+    pub points: usize,
+}
+
+/// Synthesises the Lyapunov pairs of both subsystems on the grid: `gamma_opt` is the larger
+/// of the two minima, and both pairs are re-solved at `gamma = backoff * gamma_opt`.
+pub fn synthesize(
+    model: &DesignModel,
+    grid: &Grid,
+    opts: &SynthOptions,
+    progress: &mut dyn FnMut(Progress),
+) -> Result<SynthResult, SynthError> {
+    if grid.is_empty() {
+        return Err(SynthError::Design("the grid is empty".into()));
+    }
+    let (d0, d1) = grid.d_range();
+    model.validate(d0, d1).map_err(SynthError::Design)?;
+    if let Some((p, q, row)) = antipodal_certificate(model, grid) {
+        let why = antipodal_explanation(grid).unwrap_or_default();
+        return Err(SynthError::Infeasible {
+            reason: format!(
+                "{why} Certificate: at d = {:.3} m the {row} rows of the plant at theta_c = {:.0} deg and {:.0} deg are exact negatives, \
+                 so the state-feedback LMI's {row} diagonal entries sum to zero for every Lyapunov matrix (checked without the solver).",
+                p.d,
+                p.theta_c.to_degrees(),
+                q.theta_c.to_degrees()
+            ),
+        });
+    }
+    let mut solves = Vec::new();
+    let mut per_sub = Vec::new();
+    for sub in Subsystem::ALL {
+        let mut pts: Vec<PointLmis> = Vec::with_capacity(grid.len());
+        for p in grid.points() {
+            // The centre subsystem does not depend on the heading: one point per d suffices.
+            if sub == Subsystem::Centre && pts.iter().any(|q: &PointLmis| q.point.d == p.d) {
+                continue;
+            }
+            let g = model
+                .subsystem_plant(sub, p.d, p.theta_c)
+                .map_err(|e| SynthError::Design(format!("grid point d = {}: {e}", p.d)))?;
+            pts.push(PointLmis { point: p, x: lmi::x_lmi(&g), y: lmi::y_lmi(&g) });
+        }
+        let mut active = initial_subset(grid, &pts);
+        if active.is_empty() {
+            active.push(0);
+        }
+        let eps = opts.eps;
+        let phase = match sub {
+            Subsystem::Centre => "min-gamma (centre)",
+            Subsystem::Shape => "min-gamma (shape)",
+        };
+        let n = sub.size() * 4;
+        let min = active_set_phase(phase, n, &|| Mode::MinGamma { eps, beta: opts.beta }, &|o| o.value, &pts, &mut active, opts, &mut solves, progress)
+            .map_err(|e| match (e, antipodal_explanation(grid)) {
+                (SynthError::Infeasible { reason }, Some(why)) => SynthError::Infeasible { reason: format!("{why} ({reason})") },
+                (e, _) => e,
+            })?;
+        per_sub.push((sub, pts, active, min.value));
+    }
+    let gamma_opt = per_sub.iter().map(|p| p.3).fold(0.0, f64::max);
+    let gamma = opts.backoff * gamma_opt;
+    let beta = opts.beta;
+    let eps = opts.eps;
+    let mut subs = Vec::new();
+    let mut worst = f64::NEG_INFINITY;
+    let mut cmin = f64::INFINITY;
+    for (sub, pts, mut active, g_sub) in per_sub {
+        let phase = match sub {
+            Subsystem::Centre => "back-off (centre)",
+            Subsystem::Shape => "back-off (shape)",
+        };
+        let n = sub.size() * 4;
+        let back = active_set_phase(phase, n, &|| Mode::Backoff { gamma, eps, beta }, &|_| gamma, &pts, &mut active, opts, &mut solves, progress)?;
+        worst = worst.max(pts.iter().map(|p| violation(p, &back.r, &back.s, gamma)).fold(f64::NEG_INFINITY, f64::max));
+        cmin = cmin.min(lmi::coupling_min_eig(&back.r, &back.s));
+        subs.push(SubsystemSolution {
+            subsystem: sub,
+            gamma_opt: g_sub,
+            r: back.r,
+            s: back.s,
+            active: active.iter().map(|&i| pts[i].point).collect(),
+            points: pts.len(),
+        });
+    }
+    Ok(SynthResult { gamma_opt, gamma, subs, solves, worst_synthesis_eig: worst, coupling_min_eig: cmin })
+}
