@@ -1,0 +1,228 @@
+//! Synthesis (issue: gridded LPV H-infinity with Clarabel) checked independently of the solver.
+
+use cluster_lpv::lpv::analysis::{closed_loop, eq27_max_eig, hinf_norm, spectral_abscissa};
+use cluster_lpv::lpv::artifact::{Artifact, ControllerData};
+use cluster_lpv::lpv::controller::{ControllerMatrices, LpvController};
+use cluster_lpv::lpv::design::{self, Design};
+use cluster_lpv::lpv::grid::{GridPoint, Grid};
+use cluster_lpv::lpv::plant::{state_transform, robot_transform, DesignModel, Subsystem};
+use cluster_lpv::lpv::synth::{self, SynthError, SynthOptions, SynthResult};
+use cluster_lpv::lpv::verify;
+use nalgebra::DMatrix;
+use std::sync::OnceLock;
+
+fn root() -> std::path::PathBuf {
+    std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+}
+
+fn load(name: &str) -> Design {
+    let p = root().join("designs").join(name);
+    design::parse(&std::fs::read_to_string(&p).unwrap(), &p.display().to_string()).unwrap()
+}
+
+fn lpv(name: &str) -> (DesignModel, Grid, SynthOptions) {
+    match load(name) {
+        Design::Lpv { model, grid, options, .. } => (model, grid, options),
+        _ => panic!("{name} is not an LPV design"),
+    }
+}
+
+fn lpv1() -> &'static (DesignModel, Grid, SynthResult) {
+    static R: OnceLock<(DesignModel, Grid, SynthResult)> = OnceLock::new();
+    R.get_or_init(|| {
+        let (m, g, o) = lpv("lpv1.toml");
+        let r = synth::synthesize(&m, &g, &o, &mut |_| {}).expect("LPV1 synthesis");
+        (m, g, r)
+    })
+}
+
+fn controller(m: &DesignModel, r: &SynthResult) -> LpvController {
+    let pairs: Vec<_> = r.subs.iter().map(|s| (s.subsystem, s.r.clone(), s.s.clone())).collect();
+    LpvController::new(m, r.gamma, &pairs).unwrap()
+}
+
+#[test]
+fn subsystem_decomposition_is_exact() {
+    let (m, _, _) = lpv("lpv2.toml");
+    let q = state_transform();
+    let t = DMatrix::from_iterator(6, 6, robot_transform().iter().cloned());
+    assert!((&q * q.transpose() - DMatrix::<f64>::identity(24, 24)).abs().max() < 1e-14, "Q orthogonal");
+    for &(d, th) in &[(1.0, 0.0), (3.7, 1.1), (9.0, -2.5), (0.4, 3.0)] {
+        let g = m.plant(d, th).unwrap();
+        let c = m.subsystem_plant(Subsystem::Centre, d, th).unwrap();
+        let s = m.subsystem_plant(Subsystem::Shape, d, th).unwrap();
+        let mut a = DMatrix::zeros(24, 24);
+        a.view_mut((0, 0), (8, 8)).copy_from(&c.a);
+        a.view_mut((8, 8), (16, 16)).copy_from(&s.a);
+        assert!((&q * &g.a * q.transpose() - a).abs().max() < 1e-12, "A at d = {d}");
+        // B2 with u = T_v' u~ : Q B2 T_v' is block diagonal with the subsystem B2s
+        let b2 = &q * &g.b2 * t.transpose();
+        assert!((b2.view((0, 0), (8, 2)) - &c.b2).abs().max() < 1e-12);
+        assert!((b2.view((8, 2), (16, 4)) - &s.b2).abs().max() < 1e-12);
+        assert!(b2.view((0, 2), (8, 4)).abs().max() < 1e-12 && b2.view((8, 0), (16, 2)).abs().max() < 1e-12);
+    }
+}
+
+#[test]
+fn regularity_conditions_hold() {
+    let (m, g, _) = lpv("lpv1.toml");
+    for p in g.points() {
+        let r = m.regularity(p.d, p.theta_c).unwrap();
+        assert!(r.ok(), "{r:?}");
+    }
+}
+
+#[test]
+fn paper_grid_is_infeasible_with_the_reason() {
+    let (m, g, o) = lpv("paper-grid.toml");
+    match synth::synthesize(&m, &g, &o, &mut |_| {}) {
+        Err(SynthError::Infeasible { reason }) => {
+            assert!(reason.contains("antipodal"), "{reason}");
+            assert!(reason.contains("180"), "{reason}");
+        }
+        other => panic!("expected infeasible, got {:?}", other.map(|r| r.gamma)),
+    }
+    // The command line says so and exits non-zero.
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_cluster-lpv"))
+        .args(["synth", "--design"])
+        .arg(root().join("designs/paper-grid.toml"))
+        .arg("--out")
+        .arg(std::env::temp_dir().join("never-written.json"))
+        .output()
+        .unwrap();
+    assert!(!out.status.success());
+    assert!(String::from_utf8_lossy(&out.stderr).contains("infeasible"));
+}
+
+#[test]
+fn antipodal_pair_alone_is_infeasible_but_a_window_is_not_flagged() {
+    let (m, _, _) = lpv("lpv1.toml");
+    let pair = Grid { d: vec![2.0], theta_c: vec![0.3, 0.3 + std::f64::consts::PI] };
+    assert!(synth::antipodal_certificate(&m, &pair).is_some());
+    let window = Grid { d: vec![2.0], theta_c: vec![0.0, 1.0, 2.0] };
+    assert!(synth::antipodal_certificate(&m, &window).is_none());
+}
+
+#[test]
+fn lpv1_holds_eq27_on_and_off_the_grid() {
+    let (m, g, r) = lpv1();
+    assert!(r.gamma_opt > 0.0 && (r.gamma / r.gamma_opt - 1.2).abs() < 1e-12);
+    assert!(r.worst_synthesis_eig < 0.0);
+    let mut k = controller(m, r);
+    let on = verify::check_grid(&mut k, g, &mut |_, _| {}).unwrap();
+    assert!(on.passed(), "{on:?}");
+    let dense = g.denser(3);
+    assert_eq!(dense.len(), 28 * 19);
+    let off = verify::check_grid(&mut k, &dense, &mut |_, _| {}).unwrap();
+    assert!(off.passed(), "{:?}", off.failures);
+    assert!(off.worst_eq27.eq27_max_eig < 0.0);
+    // Off the grid means off it: most check points are not design points.
+    let design: Vec<GridPoint> = g.points();
+    let novel = dense.points().iter().filter(|p| !design.iter().any(|q| (q.d - p.d).abs() < 1e-12 && (q.theta_c - p.theta_c).abs() < 1e-12)).count();
+    assert!(novel > 400, "{novel}");
+}
+
+#[test]
+fn perturbed_controller_fails_the_verification() {
+    let (m, _, r) = lpv1();
+    let mut k = controller(m, r);
+    let p = k.closed_loop_lyapunov();
+    let mut km = ControllerMatrices::zeros();
+    let (d, th) = (2.0, 0.6);
+    let g = m.plant(d, th).unwrap();
+    k.evaluate(d, th, &mut km).unwrap();
+    assert!(eq27_max_eig(&closed_loop(&g, &km), &p, r.gamma) < 0.0);
+    for (what, f) in [
+        ("B_K x 1.02", Box::new(|k: &mut ControllerMatrices| k.bk *= 1.02) as Box<dyn Fn(&mut ControllerMatrices)>),
+        ("C_K x 0.98", Box::new(|k: &mut ControllerMatrices| k.ck *= 0.98)),
+        ("A_K + 1e-3 |A_K| e1 e2'", Box::new(|k: &mut ControllerMatrices| { let s = k.ak.norm() * 1e-3; k.ak[(0, 1)] += s; })),
+    ] {
+        let mut bad = km.clone();
+        f(&mut bad);
+        let e = eq27_max_eig(&closed_loop(&g, &bad), &p, r.gamma);
+        assert!(e > 0.0, "{what}: eq. (27) still holds ({e:e}); the check would not catch a wrong assembly");
+    }
+    // A Lyapunov pair from the wrong subsystem order is refused.
+    let pairs: Vec<_> = r.subs.iter().rev().map(|s| (s.subsystem, s.r.clone(), s.s.clone())).collect();
+    assert!(LpvController::new(m, r.gamma, &pairs).is_err());
+}
+
+#[test]
+fn controller_at_any_rho_is_finite_and_frozen_loops_meet_gamma() {
+    let (m, _, r) = lpv1();
+    let mut k = controller(m, r);
+    let mut km = ControllerMatrices::zeros();
+    for &(d, th) in &[(1.0, 0.0), (1.234, 0.123), (9.99, 1.5), (5.5, 0.77)] {
+        k.evaluate(d, th, &mut km).unwrap();
+        assert!(km.ak.iter().chain(km.bk.iter()).chain(km.ck.iter()).all(|x| x.is_finite()));
+        let cl = closed_loop(&m.plant(d, th).unwrap(), &km);
+        assert!(spectral_abscissa(&cl.a) < 0.0);
+        let n = hinf_norm(&cl, 1e-6).unwrap();
+        assert!(n < r.gamma, "{n} >= {}", r.gamma);
+        // the norm is not trivially small: the mixed-sensitivity problem is active
+        assert!(n > 0.5 * r.gamma_opt, "{n}");
+    }
+    assert!(k.evaluate(0.0, 0.0, &mut km).is_err(), "d = 0 is singular");
+}
+
+#[test]
+fn artifact_round_trip_and_rejections() {
+    let (m, g, r) = lpv1();
+    let out = std::env::temp_dir().join(format!("lpv1-art-{}.json", std::process::id()));
+    let status = std::process::Command::new(env!("CARGO_BIN_EXE_cluster-lpv"))
+        .args(["synth", "--quick", "--design"])
+        .arg(root().join("designs/lpv1.toml"))
+        .arg("--out")
+        .arg(&out)
+        .status()
+        .unwrap();
+    assert!(status.success());
+    let text = std::fs::read_to_string(&out).unwrap();
+    let a = Artifact::from_json(&text).unwrap();
+    let ControllerData::Lpv(l) = &a.controller else { panic!() };
+    assert!((l.gamma_opt - r.gamma_opt).abs() < 1e-3 * r.gamma_opt, "CLI and library agree on gamma");
+    assert_eq!(l.grid, *g);
+    assert_eq!(l.model, *m);
+    assert!(l.verification.as_ref().unwrap().design_worst_eq27 < 0.0);
+    let mut k = l.controller().unwrap();
+    let mut km = ControllerMatrices::zeros();
+    k.evaluate(3.0, 0.5, &mut km).unwrap();
+    // rejections: version, format, dimensions, non-finite, garbage
+    let bad_version = text.replace("\"version\": 1", "\"version\": 99");
+    assert!(Artifact::from_json(&bad_version).unwrap_err().contains("version 99"));
+    let bad_format = text.replace("cluster-lpv-controller", "something-else");
+    assert!(Artifact::from_json(&bad_format).unwrap_err().contains("format"));
+    assert!(Artifact::from_json("{ not json").unwrap_err().contains("JSON"));
+    let mut v: serde_json::Value = serde_json::from_str(&text).unwrap();
+    v["controller"]["pairs"][1]["r"].as_array_mut().unwrap().pop();
+    assert!(Artifact::from_json(&v.to_string()).unwrap_err().contains("expected 16 x 16"));
+    // --reuse keeps an up-to-date artifact
+    let o2 = std::process::Command::new(env!("CARGO_BIN_EXE_cluster-lpv"))
+        .args(["synth", "--reuse", "--design"])
+        .arg(root().join("designs/lpv1.toml"))
+        .arg("--out")
+        .arg(&out)
+        .output()
+        .unwrap();
+    assert!(String::from_utf8_lossy(&o2.stdout).contains("reused"));
+    let _ = std::fs::remove_file(out);
+}
+
+#[test]
+fn bad_design_files_name_the_field() {
+    let base = std::fs::read_to_string(root().join("designs/lpv1.toml")).unwrap();
+    let cases = [
+        (base.replace("K = 20.0", "K = -1.0"), "plant.K"),
+        (base.replace("p = { c0 = 200.0 }", "p = { c0 = -200.0 }"), "W2"),
+        (base.replace("n1 = { c0 = 0.5 }", ""), "biproper"),
+        (base.replace("d_logspace = [0.0, 1.0, 10]", "d_logspace = [1.0, 0.0, 10]"), "grid.d_logspace"),
+        (base.replace("theta_c_deg = [0.0, 15.0, 90.0]", "theta_c_deg = [0.0, 0.0, 90.0]"), "grid.theta_c_deg"),
+        (base.replace("kind = \"lpv\"", "kind = \"h2\""), "kind"),
+        (base.replace("[solver]", "[solver]\nbogus = 1"), "bogus"),
+        (base.replace("backoff = 1.2", "backoff = 0.5"), "solver.backoff"),
+    ];
+    for (text, needle) in cases {
+        let e = design::parse(&text, "test.toml").unwrap_err();
+        assert!(e.contains(needle), "error '{e}' does not name '{needle}'");
+    }
+}
