@@ -54,9 +54,11 @@ fn subsystem_decomposition_is_exact() {
         let mut a = DMatrix::zeros(24, 24);
         a.view_mut((0, 0), (8, 8)).copy_from(&c.a);
         a.view_mut((8, 8), (16, 16)).copy_from(&s.a);
-        assert!((&q * &g.a * q.transpose() - a).abs().max() < 1e-12, "A at d = {d}");
-        // B2 with u = T_v' u~ : Q B2 T_v' is block diagonal with the subsystem B2s
-        let b2 = &q * &g.b2 * t.transpose();
+        let ti = cluster_lpv::lpv::plant::scaling_inverse();
+        let tm = ti.clone().try_inverse().unwrap();
+        assert!((&ti * &q * &g.a * q.transpose() * &tm - a).abs().max() < 1e-12, "A at d = {d}");
+        // B2 with u = T_v' u~ : T^-1 Q B2 T_v' is block diagonal with the subsystem B2s
+        let b2 = &ti * &q * &g.b2 * t.transpose();
         assert!((b2.view((0, 0), (8, 2)) - &c.b2).abs().max() < 1e-12);
         assert!((b2.view((8, 2), (16, 4)) - &s.b2).abs().max() < 1e-12);
         assert!(b2.view((0, 2), (8, 4)).abs().max() < 1e-12 && b2.view((8, 0), (16, 2)).abs().max() < 1e-12);

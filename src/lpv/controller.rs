@@ -273,7 +273,8 @@ impl LpvController {
             w_s.view_mut((off, off), (m, m)).copy_from(&w);
             off += m;
         }
-        let q = state_transform();
+        // subsystem (scaled) states from the paper's: x~ = T^-1 Q x
+        let q = super::plant::scaling_inverse() * state_transform();
         let mut p = DMatrix::zeros(2 * n, 2 * n);
         p.view_mut((0, 0), (n, n)).copy_from(&(q.transpose() * &s_s * &q));
         p.view_mut((0, n), (n, n)).copy_from(&(q.transpose() * &n_s));

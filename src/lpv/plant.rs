@@ -125,6 +125,28 @@ impl GenPlant {
     }
 }
 
+/// Diagonal state scaling of the subsystem plants, per block `[c, v, x_W1, x_W2]`: `x = T x~`.
+/// It balances the Lyapunov pair: without it the constant pair needs entries spanning five
+/// decades (the integrator-like `W1` states and the cluster states in `S`, the velocities in
+/// `R`), and any bound on `R, S` that keeps the solver well conditioned would decide gamma.
+pub const STATE_SCALING: [f64; 4] = [0.3, 2.0, 0.05, 1.0];
+
+/// `T^-1` for the 24 subsystem states `[centre (8); shape (16)]`.
+pub fn scaling_inverse() -> DMatrix<f64> {
+    let mut t = DMatrix::zeros(NX, NX);
+    let mut row = 0;
+    for sub in [Subsystem::Centre, Subsystem::Shape] {
+        let m = sub.size();
+        for block in 0..4 {
+            for _ in 0..m {
+                t[(row, row)] = 1.0 / STATE_SCALING[block];
+                row += 1;
+            }
+        }
+    }
+    t
+}
+
 /// The orthogonal map `x~ = Q x` from the paper's 24 plant states `[c, v, x_W1, x_W2]` to the
 /// subsystem states `[centre (8); shape (16)]`, each ordered `[c, v~, x_W1, x~_W2]`.
 pub fn state_transform() -> DMatrix<f64> {
@@ -208,10 +230,32 @@ impl DesignModel {
     }
 
     /// Writes `G(rho)` of a subsystem into `g` (sized by [`GenPlant::zeros`]); no allocation.
+    /// The subsystem's states are scaled by [`STATE_SCALING`].
     pub fn fill_subsystem(&self, sub: Subsystem, d: f64, thc: f64, g: &mut GenPlant) -> Result<(), cluster::KinematicsError> {
         let jt = transformed_jacobian(d, thc)?;
         let (rows, cols) = sub.channels();
         self.fill(d, |r, c| jt[(rows[r], cols[c])], g);
+        // x = T x~ with T diagonal: A~ = T^-1 A T, B~ = T^-1 B, C~ = C T.
+        let m = rows.len();
+        let t = |i: usize| STATE_SCALING[i / m];
+        let n = 4 * m;
+        for i in 0..n {
+            for j in 0..n {
+                g.a[(i, j)] *= t(j) / t(i);
+            }
+            for j in 0..g.b1.ncols() {
+                g.b1[(i, j)] /= t(i);
+            }
+            for j in 0..g.b2.ncols() {
+                g.b2[(i, j)] /= t(i);
+            }
+            for k in 0..g.c1.nrows() {
+                g.c1[(k, i)] *= t(i);
+            }
+            for k in 0..g.c2.nrows() {
+                g.c2[(k, i)] *= t(i);
+            }
+        }
         Ok(())
     }
 

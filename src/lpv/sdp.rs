@@ -53,13 +53,15 @@ fn sv(a: usize, b: usize) -> usize {
 
 /// Solver settings that proved robust on these problems: tight tolerances, equilibration,
 /// more iterations than the default, and reduced-accuracy fallbacks reported as such.
-pub fn settings() -> DefaultSettings<f64> {
+/// `tol` is the gap/feasibility tolerance: 1e-7 for the minimum-gamma solve; the back-off solve
+/// only needs a centred feasible point (checked afterwards on every grid point), so 1e-6.
+pub fn settings(tol: f64) -> DefaultSettings<f64> {
     DefaultSettingsBuilder::default()
         .verbose(false)
         .max_iter(300)
-        .tol_gap_abs(1e-7)
-        .tol_gap_rel(1e-7)
-        .tol_feas(1e-7)
+        .tol_gap_abs(tol)
+        .tol_gap_rel(tol)
+        .tol_feas(tol)
         .tol_infeas_abs(1e-8)
         .tol_infeas_rel(1e-8)
         .equilibrate_enable(true)
@@ -217,7 +219,11 @@ pub fn solve(lmis: &[(&ProjectedLmi, &ProjectedLmi)], n: usize, mode: Mode) -> S
         Mode::MinGamma { .. } => 1.0,
         Mode::Backoff { .. } => -1.0,
     };
-    let mut solver = DefaultSolver::new(&p, &q, &a, &b, &cones, settings()).expect("well-formed conic problem");
+    let tol = match mode {
+        Mode::MinGamma { .. } => 1e-7,
+        Mode::Backoff { .. } => 1e-6,
+    };
+    let mut solver = DefaultSolver::new(&p, &q, &a, &b, &cones, settings(tol)).expect("well-formed conic problem");
     solver.solve();
     let sol = &solver.solution;
     let x = &sol.x;
