@@ -7,7 +7,7 @@ cd "$(dirname "$0")/.."
 bash scripts/setup.sh
 bash scripts/build.sh
 mkdir -p out
-for d in lpv1 lpv2; do
+for d in lpv1 lpv2 pi; do
   ./target/release/cluster-lpv synth --design "designs/$d.toml" --out "out/$d.controller.json" --reuse
 done
 echo "== the paper's literal grid (-180..180 deg) must be reported infeasible:"

@@ -228,3 +228,21 @@ fn bad_design_files_name_the_field() {
         assert!(e.contains(needle), "error '{e}' does not name '{needle}'");
     }
 }
+
+#[test]
+fn pi_rise_time_matches_lpv1() {
+    use cluster_lpv::lpv::pi::{lpv_channel_step, pi_channel_loop, rise_time, step_response};
+    let Design::Pi { kp, ki, .. } = load("pi.toml") else { panic!("pi.toml is a PI design") };
+    for k in 0..6 {
+        assert!((ki[k] - kp[k] * kp[k] / 10.0).abs() < 1e-4, "Ki = Kp^2/10 on channel {k}");
+    }
+    let (m, _, r) = lpv1();
+    let mut k = controller(m, r);
+    let mut km = ControllerMatrices::zeros();
+    k.evaluate(1.0, 0.0, &mut km).unwrap();
+    let cl = closed_loop(&m.plant(1.0, 0.0).unwrap(), &km);
+    let t_lpv = rise_time(&lpv_channel_step(&cl, 2, 10.0, 1e-3), 1.0).unwrap();
+    let (a, b, c) = pi_channel_loop(kp[2], ki[2], m.k);
+    let t_pi = rise_time(&step_response(&a, &b, &c, 20.0, 1e-3), 1.0).unwrap();
+    assert!((t_pi - t_lpv).abs() / t_lpv < 0.01, "PI rise {t_pi} s vs LPV1 {t_lpv} s");
+}

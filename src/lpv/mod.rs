@@ -8,6 +8,7 @@ pub mod artifact;
 pub mod controller;
 pub mod grid;
 pub mod lmi;
+pub mod pi;
 pub mod plant;
 pub mod verify;
 pub mod weights;
