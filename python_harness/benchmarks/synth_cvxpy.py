@@ -1,0 +1,152 @@
+"""The LPV synthesis LMIs posed with an independent modelling stack (cvxpy), side by side with
+`cluster-lpv synth`.
+
+The augmented plant is rebuilt here in numpy from the paper's equations (eq. 18, weights 28-31,
+NOTES.md); nothing is read from the Rust code but the design's numbers. The LMIs are the same
+elimination LMIs with one constant pair (R, S) (Gahinet & Apkarian 1994), posed on the FULL
+24-state plant in the paper's coordinates (no decoupling, no scaling), on a subset of grid points.
+
+    .venv/bin/pip install cvxpy
+    .venv/bin/python python_harness/benchmarks/synth_cvxpy.py --design lpv1 --points 7
+
+Prints gamma, solver status and wall time for cvxpy, then runs `cluster-lpv synth` on the same
+design and prints its figures.
+"""
+
+from __future__ import annotations
+
+import argparse
+import resource
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+REPO = Path(__file__).resolve().parents[2]
+
+DESIGNS = {
+    # (W1 gain c0, c1), W1 pole, W2 gain, (W2 pole c0, c1)
+    "lpv1": dict(k1=(10.0, 0.0), p1=0.01, k2=0.5, p2=(200.0, 0.0)),
+    "lpv2": dict(k1=(5.0, 0.5), p1=0.01, k2=0.5, p2=(200.0, 20.0)),
+}
+
+
+def jacobian(d: float, th: float) -> np.ndarray:
+    """df/dr from eqs. 5-7 (d = half distance), rows [xc yc thc d phi1 phi2], cols [x1 y1 th1 x2 y2 th2]."""
+    s, c = np.sin(th), np.cos(th)
+    a, b = s / (2 * d), c / (2 * d)
+    return np.array([
+        [0.5, 0, 0, 0.5, 0, 0],
+        [0, 0.5, 0, 0, 0.5, 0],
+        [-a, b, 0, a, -b, 0],
+        [c / 2, s / 2, 0, -c / 2, -s / 2, 0],
+        [a, -b, 1, -a, b, 0],
+        [a, -b, 0, -a, b, 1],
+    ])
+
+
+def plant(des: dict, d: float, th: float, K: float = 20.0):
+    I6, Z6 = np.eye(6), np.zeros((6, 6))
+    k1 = des["k1"][0] + des["k1"][1] * d
+    p1 = des["p1"]
+    k2 = des["k2"]
+    p2 = des["p2"][0] + des["p2"][1] * d
+    A = np.block([
+        [Z6, jacobian(d, th), Z6, Z6],
+        [Z6, -K * I6, Z6, Z6],
+        [-I6, Z6, -p1 * I6, Z6],
+        [Z6, Z6, Z6, -p2 * I6],
+    ])
+    B1 = np.vstack([Z6, Z6, I6, Z6])
+    B2 = np.vstack([Z6, K * I6, Z6, I6])
+    C1 = np.block([[Z6, Z6, k1 * I6, Z6], [Z6, Z6, Z6, -k2 * p2 * I6]])
+    D12 = np.vstack([Z6, k2 * I6])
+    C2 = np.hstack([-I6, Z6, Z6, Z6])
+    D21 = I6
+    return A, B1, B2, C1, D12, C2, D21
+
+
+def null(m: np.ndarray) -> np.ndarray:
+    u, s, vt = np.linalg.svd(m)
+    rank = int((s > 1e-10 * s.max()).sum())
+    return vt[rank:].T
+
+
+def solve(design: str, n_points: int, solver: str, beta: float):
+    import cvxpy as cp
+
+    des = DESIGNS[design]
+    ds = np.logspace(0, 1, 10)
+    ths = np.deg2rad(np.arange(0, 91, 15))
+    # the same starting subset as the Rust active set: corners and centres
+    pts = [(ds[0], ths[0]), (ds[0], ths[-1]), (ds[-1], ths[0]), (ds[-1], ths[-1]),
+           (ds[0], ths[3]), (ds[-1], ths[3]), (ds[5], ths[3]), (ds[2], ths[1]), (ds[7], ths[5])][:n_points]
+    n = 24
+    R = cp.Variable((n, n), symmetric=True)
+    S = cp.Variable((n, n), symmetric=True)
+    g = cp.Variable()
+    cons = [cp.bmat([[R, np.eye(n)], [np.eye(n), S]]) >> 0]
+    if beta > 0:
+        # without a bound the infimum is approached with growing R, S and the solver stops
+        # with a numerical error (as Clarabel.rs does on the same problem)
+        cons += [R << beta * np.eye(n), S << beta * np.eye(n)]
+    for d, th in pts:
+        A, B1, B2, C1, D12, C2, D21 = plant(des, d, th)
+        nz, nw = C1.shape[0], B1.shape[1]
+        NR = null(np.hstack([B2.T, D12.T]))
+        NS = null(np.hstack([C2, D21]))
+        MX = cp.bmat([
+            [A @ R + R @ A.T, R @ C1.T, B1],
+            [C1 @ R, -g * np.eye(nz), np.zeros((nz, nw))],
+            [B1.T, np.zeros((nw, nz)), -g * np.eye(nw)],
+        ])
+        PX = np.block([[NR, np.zeros((NR.shape[0], nw))], [np.zeros((nw, NR.shape[1])), np.eye(nw)]])
+        MY = cp.bmat([
+            [A.T @ S + S @ A, S @ B1, C1.T],
+            [B1.T @ S, -g * np.eye(nw), np.zeros((nw, nz))],
+            [C1, np.zeros((nz, nw)), -g * np.eye(nz)],
+        ])
+        PY = np.block([[NS, np.zeros((NS.shape[0], nz))], [np.zeros((nz, NS.shape[1])), np.eye(nz)]])
+        LX = PX.T @ MX @ PX
+        LY = PY.T @ MY @ PY
+        cons += [(LX + LX.T) / 2 << -1e-7 * np.eye(LX.shape[0]), (LY + LY.T) / 2 << -1e-7 * np.eye(LY.shape[0])]
+    prob = cp.Problem(cp.Minimize(g), cons)
+    t0 = time.perf_counter()
+    prob.solve(solver=solver)
+    return prob.status, g.value, time.perf_counter() - t0, len(pts)
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--design", default="lpv1", choices=sorted(DESIGNS))
+    ap.add_argument("--points", type=int, default=7)
+    ap.add_argument("--solver", default="CLARABEL")
+    ap.add_argument("--beta", type=float, default=1e3, help="bound R, S <= beta I (unscaled coordinates); 0: none")
+    args = ap.parse_args(argv)
+    try:
+        import cvxpy  # noqa: F401
+    except ImportError:
+        print("cvxpy is not installed: .venv/bin/pip install cvxpy", file=sys.stderr)
+        return 2
+    try:
+        status, gamma, secs, npts = solve(args.design, args.points, args.solver, args.beta)
+    except Exception as e:  # a solver failure is reported as such
+        print(f"cvxpy/{args.solver}: solver failure: {e}")
+        return 1
+    peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
+    print(f"cvxpy/{args.solver}: {args.design} on {npts} grid points (full 24-state plant): "
+          f"R, S <= {args.beta:g} I: status {status}, gamma {gamma}, {secs:.1f} s, peak {peak:.0f} MiB")
+    exe = REPO / "target" / "release" / "cluster-lpv"
+    if exe.exists():
+        out = subprocess.run([str(exe), "synth", "--quick", "--design", str(REPO / "designs" / f"{args.design}.toml"),
+                              "--out", "/tmp/bench-synth.json"], capture_output=True, text=True)
+        for line in out.stdout.splitlines():
+            if "gamma_opt" in line or "time" in line:
+                print("cluster-lpv:", line.strip())
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
