@@ -24,13 +24,9 @@ pub enum Mode {
     Backoff { gamma: f64, eps: f64, beta: f64 },
 }
 
-#[derive(Debug, Clone)]
-pub struct SdpOutcome {
-    pub status: SolverStatus,
-    pub r: DMatrix<f64>,
-    pub s: DMatrix<f64>,
-    /// gamma (MinGamma) or t (Backoff).
-    pub value: f64,
+/// Size and effort of one conic solve.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SolveStats {
     pub iterations: u32,
     pub solve_time: f64,
     pub r_prim: f64,
@@ -39,6 +35,32 @@ pub struct SdpOutcome {
     pub n_cones: usize,
     pub n_rows: usize,
     pub nnz: usize,
+}
+
+#[derive(Debug, Clone)]
+pub struct SdpOutcome {
+    pub status: SolverStatus,
+    pub r: DMatrix<f64>,
+    pub s: DMatrix<f64>,
+    /// gamma (MinGamma) or t (Backoff).
+    pub value: f64,
+    pub stats: SolveStats,
+}
+
+/// Calls `f(row, a, b, lmi)` for every upper-triangle entry `(a, b)` of every LMI cone, with the
+/// cone's row offset applied; `scale` is sqrt(2) off the diagonal (Clarabel's svec).
+fn for_each_lmi_entry(lmis: &[(&ProjectedLmi, &ProjectedLmi)], offsets: &[usize], mut f: impl FnMut(usize, f64, usize, usize, &ProjectedLmi)) {
+    let r2 = std::f64::consts::SQRT_2;
+    for (k, (x, y)) in lmis.iter().enumerate() {
+        for (w, l) in [x, y].into_iter().enumerate() {
+            let off = offsets[2 * k + w];
+            for bb in 0..l.size() {
+                for a in 0..=bb {
+                    f(off + sv(a, bb), if a == bb { 1.0 } else { r2 }, a, bb, l);
+                }
+            }
+        }
+    }
 }
 
 fn tri(n: usize) -> usize {
@@ -110,24 +132,16 @@ pub fn solve(lmis: &[(&ProjectedLmi, &ProjectedLmi)], n: usize, mode: Mode) -> S
 
     // b = svec(-L0 - eps I - gamma Lg (if gamma fixed)) for every LMI cone.
     let mut b = vec![0.0; rows];
-    for (k, (x, y)) in lmis.iter().enumerate() {
-        for (w, l) in [x, y].into_iter().enumerate() {
-            let off = offsets[2 * k + w];
-            let m = l.size();
-            for bb in 0..m {
-                for a in 0..=bb {
-                    let mut v = -l.l0[(a, bb)];
-                    if let Some(g) = gamma_fixed {
-                        v -= g * l.lg[(a, bb)];
-                    }
-                    if a == bb {
-                        v -= eps;
-                    }
-                    b[off + sv(a, bb)] = if a == bb { v } else { r2 * v };
-                }
-            }
+    for_each_lmi_entry(lmis, &offsets, |row, scale, a, bb, l| {
+        let mut v = -l.l0[(a, bb)];
+        if let Some(g) = gamma_fixed {
+            v -= g * l.lg[(a, bb)];
         }
-    }
+        if a == bb {
+            v -= eps;
+        }
+        b[row] = scale * v;
+    });
     // coupling: s = svec([R I; I S]) (- t svec(I))
     for i in 0..n {
         b[coupling_off + sv(i, n + i)] = r2;
@@ -182,19 +196,7 @@ pub fn solve(lmis: &[(&ProjectedLmi, &ProjectedLmi)], n: usize, mode: Mode) -> S
     // last variable: gamma (columns = svec(Lg)) or t (+svec(I) in the coupling cone)
     match mode {
         Mode::MinGamma { .. } => {
-            for (k, (x, y)) in lmis.iter().enumerate() {
-                for (w, l) in [x, y].into_iter().enumerate() {
-                    let off = offsets[2 * k + w];
-                    let m = l.size();
-                    for bb in 0..m {
-                        for a in 0..=bb {
-                            let v = l.lg[(a, bb)];
-                            let v = if a == bb { v } else { r2 * v };
-                            push(&mut rowval, &mut nzval, off + sv(a, bb), v);
-                        }
-                    }
-                }
-            }
+            for_each_lmi_entry(lmis, &offsets, |row, scale, a, bb, l| push(&mut rowval, &mut nzval, row, scale * l.lg[(a, bb)]));
         }
         Mode::Backoff { .. } => {
             for (k, (x, y)) in lmis.iter().enumerate() {
@@ -234,13 +236,15 @@ pub fn solve(lmis: &[(&ProjectedLmi, &ProjectedLmi)], n: usize, mode: Mode) -> S
         r,
         s,
         value: x[n_vars - 1],
-        iterations: sol.iterations,
-        solve_time: sol.solve_time,
-        r_prim: sol.r_prim,
-        r_dual: sol.r_dual,
-        n_vars,
-        n_cones: cones.len(),
-        n_rows: rows,
-        nnz,
+        stats: SolveStats {
+            iterations: sol.iterations,
+            solve_time: sol.solve_time,
+            r_prim: sol.r_prim,
+            r_dual: sol.r_dual,
+            n_vars,
+            n_cones: cones.len(),
+            n_rows: rows,
+            nnz,
+        },
     }
 }

@@ -36,14 +36,7 @@ pub struct SolveRecord {
     pub active_points: usize,
     pub status: String,
     pub value: f64,
-    pub iterations: u32,
-    pub time_s: f64,
-    pub r_prim: f64,
-    pub r_dual: f64,
-    pub n_vars: usize,
-    pub n_cones: usize,
-    pub n_rows: usize,
-    pub nnz: usize,
+    pub stats: sdp::SolveStats,
     pub worst_violation: f64,
 }
 
@@ -191,14 +184,7 @@ fn record(phase: &'static str, active: usize, o: &SdpOutcome, worst: f64) -> Sol
         active_points: active,
         status: format!("{:?}", o.status),
         value: o.value,
-        iterations: o.iterations,
-        time_s: o.solve_time,
-        r_prim: o.r_prim,
-        r_dual: o.r_dual,
-        n_vars: o.n_vars,
-        n_cones: o.n_cones,
-        n_rows: o.n_rows,
-        nnz: o.nnz,
+        stats: o.stats,
         worst_violation: worst,
     }
 }
@@ -232,7 +218,7 @@ fn active_set_phase(
         }
         if !status_ok(o.status) {
             solves.push(record(phase, active.len(), &o, f64::NAN));
-            return Err(SynthError::Solver { phase, status: format!("{:?}", o.status), iterations: o.iterations });
+            return Err(SynthError::Solver { phase, status: format!("{:?}", o.status), iterations: o.stats.iterations });
         }
         let gamma = gamma_of(&o);
         let mut viol: Vec<(usize, f64)> = pts

@@ -81,7 +81,7 @@ fn synth_lpv(
         Progress::Solved(r) => {
             bar.println(format!(
                 "   {:<20} {:>3} points  {:<8} value {:>10.6}  {:>3} it  {:>6.2} s  res {:.1e}/{:.1e}  ({} vars, {} cones, {} rows)  worst off-set point {:+.2e}",
-                r.phase, r.active_points, r.status, r.value, r.iterations, r.time_s, r.r_prim, r.r_dual, r.n_vars, r.n_cones, r.n_rows, r.worst_violation
+                r.phase, r.active_points, r.status, r.value, r.stats.iterations, r.stats.solve_time, r.stats.r_prim, r.stats.r_dual, r.stats.n_vars, r.stats.n_cones, r.stats.n_rows, r.worst_violation
             ));
         }
     });
