@@ -176,7 +176,7 @@ pub unsafe extern "C" fn fmi2Instantiate(
                 return std::ptr::null_mut();
             }
         };
-        logger.call(&format!(
+        logger.call(|| format!(
             "fmi2Instantiate: instance '{name}' of {} created",
             model.info().model_identifier
         ));
@@ -195,7 +195,7 @@ pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
     if removed {
         let _ = catch_unwind(AssertUnwindSafe(|| {
             let inst = Box::from_raw(c as *mut Instance);
-            inst.logger.call("fmi2FreeInstance()");
+            inst.logger.call(|| "fmi2FreeInstance()".to_string());
             for &p in &inst.saved_states {
                 drop(Box::from_raw(p as *mut SavedState));
             }

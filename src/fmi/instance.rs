@@ -230,7 +230,7 @@ impl Instance {
         if let Err(s) = self.check_state(Call::SetupExperiment, "fmi2SetupExperiment") {
             return s;
         }
-        self.logger.call(&format!(
+        self.logger.call(|| format!(
             "fmi2SetupExperiment(tolerance={tolerance:?}, startTime={start_time}, stopTime={stop_time:?})"
         ));
         if !start_time.is_finite() {
@@ -258,7 +258,7 @@ impl Instance {
         if let Err(s) = self.check_state(Call::EnterInitializationMode, "fmi2EnterInitializationMode") {
             return s;
         }
-        self.logger.call("fmi2EnterInitializationMode()");
+        self.logger.call(|| "fmi2EnterInitializationMode()".to_string());
         self.state = FmiState::InitializationMode;
         self.outputs_dirty = true;
         Status::Ok
@@ -268,7 +268,7 @@ impl Instance {
         if let Err(s) = self.check_state(Call::ExitInitializationMode, "fmi2ExitInitializationMode") {
             return s;
         }
-        self.logger.call("fmi2ExitInitializationMode()");
+        self.logger.call(|| "fmi2ExitInitializationMode()".to_string());
         let backup = self.model.clone_box();
         match self.model.initialize(self.start_time, &self.logger) {
             Ok(()) => {
@@ -457,7 +457,7 @@ impl Instance {
         if let Err(s) = self.check_state(Call::DoStep, "fmi2DoStep") {
             return s;
         }
-        self.logger.call(&format!(
+        self.logger.call(|| format!(
             "fmi2DoStep(currentCommunicationPoint={t}, communicationStepSize={h}, noSetFMUStatePriorToCurrentPoint={no_set_prior})"
         ));
         // `!(h > 0)` and not `h <= 0`: a NaN step must be refused too.
@@ -506,7 +506,7 @@ impl Instance {
         if let Err(s) = self.check_state(Call::Terminate, "fmi2Terminate") {
             return s;
         }
-        self.logger.call("fmi2Terminate()");
+        self.logger.call(|| "fmi2Terminate()".to_string());
         self.state = FmiState::Terminated;
         Status::Ok
     }
@@ -516,7 +516,7 @@ impl Instance {
         if let Err(s) = self.check_state(Call::Reset, "fmi2Reset") {
             return s;
         }
-        self.logger.call("fmi2Reset()");
+        self.logger.call(|| "fmi2Reset()".to_string());
         self.model = self.fresh.clone_box();
         self.state = FmiState::Instantiated;
         self.time = 0.0;

@@ -116,9 +116,10 @@ impl Logger {
         self.log(Status::Fatal, "logStatusFatal", message);
     }
 
-    pub fn call(&self, message: &str) {
+    /// A call trace; the message is only built when `logCalls` is on (doStep is a hot path).
+    pub fn call(&self, message: impl FnOnce() -> String) {
         if self.enabled("logCalls") {
-            self.log(Status::Ok, "logCalls", message);
+            self.log(Status::Ok, "logCalls", &message());
         }
     }
 }
