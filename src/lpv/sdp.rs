@@ -94,7 +94,7 @@ pub fn settings(tol: f64) -> DefaultSettings<f64> {
         // faer's supernodal LDL factors the dense PSD scaling blocks at BLAS-like speed;
         // the default QDLDL is 30x slower on these problems.
         .direct_solve_method(std::env::var("CLUSTER_LPV_KKT").unwrap_or_else(|_| "faer".to_string()))
-        .max_threads(0)
+        .max_threads(1)
         .build()
         .expect("valid Clarabel settings")
 }

@@ -84,8 +84,13 @@ pub enum Progress<'a> {
     Solved(&'a SolveRecord),
 }
 
+/// `AlmostSolved` (Clarabel's reduced-accuracy solution) is accepted: the minimum-gamma problem
+/// approaches its infimum at the bound on `R, S`, where the last digits depend on the BLAS
+/// summation order (seen with `OPENBLAS_NUM_THREADS=1`). It is recorded as such, and nothing is
+/// trusted on it: every point is re-checked by eigenvalues, and the final controller is
+/// verified independently of the solver. Any other status is a solver failure.
 fn status_ok(s: SolverStatus) -> bool {
-    matches!(s, SolverStatus::Solved)
+    matches!(s, SolverStatus::Solved | SolverStatus::AlmostSolved)
 }
 
 fn status_infeasible(s: SolverStatus) -> bool {

@@ -88,6 +88,9 @@ fn synth_lpv(
     bar.finish_and_clear();
     let res = res.map_err(|e| e.to_string())?;
     let synth_time = t0.elapsed().as_secs_f64();
+    if res.solves.iter().any(|r| r.status == "AlmostSolved") {
+        println!("   note: a solve ended AlmostSolved (reduced accuracy); the result below rests on the independent checks, not on the solver");
+    }
     let lpv = LpvData {
         model: model.clone(),
         gamma_opt: res.gamma_opt,
