@@ -68,13 +68,55 @@ def plant(des: dict, d: float, th: float, K: float = 20.0):
     return A, B1, B2, C1, D12, C2, D21
 
 
+SCALING = np.array([0.3, 2.0, 0.05, 1.0])  # per block [c, v, x_W1, x_W2], as STATE_SCALING
+
+
+def robot_transform() -> np.ndarray:
+    """Orthogonal [(v1+v2)/sqrt2, (v1-v2)/sqrt2, omega1, omega2] (rows), robot order x1 y1 th1 x2 y2 th2."""
+    h = 1 / np.sqrt(2)
+    return np.array([[h, 0, 0, h, 0, 0], [0, h, 0, 0, h, 0], [h, 0, 0, -h, 0, 0],
+                     [0, h, 0, 0, -h, 0], [0, 0, 1, 0, 0, 0], [0, 0, 0, 0, 0, 1]])
+
+
+def shape_plant(des: dict, d: float, th: float, K: float = 20.0):
+    """The formation-shape subsystem (theta_c, d, phi1, phi2), decoupled and scaled as in the
+    Rust synthesis, rebuilt here from the full plant: x~ = T^-1 Q x, u~ = T_v u."""
+    A, B1, B2, C1, D12, C2, D21 = plant(des, d, th, K)
+    tv = robot_transform()
+    ch_c, ch_r = [2, 3, 4, 5], [2, 3, 4, 5]
+    rows = []
+    for blk, robot in [(0, False), (6, True), (12, False), (18, True)]:
+        for ch in (ch_r if robot else ch_c):
+            e = np.zeros(24)
+            if robot:
+                e[blk:blk + 6] = tv[ch]
+            else:
+                e[blk + ch] = 1.0
+            rows.append(e)
+    Q = np.array(rows)  # 16 x 24
+    Tinv = np.diag(np.repeat(1 / SCALING, 4))
+    P = Tinv @ Q
+    Pinv = np.linalg.pinv(P)
+    sel_z = ch_c + [6 + c for c in ch_r]  # z1 rows per cluster channel, z2 rows per (transformed) robot channel
+    Tz = np.zeros((8, 12))
+    for i, c in enumerate(ch_c):
+        Tz[i, c] = 1.0
+    for i, c in enumerate(ch_r):
+        Tz[4 + i, 6:] = tv[c]
+    Tw = np.zeros((4, 6))
+    for i, c in enumerate(ch_c):
+        Tw[i, c] = 1.0
+    Tu = tv[ch_r]  # 4 x 6
+    return (P @ A @ Pinv, P @ B1 @ Tw.T, P @ B2 @ Tu.T, Tz @ C1 @ Pinv, Tz @ D12 @ Tu.T, Tw @ C2 @ Pinv, Tw @ D21 @ Tw.T)
+
+
 def null(m: np.ndarray) -> np.ndarray:
     u, s, vt = np.linalg.svd(m)
     rank = int((s > 1e-10 * s.max()).sum())
     return vt[rank:].T
 
 
-def solve(design: str, n_points: int, solver: str, beta: float):
+def solve(design: str, n_points: int, solver: str, beta: float, shape_only: bool = False):
     import cvxpy as cp
 
     des = DESIGNS[design]
@@ -83,7 +125,8 @@ def solve(design: str, n_points: int, solver: str, beta: float):
     # the same starting subset as the Rust active set: corners and centres
     pts = [(ds[0], ths[0]), (ds[0], ths[-1]), (ds[-1], ths[0]), (ds[-1], ths[-1]),
            (ds[0], ths[3]), (ds[-1], ths[3]), (ds[5], ths[3]), (ds[2], ths[1]), (ds[7], ths[5])][:n_points]
-    n = 24
+    n = 16 if shape_only else 24
+    build = shape_plant if shape_only else plant
     R = cp.Variable((n, n), symmetric=True)
     S = cp.Variable((n, n), symmetric=True)
     g = cp.Variable()
@@ -93,7 +136,7 @@ def solve(design: str, n_points: int, solver: str, beta: float):
         # with a numerical error (as Clarabel.rs does on the same problem)
         cons += [R << beta * np.eye(n), S << beta * np.eye(n)]
     for d, th in pts:
-        A, B1, B2, C1, D12, C2, D21 = plant(des, d, th)
+        A, B1, B2, C1, D12, C2, D21 = build(des, d, th)
         nz, nw = C1.shape[0], B1.shape[1]
         NR = null(np.hstack([B2.T, D12.T]))
         NS = null(np.hstack([C2, D21]))
@@ -114,7 +157,8 @@ def solve(design: str, n_points: int, solver: str, beta: float):
         cons += [(LX + LX.T) / 2 << -1e-7 * np.eye(LX.shape[0]), (LY + LY.T) / 2 << -1e-7 * np.eye(LY.shape[0])]
     prob = cp.Problem(cp.Minimize(g), cons)
     t0 = time.perf_counter()
-    prob.solve(solver=solver)
+    opts = {"eps": 1e-7, "max_iters": 200000} if solver == "SCS" else {}
+    prob.solve(solver=solver, **opts)
     return prob.status, g.value, time.perf_counter() - t0, len(pts)
 
 
@@ -123,7 +167,9 @@ def main(argv=None) -> int:
     ap.add_argument("--design", default="lpv1", choices=sorted(DESIGNS))
     ap.add_argument("--points", type=int, default=7)
     ap.add_argument("--solver", default="CLARABEL")
-    ap.add_argument("--beta", type=float, default=1e3, help="bound R, S <= beta I (unscaled coordinates); 0: none")
+    ap.add_argument("--beta", type=float, default=1e3, help="bound R, S <= beta I; 0: none")
+    ap.add_argument("--shape", action="store_true",
+                    help="pose only the decoupled, scaled formation-shape subsystem (as the Rust synthesis does)")
     args = ap.parse_args(argv)
     try:
         import cvxpy  # noqa: F401
@@ -131,12 +177,13 @@ def main(argv=None) -> int:
         print("cvxpy is not installed: .venv/bin/pip install cvxpy", file=sys.stderr)
         return 2
     try:
-        status, gamma, secs, npts = solve(args.design, args.points, args.solver, args.beta)
+        status, gamma, secs, npts = solve(args.design, args.points, args.solver, args.beta, args.shape)
     except Exception as e:  # a solver failure is reported as such
         print(f"cvxpy/{args.solver}: solver failure: {e}")
         return 1
     peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
-    print(f"cvxpy/{args.solver}: {args.design} on {npts} grid points (full 24-state plant): "
+    what = "shape subsystem, 16 scaled states" if args.shape else "full 24-state plant"
+    print(f"cvxpy/{args.solver}: {args.design} on {npts} grid points ({what}): "
           f"R, S <= {args.beta:g} I: status {status}, gamma {gamma}, {secs:.1f} s, peak {peak:.0f} MiB")
     exe = REPO / "target" / "release" / "cluster-lpv"
     if exe.exists():
