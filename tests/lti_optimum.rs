@@ -54,7 +54,6 @@ fn hamiltonian(a: &DMatrix<f64>, r: &DMatrix<f64>, q: &DMatrix<f64>) -> DMatrix<
 /// DGKF existence test at `gamma` for D11 = 0, general D12 (full column rank) and D21 (full
 /// row rank), after normalising D12'D12 = I and D21 D21' = I.
 fn dgkf_feasible(g: &GenPlant, gamma: f64) -> bool {
-    let n = g.a.nrows();
     let inv_sqrt = |m: DMatrix<f64>| {
         let e = m.symmetric_eigen();
         &e.eigenvectors * DMatrix::from_diagonal(&e.eigenvalues.map(|x| 1.0 / x.sqrt())) * e.eigenvectors.transpose()

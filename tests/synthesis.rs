@@ -36,6 +36,17 @@ fn lpv1() -> &'static (DesignModel, Grid, SynthResult) {
     })
 }
 
+/// Runs `cluster-lpv synth <flag> --design designs/<design> --out <out>`.
+fn run_synth(flag: &str, design: &str, out: &std::path::Path) -> std::process::Output {
+    std::process::Command::new(env!("CARGO_BIN_EXE_cluster-lpv"))
+        .args(["synth", flag, "--design"])
+        .arg(root().join("designs").join(design))
+        .arg("--out")
+        .arg(out)
+        .output()
+        .unwrap()
+}
+
 fn controller(m: &DesignModel, r: &SynthResult) -> LpvController {
     let pairs: Vec<_> = r.subs.iter().map(|s| (s.subsystem, s.r.clone(), s.s.clone())).collect();
     LpvController::new(m, r.gamma, &pairs).unwrap()
@@ -85,13 +96,7 @@ fn paper_grid_is_infeasible_with_the_reason() {
         other => panic!("expected infeasible, got {:?}", other.map(|r| r.gamma)),
     }
     // The command line says so and exits non-zero.
-    let out = std::process::Command::new(env!("CARGO_BIN_EXE_cluster-lpv"))
-        .args(["synth", "--design"])
-        .arg(root().join("designs/paper-grid.toml"))
-        .arg("--out")
-        .arg(std::env::temp_dir().join("never-written.json"))
-        .output()
-        .unwrap();
+    let out = run_synth("--quick", "paper-grid.toml", &std::env::temp_dir().join("never-written.json"));
     assert!(!out.status.success());
     assert!(String::from_utf8_lossy(&out.stderr).contains("infeasible"));
 }
@@ -171,14 +176,7 @@ fn controller_at_any_rho_is_finite_and_frozen_loops_meet_gamma() {
 fn artifact_round_trip_and_rejections() {
     let (m, g, r) = lpv1();
     let out = std::env::temp_dir().join(format!("lpv1-art-{}.json", std::process::id()));
-    let status = std::process::Command::new(env!("CARGO_BIN_EXE_cluster-lpv"))
-        .args(["synth", "--quick", "--design"])
-        .arg(root().join("designs/lpv1.toml"))
-        .arg("--out")
-        .arg(&out)
-        .status()
-        .unwrap();
-    assert!(status.success());
+    assert!(run_synth("--quick", "lpv1.toml", &out).status.success());
     let text = std::fs::read_to_string(&out).unwrap();
     let a = Artifact::from_json(&text).unwrap();
     let ControllerData::Lpv(l) = &a.controller else { panic!() };
@@ -199,13 +197,7 @@ fn artifact_round_trip_and_rejections() {
     v["controller"]["pairs"][1]["r"].as_array_mut().unwrap().pop();
     assert!(Artifact::from_json(&v.to_string()).unwrap_err().contains("expected 16 x 16"));
     // --reuse keeps an up-to-date artifact
-    let o2 = std::process::Command::new(env!("CARGO_BIN_EXE_cluster-lpv"))
-        .args(["synth", "--reuse", "--design"])
-        .arg(root().join("designs/lpv1.toml"))
-        .arg("--out")
-        .arg(&out)
-        .output()
-        .unwrap();
+    let o2 = run_synth("--reuse", "lpv1.toml", &out);
     assert!(String::from_utf8_lossy(&o2.stdout).contains("reused"));
     let _ = std::fs::remove_file(out);
 }

@@ -415,13 +415,7 @@ impl Fmu {
         let log = Arc::new(Mutex::new(Vec::new()));
         let env = Box::new(LogEnv { sink: log_sink, user: Arc::as_ptr(&log) as *mut c_void });
         let callbacks = Box::new(fmi2CallbackFunctions {
-            // SAFETY: the shim has the logger's C signature (it is variadic in C).
-            logger: Some(unsafe {
-                std::mem::transmute::<
-                    unsafe extern "C" fn(*mut c_void, *const c_char, c_int, *const c_char, *const c_char),
-                    unsafe extern "C" fn(fmi2ComponentEnvironment, fmi2String, fmi2Status, fmi2String, fmi2String, ...),
-                >(clpv_importer_logger_fixed())
-            }),
+            logger: Some(clpv_importer_logger),
             allocateMemory: Some(calloc_cb),
             freeMemory: Some(free_cb),
             stepFinished: None,
@@ -452,13 +446,6 @@ impl Fmu {
 // The C shim (src/cosim/logger_shim.c).
 extern "C" {
     fn clpv_importer_logger(env: *mut c_void, instance: *const c_char, status: c_int, category: *const c_char, format: *const c_char, ...);
-}
-
-/// The shim's address as a fixed-argument pointer, to be transmuted to the variadic type.
-fn clpv_importer_logger_fixed() -> unsafe extern "C" fn(*mut c_void, *const c_char, c_int, *const c_char, *const c_char) {
-    let p = clpv_importer_logger as *const ();
-    // SAFETY: only the pointer's type changes; it is cast back to the variadic type before use.
-    unsafe { std::mem::transmute(p) }
 }
 
 unsafe extern "C" fn calloc_cb(n: usize, size: usize) -> *mut c_void {

@@ -65,8 +65,7 @@ pub fn max_eig_sym(m: &DMatrix<f64>) -> f64 {
     sym.symmetric_eigenvalues().max()
 }
 
-/// Largest eigenvalue of eq. (27), scaled by the matrix's size so that it reads as a relative
-/// margin: negative means the LMI holds.
+/// Largest eigenvalue of eq. (27): negative means the LMI holds.
 pub fn eq27_max_eig(cl: &ClosedLoop, p: &DMatrix<f64>, gamma: f64) -> f64 {
     max_eig_sym(&eq27_matrix(cl, p, gamma))
 }
@@ -207,32 +206,21 @@ pub fn hinf_norm(cl: &ClosedLoop, rtol: f64) -> Option<f64> {
     }
     // Lower bound from a coarse log sweep plus 0 and the pole frequencies.
     let mut lb: f64 = sigma_max_at(cl, 0.0);
-    let mut w_peak = 0.0;
     for k in 0..=60 {
-        let w = 10f64.powf(-4.0 + 8.0 * k as f64 / 60.0);
-        let s = sigma_max_at(cl, w);
-        if s > lb {
-            lb = s;
-            w_peak = w;
-        }
+        lb = lb.max(sigma_max_at(cl, 10f64.powf(-4.0 + 8.0 * k as f64 / 60.0)));
     }
-    let _ = w_peak;
     for _ in 0..50 {
         let gamma = lb * (1.0 + 2.0 * rtol);
         let ws = hamiltonian_crossings(cl, gamma);
         if ws.iter().any(|w| w.is_nan()) {
             return None;
         }
-        if ws.len() < 2 {
-            if ws.is_empty() {
-                return Some(gamma);
-            }
+        if ws.is_empty() {
+            return Some(gamma);
         }
         let mut improved = false;
-        let mut cand = ws.clone();
-        if ws.len() >= 2 {
-            cand = ws.windows(2).map(|p| 0.5 * (p[0] + p[1])).collect();
-        }
+        // midpoints between crossings (a single tangent crossing is its own candidate)
+        let cand: Vec<f64> = if ws.len() >= 2 { ws.windows(2).map(|p| 0.5 * (p[0] + p[1])).collect() } else { ws };
         for w in cand {
             let s = sigma_max_at(cl, w);
             if s > lb {

@@ -95,8 +95,7 @@ impl Design {
     }
 }
 
-fn weight(name: &str, w: &WeightToml) -> FirstOrderWeight {
-    let _ = name;
+fn weight(w: &WeightToml) -> FirstOrderWeight {
     FirstOrderWeight {
         n1: w.n1.unwrap_or(Affine::constant(0.0)),
         n0: w.n0.unwrap_or(Affine::constant(0.0)),
@@ -128,7 +127,7 @@ pub fn parse(text: &str, source: &str) -> Result<Design, String> {
                 d: logspace(a, b, n),
                 theta_c: colon(from, step, to + 1e-9).iter().map(|x| x.to_radians()).collect(),
             };
-            let model = DesignModel { k: p.k, w1: weight("W1", &w.w1), w2: weight("W2", &w.w2) };
+            let model = DesignModel { k: p.k, w1: weight(&w.w1), w2: weight(&w.w2) };
             let (d0, d1) = grid.d_range();
             if d0 <= 0.0 {
                 return Err(format!("{source}: grid.d_logspace gives d = {d0}; d must be > 0"));

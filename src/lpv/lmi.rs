@@ -120,13 +120,6 @@ pub fn y_lmi(g: &GenPlant) -> ProjectedLmi {
     ProjectedLmi { g: &pt * gm, h: &pt * hm, l0: &pt * l0 * &p, lg: &pt * lg * &p }
 }
 
-/// Largest eigenvalue of the two synthesis LMIs and of minus the coupling matrix at a point.
-pub fn synthesis_margins(g: &GenPlant, r: &DMatrix<f64>, s: &DMatrix<f64>, gamma: f64) -> (f64, f64) {
-    let ex = super::analysis::max_eig_sym(&x_lmi(g).at(r, gamma));
-    let ey = super::analysis::max_eig_sym(&y_lmi(g).at(s, gamma));
-    (ex, ey)
-}
-
 /// Smallest eigenvalue of `[R I; I S]`.
 pub fn coupling_min_eig(r: &DMatrix<f64>, s: &DMatrix<f64>) -> f64 {
     let n = r.nrows();

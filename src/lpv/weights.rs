@@ -81,10 +81,4 @@ impl FirstOrderWeight {
         }
         Ok(())
     }
-
-    /// `|W(j w)|`.
-    pub fn gain(&self, d: f64, w: f64) -> f64 {
-        let (n1, n0, p) = (self.n1.at(d), self.n0.at(d), self.p.at(d));
-        (n0 * n0 + n1 * n1 * w * w).sqrt() / (p * p + w * w).sqrt()
-    }
 }
