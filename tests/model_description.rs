@@ -15,6 +15,41 @@ fn committed_plant_description_matches_generator() {
     );
 }
 
+/// Every preset controller artifact committed under controllers/ has its description committed.
+#[test]
+fn committed_controller_descriptions_match_generator() {
+    let root = env!("CARGO_MANIFEST_DIR");
+    let mut n = 0;
+    for name in ["lpv1", "lpv2", "pi"] {
+        let a = format!("{root}/controllers/{name}.controller.json");
+        let text = std::fs::read_to_string(&a).unwrap_or_else(|e| panic!("{a}: {e}"));
+        let spec = models::controller::ControllerSpec::from_artifact_text(&text).expect("preset artifact loads");
+        let id = &spec.info.model_identifier;
+        assert_eq!(id, &format!("ClusterLpv_{}", name.to_uppercase()));
+        let path = format!("{root}/model-description/{id}.xml");
+        let committed = std::fs::read_to_string(&path).unwrap_or_else(|_| panic!("{path} is committed"));
+        assert!(
+            committed == fmu::model_description_xml(&spec.info),
+            "{path} differs from the generator; run `cargo run --release -- model-descriptions` and review the diff"
+        );
+        n += 1;
+    }
+    assert_eq!(n, 3);
+}
+
+#[test]
+fn controller_guid_follows_the_artifact_bytes() {
+    let root = env!("CARGO_MANIFEST_DIR");
+    let text = std::fs::read_to_string(format!("{root}/controllers/lpv1.controller.json")).unwrap();
+    let a = models::controller::ControllerSpec::from_artifact_text(&text).unwrap();
+    // Same content, reformatted: a different artifact file, so a different GUID.
+    let v: serde_json::Value = serde_json::from_str(&text).unwrap();
+    let compact = serde_json::to_string(&v).unwrap();
+    let b = models::controller::ControllerSpec::from_artifact_text(&compact).unwrap();
+    assert_ne!(a.info.guid(), b.info.guid());
+    assert_eq!(a.info.guid(), models::controller::ControllerSpec::from_artifact_text(&text).unwrap().info.guid());
+}
+
 #[test]
 fn guid_follows_content() {
     let info = models::plant::info().clone();

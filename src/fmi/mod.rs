@@ -31,6 +31,10 @@ pub trait ModelFactory: Sync {
         resources: Option<&Path>,
         log: &Logger,
     ) -> Option<Result<Box<dyn Model>, String>>;
+    /// What this factory would have needed, for the error when no factory matched.
+    fn hint(&self, _resources: Option<&Path>) -> Option<String> {
+        None
+    }
 }
 
 /// Finds the model of this binary whose GUID is `guid`.
@@ -46,8 +50,10 @@ pub fn instantiate_model(
         }
     }
     let names: Vec<&str> = factories.iter().map(|f| f.name()).collect();
+    let hints: Vec<String> = factories.iter().filter_map(|f| f.hint(resources)).collect();
     Err(format!(
-        "fmuGUID {guid} matches no model in this binary (it implements: {}); is the FMU's modelDescription.xml from another build?",
-        names.join(", ")
+        "fmuGUID {guid} matches no model in this binary (it implements: {}; {}); is the FMU's modelDescription.xml from another build, or its resources missing?",
+        names.join(", "),
+        hints.join("; ")
     ))
 }

@@ -219,6 +219,26 @@ impl LpvController {
         &self.model
     }
 
+    /// The decoupled subsystems, in controller-state order.
+    pub fn subsystems(&self) -> impl Iterator<Item = Subsystem> + '_ {
+        self.parts.iter().map(|(s, _)| *s)
+    }
+
+    /// The robot-velocity transform `T_v` (see [`robot_transform`]): `v_cmd = T_v' u~`.
+    pub fn robot_transform(&self) -> &nalgebra::Matrix6<f64> {
+        &self.t_v
+    }
+
+    /// Each subsystem's controller at `rho = (d, theta_c)`, from its cluster-error channels to
+    /// its transformed robot channels `u~` (see [`Subsystem::channels`]). Allocates nothing.
+    pub fn evaluate_parts(&mut self, d: f64, thc: f64) -> Result<&[ControllerMatrices], crate::cluster::KinematicsError> {
+        for (k, (sub, cc)) in self.parts.iter_mut().enumerate() {
+            self.model.fill_subsystem(*sub, d, thc, &mut self.plants[k])?;
+            cc.evaluate(&self.plants[k], &mut self.kmats[k]);
+        }
+        Ok(&self.kmats)
+    }
+
     /// `K(rho)` at `rho = (d, theta_c)`, into `out` (24 states, from `e` to `v_cmd`).
     /// Allocates nothing.
     pub fn evaluate(&mut self, d: f64, thc: f64, out: &mut ControllerMatrices) -> Result<(), crate::cluster::KinematicsError> {

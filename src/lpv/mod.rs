@@ -10,6 +10,7 @@ pub mod grid;
 pub mod lmi;
 pub mod pi;
 pub mod plant;
+pub mod sampled;
 pub mod verify;
 pub mod weights;
 

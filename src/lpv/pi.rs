@@ -59,3 +59,33 @@ pub fn lpv_channel_step(cl: &ClosedLoop, ch: usize, t_end: f64, dt: f64) -> Vec<
     c[(0, ch)] = 1.0; // plant state c_ch (paper coordinates, first block)
     step_response(&cl.a, &b, &c, t_end, dt)
 }
+
+/// The PI law with its integrator state `q = int e` (cluster space, per channel):
+/// `v_cluster = Kp e + Ki q`. With `e` held over a step, `q(t+h) = q(t) + h e` is exact.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PiLaw {
+    pub kp: [f64; 6],
+    pub ki: [f64; 6],
+    pub q: [f64; 6],
+}
+
+impl PiLaw {
+    pub fn new(kp: [f64; 6], ki: [f64; 6]) -> Self {
+        PiLaw { kp, ki, q: [0.0; 6] }
+    }
+
+    /// `v_cluster = Kp e + Ki q`.
+    pub fn v_cluster(&self, e: &[f64; 6]) -> [f64; 6] {
+        let mut v = [0.0; 6];
+        for k in 0..6 {
+            v[k] = self.kp[k] * e[k] + self.ki[k] * self.q[k];
+        }
+        v
+    }
+
+    pub fn step(&mut self, e: &[f64; 6], h: f64) {
+        for k in 0..6 {
+            self.q[k] += h * e[k];
+        }
+    }
+}

@@ -4,7 +4,7 @@
 use clap::{Parser, Subcommand};
 use cluster_lpv::fmu;
 use cluster_lpv::models;
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 mod synth;
@@ -18,8 +18,25 @@ struct Cli {
 
 #[derive(Subcommand)]
 enum Command {
-    /// Package the FMUs (TwoRoverPlant.fmu) into a folder.
+    /// Package the plant FMU (TwoRoverPlant.fmu) and the controller FMU of each artifact given
+    /// with --controller into a folder.
     BuildFmus {
+        /// Output folder.
+        #[arg(long, default_value = "dist")]
+        out: PathBuf,
+        /// Controller artifacts to export as well (repeatable).
+        #[arg(long)]
+        controller: Vec<PathBuf>,
+        /// The FMU runtime library (cdylib built without the synth feature).
+        #[arg(long)]
+        runtime: Option<PathBuf>,
+    },
+    /// Export a controller artifact (from `synth`) as an FMI 2.0 co-simulation FMU
+    /// `ClusterLpv_<name>.fmu`.
+    Export {
+        /// The controller artifact, e.g. controllers/lpv2.controller.json.
+        #[arg(long)]
+        controller: PathBuf,
         /// Output folder.
         #[arg(long, default_value = "dist")]
         out: PathBuf,
@@ -47,29 +64,69 @@ enum Command {
     ModelDescriptions {
         #[arg(long, default_value = "model-description")]
         out: PathBuf,
+        /// The committed preset artifacts whose controller FMUs are described too.
+        #[arg(long, default_value = "controllers")]
+        controllers: PathBuf,
     },
+}
+
+fn read_text(p: &Path) -> Result<String, String> {
+    std::fs::read_to_string(p).map_err(|e| format!("{}: {e}", p.display()))
+}
+
+fn report(path: &Path, guid: &str) {
+    let size = std::fs::metadata(path).map(|m| m.len()).unwrap_or(0);
+    println!("wrote {} ({:.1} KiB, GUID {guid})", path.display(), size as f64 / 1024.0);
+}
+
+fn export(artifact: &Path, runtime: &Path, out: &Path) -> Result<(), String> {
+    let text = read_text(artifact)?;
+    let (path, spec) = models::controller::export(&text, runtime, out).map_err(|e| format!("{}: {e}", artifact.display()))?;
+    report(&path, &spec.info.guid());
+    Ok(())
+}
+
+/// The preset artifacts committed under `dir` (sorted by name).
+fn preset_artifacts(dir: &Path) -> Result<Vec<PathBuf>, String> {
+    let mut v: Vec<PathBuf> = std::fs::read_dir(dir)
+        .map_err(|e| format!("{}: {e}", dir.display()))?
+        .filter_map(|e| e.ok().map(|e| e.path()))
+        .filter(|p| p.to_string_lossy().ends_with(".controller.json"))
+        .collect();
+    v.sort();
+    Ok(v)
 }
 
 fn run(cli: Cli) -> Result<(), String> {
     match cli.command {
-        Command::BuildFmus { out, runtime } => {
+        Command::BuildFmus { out, controller, runtime } => {
             let runtime = fmu::runtime::locate_runtime(runtime.as_deref())?;
             let info = models::plant::info();
-            let path = fmu::write_fmu(
-                &fmu::FmuContents { info, binary: &runtime, resources: vec![] },
-                &out,
-            )?;
-            let size = std::fs::metadata(&path).map(|m| m.len()).unwrap_or(0);
-            println!("wrote {} ({:.1} KiB, GUID {})", path.display(), size as f64 / 1024.0, info.guid());
+            let path = fmu::write_fmu(&fmu::FmuContents { info, binary: &runtime, resources: vec![] }, &out)?;
+            report(&path, &info.guid());
+            for c in &controller {
+                export(c, &runtime, &out)?;
+            }
             Ok(())
         }
+        Command::Export { controller, out, runtime } => {
+            let runtime = fmu::runtime::locate_runtime(runtime.as_deref())?;
+            export(&controller, &runtime, &out)
+        }
         Command::Synth { design, out, reuse, quick } => synth::run(&design, &out, reuse, quick),
-        Command::ModelDescriptions { out } => {
+        Command::ModelDescriptions { out, controllers } => {
             std::fs::create_dir_all(&out).map_err(|e| format!("{}: {e}", out.display()))?;
-            let info = models::plant::info();
-            let p = out.join(format!("{}.xml", info.model_identifier));
-            std::fs::write(&p, fmu::model_description_xml(info)).map_err(|e| format!("{}: {e}", p.display()))?;
-            println!("wrote {}", p.display());
+            let mut infos = vec![models::plant::info().clone()];
+            for a in preset_artifacts(&controllers)? {
+                let spec = models::controller::ControllerSpec::from_artifact_text(&read_text(&a)?)
+                    .map_err(|e| format!("{}: {e}", a.display()))?;
+                infos.push(spec.info);
+            }
+            for info in &infos {
+                let p = out.join(format!("{}.xml", info.model_identifier));
+                std::fs::write(&p, fmu::model_description_xml(info)).map_err(|e| format!("{}: {e}", p.display()))?;
+                println!("wrote {}", p.display());
+            }
             Ok(())
         }
     }

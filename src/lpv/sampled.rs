@@ -1,0 +1,276 @@
+//! The LPV controller `K(rho)` (eq. 25) advanced over communication steps: exact zero-order-hold
+//! discretisation with `rho` and the error `e` held over the step.
+//!
+//! Over a step of length `h`, with `rho` and `e` constant, `x_K' = A_K x_K + B_K e` is solved
+//! exactly by
+//!
+//! ```text
+//! x_K(t+h) = Phi x_K(t) + Gamma e,     [Phi Gamma; 0 I] = exp([A_K B_K; 0 0] h)
+//! ```
+//!
+//! (Van Loan's augmented exponential; nalgebra's scaling-and-squaring Pade `exp`). It is stable
+//! and accurate for any `h`, also far beyond the controller's fastest time constant (about
+//! 1.4 ms for the paper's designs): the discrete poles are `exp(lambda h)`.
+//!
+//! `K(rho)` is re-evaluated (and the exponential recomputed) only when `rho` moves more than
+//! `tolerance` from the value the matrices were computed at (`|d - d_K| > tol d_K`,
+//! `|theta_c - theta_K| > tol` rad), or when `h` changes. This loses nothing of the guarantee:
+//! the constant-Lyapunov certificate (eq. 27 with one `P`) holds for ANY trajectory of `rho`
+//! inside the box, however fast it varies, so a controller scheduled on a piecewise-constant
+//! `rho` within `tol` of the measured one is itself covered; it only differs from the exactly
+//! scheduled one by O(tol).
+//!
+//! Each decoupled subsystem (see [`super::plant::robot_transform`]) is discretised on its own:
+//! two exponentials of 10 x 10 and 20 x 20 instead of one of 30 x 30.
+
+use super::controller::LpvController;
+use super::plant::Subsystem;
+use crate::cluster::KinematicsError;
+use nalgebra::{DMatrix, DVector, SMatrix};
+
+/// Default scheduling tolerance (relative in `d`, radians in `theta_c`).
+pub const DEFAULT_RHO_TOLERANCE: f64 = 1e-4;
+
+/// `Phi = exp(A h)`, `Gamma = int_0^h exp(A s) ds B` from one augmented exponential of a
+/// fixed size `n + m`, on the stack (nalgebra's `exp` needs a concrete dimension).
+macro_rules! zoh_static {
+    ($name:ident, $nm:literal) => {
+        fn $name(a: &DMatrix<f64>, b: &DMatrix<f64>, h: f64, phi: &mut DMatrix<f64>, gam: &mut DMatrix<f64>) {
+            let (n, m) = (a.nrows(), b.ncols());
+            debug_assert_eq!(n + m, $nm);
+            let mut aug = SMatrix::<f64, $nm, $nm>::zeros();
+            for j in 0..n {
+                for i in 0..n {
+                    aug[(i, j)] = a[(i, j)] * h;
+                }
+            }
+            for j in 0..m {
+                for i in 0..n {
+                    aug[(i, n + j)] = b[(i, j)] * h;
+                }
+            }
+            let e = aug.exp();
+            for j in 0..n {
+                for i in 0..n {
+                    phi[(i, j)] = e[(i, j)];
+                }
+            }
+            for j in 0..m {
+                for i in 0..n {
+                    gam[(i, j)] = e[(i, n + j)];
+                }
+            }
+        }
+    };
+}
+zoh_static!(zoh_10, 10);
+zoh_static!(zoh_20, 20);
+
+/// The exact zero-order-hold pair of `x' = A x + B u` over `h` (any sizes).
+pub fn zoh(a: &DMatrix<f64>, b: &DMatrix<f64>, h: f64, phi: &mut DMatrix<f64>, gam: &mut DMatrix<f64>) {
+    let (n, m) = (a.nrows(), b.ncols());
+    match n + m {
+        10 => zoh_10(a, b, h, phi, gam),
+        20 => zoh_20(a, b, h, phi, gam),
+        _ => {
+            let mut aug = DMatrix::zeros(n + m, n + m);
+            aug.view_mut((0, 0), (n, n)).copy_from(&(a * h));
+            aug.view_mut((0, n), (n, m)).copy_from(&(b * h));
+            let e = aug.exp();
+            phi.copy_from(&e.view((0, 0), (n, n)));
+            gam.copy_from(&e.view((0, n), (n, m)));
+        }
+    }
+}
+
+#[derive(Debug, Clone)]
+struct Part {
+    inputs: &'static [usize],
+    outputs: &'static [usize],
+    ak: DMatrix<f64>,
+    bk: DMatrix<f64>,
+    ck: DMatrix<f64>,
+    phi: DMatrix<f64>,
+    gam: DMatrix<f64>,
+    x: DVector<f64>,
+    xn: DVector<f64>,
+    e: DVector<f64>,
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub enum SampledError {
+    /// `K(rho)` cannot be evaluated (e.g. `d` below the kinematic limit).
+    Schedule(KinematicsError),
+    /// Non-finite step, error or state.
+    NotFinite(String),
+}
+
+impl std::fmt::Display for SampledError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            SampledError::Schedule(e) => write!(f, "K(rho) cannot be evaluated: {e}"),
+            SampledError::NotFinite(s) => f.write_str(s),
+        }
+    }
+}
+
+/// The LPV controller with its state, advanced by exact ZOH steps. Controller state order:
+/// `[centre (8); shape (16)]`, in the subsystems' scaled coordinates.
+#[derive(Debug, Clone)]
+pub struct SampledLpv {
+    ctrl: LpvController,
+    parts: Vec<Part>,
+    tolerance: f64,
+    /// `rho` at which the matrices are evaluated.
+    rho_k: Option<(f64, f64)>,
+    /// `h` at which `Phi, Gamma` are valid for `rho_k` (None: stale).
+    zoh_h: Option<f64>,
+    evaluations: u64,
+    discretisations: u64,
+}
+
+impl SampledLpv {
+    pub fn new(ctrl: LpvController, tolerance: f64) -> Self {
+        let subs: Vec<Subsystem> = ctrl.subsystems().collect();
+        let parts = subs
+            .into_iter()
+            .map(|sub| {
+                let m = sub.size();
+                let n = 4 * m;
+                let (inputs, outputs) = sub.channels();
+                Part {
+                    inputs,
+                    outputs,
+                    ak: DMatrix::zeros(n, n),
+                    bk: DMatrix::zeros(n, m),
+                    ck: DMatrix::zeros(m, n),
+                    phi: DMatrix::zeros(n, n),
+                    gam: DMatrix::zeros(n, m),
+                    x: DVector::zeros(n),
+                    xn: DVector::zeros(n),
+                    e: DVector::zeros(m),
+                }
+            })
+            .collect();
+        SampledLpv { ctrl, parts, tolerance, rho_k: None, zoh_h: None, evaluations: 0, discretisations: 0 }
+    }
+
+    pub fn controller(&self) -> &LpvController {
+        &self.ctrl
+    }
+
+    /// Number of controller states (24).
+    pub fn n_states(&self) -> usize {
+        self.parts.iter().map(|p| p.x.len()).sum()
+    }
+
+    pub fn state(&self) -> Vec<f64> {
+        self.parts.iter().flat_map(|p| p.x.iter().copied()).collect()
+    }
+
+    pub fn set_state(&mut self, x: &[f64]) -> Result<(), String> {
+        if x.len() != self.n_states() {
+            return Err(format!("controller state has {} values, got {}", self.n_states(), x.len()));
+        }
+        if let Some(v) = x.iter().find(|v| !v.is_finite()) {
+            return Err(format!("controller state value {v} is not finite"));
+        }
+        let mut off = 0;
+        for p in &mut self.parts {
+            let n = p.x.len();
+            p.x.as_mut_slice().copy_from_slice(&x[off..off + n]);
+            off += n;
+        }
+        Ok(())
+    }
+
+    /// The `rho` the matrices are evaluated at.
+    pub fn rho_in_use(&self) -> Option<(f64, f64)> {
+        self.rho_k
+    }
+
+    /// How many times `K(rho)` was evaluated and how many exponentials were computed.
+    pub fn counts(&self) -> (u64, u64) {
+        (self.evaluations, self.discretisations)
+    }
+
+    /// Schedules on `rho = (d, theta_c)` (the caller keeps it inside the design box):
+    /// re-evaluates `K(rho)` if `rho` moved beyond the tolerance. Returns whether it did.
+    pub fn schedule(&mut self, d: f64, thc: f64) -> Result<bool, SampledError> {
+        if let Some((dk, tk)) = self.rho_k {
+            let dthc = crate::cluster::wrap_angle(thc - tk).abs();
+            if (d - dk).abs() <= self.tolerance * dk && dthc <= self.tolerance {
+                return Ok(false);
+            }
+        }
+        let mats = self.ctrl.evaluate_parts(d, thc).map_err(SampledError::Schedule)?;
+        for (p, k) in self.parts.iter_mut().zip(mats) {
+            p.ak.copy_from(&k.ak);
+            p.bk.copy_from(&k.bk);
+            p.ck.copy_from(&k.ck);
+        }
+        self.rho_k = Some((d, thc));
+        self.zoh_h = None;
+        self.evaluations += 1;
+        Ok(true)
+    }
+
+    /// `v_cmd = T_v' C_K x_K` (`D_K = 0`) at the scheduled `rho`.
+    pub fn output(&self, v_cmd: &mut [f64; 6]) {
+        let mut u = [0.0; 6];
+        for p in &self.parts {
+            for (ii, &ch) in p.outputs.iter().enumerate() {
+                u[ch] = (0..p.x.len()).map(|j| p.ck[(ii, j)] * p.x[j]).sum();
+            }
+        }
+        let t = self.ctrl.robot_transform();
+        for (r, v) in v_cmd.iter_mut().enumerate() {
+            *v = (0..6).map(|k| t[(k, r)] * u[k]).sum();
+        }
+    }
+
+    /// Advances the state over `h` with the error `e` (cluster space, wrapped) held.
+    /// [`Self::schedule`] must have been called.
+    pub fn step(&mut self, e: &[f64; 6], h: f64) -> Result<(), SampledError> {
+        if self.rho_k.is_none() {
+            return Err(SampledError::NotFinite("step before the controller was scheduled".into()));
+        }
+        if !(h.is_finite() && h > 0.0) {
+            return Err(SampledError::NotFinite(format!("step size {h} must be positive and finite")));
+        }
+        if let Some(v) = e.iter().find(|v| !v.is_finite()) {
+            return Err(SampledError::NotFinite(format!("tracking error {v} is not finite")));
+        }
+        if self.zoh_h != Some(h) {
+            for p in &mut self.parts {
+                zoh(&p.ak, &p.bk, h, &mut p.phi, &mut p.gam);
+                if !(p.phi.iter().all(|v| v.is_finite()) && p.gam.iter().all(|v| v.is_finite())) {
+                    return Err(SampledError::NotFinite(format!("the discretisation over h = {h} s is not finite")));
+                }
+            }
+            self.zoh_h = Some(h);
+            self.discretisations += 1;
+        }
+        for p in &mut self.parts {
+            for (ii, &ch) in p.inputs.iter().enumerate() {
+                p.e[ii] = e[ch];
+            }
+            p.xn.gemv(1.0, &p.phi, &p.x, 0.0);
+            p.xn.gemv(1.0, &p.gam, &p.e, 1.0);
+        }
+        if self.parts.iter().any(|p| !p.xn.iter().all(|v| v.is_finite())) {
+            return Err(SampledError::NotFinite("the controller state left the finite range".into()));
+        }
+        for p in &mut self.parts {
+            std::mem::swap(&mut p.x, &mut p.xn);
+        }
+        Ok(())
+    }
+
+    /// Takes back the last [`Self::step`] (the previous state is kept until the next step).
+    pub fn undo_step(&mut self) {
+        for p in &mut self.parts {
+            std::mem::swap(&mut p.x, &mut p.xn);
+        }
+    }
+}
