@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="ClusterLpv_LPV1" guid="{5818090e-9a5c-f338-04cf-a11d033e0e1c}" description="Paper LPV1: W1 = 10/(s+0.01), W2 = 0.5 s/(s+200), d in logspace(0,1,10), theta_c in 0:15:90 deg (LPV, gamma = 11.2109)" generationTool="cluster-lpv 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="ClusterLpv_LPV1" guid="{159a3884-1482-86f4-6143-58ed463e037e}" description="Paper LPV1: W1 = 10/(s+0.01), W2 = 0.5 s/(s+200), d in logspace(0,1,10), theta_c in 0:15:90 deg (LPV, gamma = 11.2109)" generationTool="cluster-lpv 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="ClusterLpv_LPV1" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -27,175 +27,178 @@
     <ScalarVariable name="strict_scheduling" valueReference="0" description="if true, a measured scheduling value outside the design box makes fmi2DoStep return fmi2Error; if false (default) it is clamped to the box, out_of_design is raised and one warning is logged per excursion" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="rho_tolerance" valueReference="0" description="K(rho) and its discretisation are recomputed when rho moves more than this from where they were computed (relative in d, radians in theta_c)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="box_tolerance" valueReference="0" description="a measurement outside the design box by at most this fraction of the box's side (per parameter) is clamped without raising out_of_design" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0.001"/>
+    </ScalarVariable>
+    <ScalarVariable name="rho_tolerance" valueReference="1" description="K(rho) and its discretisation are recomputed when rho moves more than this from where they were computed (relative in d, radians in theta_c)" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="0.1" start="0.0001"/>
     </ScalarVariable>
-    <ScalarVariable name="x0[1]" valueReference="1" description="initial controller state 1 (subsystem coordinates [centre 8; shape 16], see the documentation; 0 = at rest)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="x0[1]" valueReference="2" description="initial controller state 1 (subsystem coordinates [centre 8; shape 16], see the documentation; 0 = at rest)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="x0[2]" valueReference="2" description="initial controller state 2 (subsystem coordinates [centre 8; shape 16], see the documentation; 0 = at rest)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="x0[2]" valueReference="3" description="initial controller state 2 (subsystem coordinates [centre 8; shape 16], see the documentation; 0 = at rest)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="x0[3]" valueReference="3" description="initial controller state 3 (subsystem coordinates [centre 8; shape 16], see the documentation; 0 = at rest)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="x0[3]" valueReference="4" description="initial controller state 3 (subsystem coordinates [centre 8; shape 16], see the documentation; 0 = at rest)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="x0[4]" valueReference="4" description="initial controller state 4 (subsystem coordinates [centre 8; shape 16], see the documentation; 0 = at rest)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="x0[4]" valueReference="5" description="initial controller state 4 (subsystem coordinates [centre 8; shape 16], see the documentation; 0 = at rest)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="x0[5]" valueReference="5" description="initial controller state 5 (subsystem coordinates [centre 8; shape 16], see the documentation; 0 = at rest)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="x0[5]" valueReference="6" description="initial controller state 5 (subsystem coordinates [centre 8; shape 16], see the documentation; 0 = at rest)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="x0[6]" valueReference="6" description="initial controller state 6 (subsystem coordinates [centre 8; shape 16], see the documentation; 0 = at rest)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="x0[6]" valueReference="7" description="initial controller state 6 (subsystem coordinates [centre 8; shape 16], see the documentation; 0 = at rest)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="x0[7]" valueReference="7" description="initial controller state 7 (subsystem coordinates [centre 8; shape 16], see the documentation; 0 = at rest)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="x0[7]" valueReference="8" description="initial controller state 7 (subsystem coordinates [centre 8; shape 16], see the documentation; 0 = at rest)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="x0[8]" valueReference="8" description="initial controller state 8 (subsystem coordinates [centre 8; shape 16], see the documentation; 0 = at rest)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="x0[8]" valueReference="9" description="initial controller state 8 (subsystem coordinates [centre 8; shape 16], see the documentation; 0 = at rest)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="x0[9]" valueReference="9" description="initial controller state 9 (subsystem coordinates [centre 8; shape 16], see the documentation; 0 = at rest)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="x0[9]" valueReference="10" description="initial controller state 9 (subsystem coordinates [centre 8; shape 16], see the documentation; 0 = at rest)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="x0[10]" valueReference="10" description="initial controller state 10 (subsystem coordinates [centre 8; shape 16], see the documentation; 0 = at rest)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="x0[10]" valueReference="11" description="initial controller state 10 (subsystem coordinates [centre 8; shape 16], see the documentation; 0 = at rest)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="x0[11]" valueReference="11" description="initial controller state 11 (subsystem coordinates [centre 8; shape 16], see the documentation; 0 = at rest)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="x0[11]" valueReference="12" description="initial controller state 11 (subsystem coordinates [centre 8; shape 16], see the documentation; 0 = at rest)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="x0[12]" valueReference="12" description="initial controller state 12 (subsystem coordinates [centre 8; shape 16], see the documentation; 0 = at rest)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="x0[12]" valueReference="13" description="initial controller state 12 (subsystem coordinates [centre 8; shape 16], see the documentation; 0 = at rest)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="x0[13]" valueReference="13" description="initial controller state 13 (subsystem coordinates [centre 8; shape 16], see the documentation; 0 = at rest)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="x0[13]" valueReference="14" description="initial controller state 13 (subsystem coordinates [centre 8; shape 16], see the documentation; 0 = at rest)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="x0[14]" valueReference="14" description="initial controller state 14 (subsystem coordinates [centre 8; shape 16], see the documentation; 0 = at rest)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="x0[14]" valueReference="15" description="initial controller state 14 (subsystem coordinates [centre 8; shape 16], see the documentation; 0 = at rest)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="x0[15]" valueReference="15" description="initial controller state 15 (subsystem coordinates [centre 8; shape 16], see the documentation; 0 = at rest)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="x0[15]" valueReference="16" description="initial controller state 15 (subsystem coordinates [centre 8; shape 16], see the documentation; 0 = at rest)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="x0[16]" valueReference="16" description="initial controller state 16 (subsystem coordinates [centre 8; shape 16], see the documentation; 0 = at rest)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="x0[16]" valueReference="17" description="initial controller state 16 (subsystem coordinates [centre 8; shape 16], see the documentation; 0 = at rest)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="x0[17]" valueReference="17" description="initial controller state 17 (subsystem coordinates [centre 8; shape 16], see the documentation; 0 = at rest)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="x0[17]" valueReference="18" description="initial controller state 17 (subsystem coordinates [centre 8; shape 16], see the documentation; 0 = at rest)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="x0[18]" valueReference="18" description="initial controller state 18 (subsystem coordinates [centre 8; shape 16], see the documentation; 0 = at rest)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="x0[18]" valueReference="19" description="initial controller state 18 (subsystem coordinates [centre 8; shape 16], see the documentation; 0 = at rest)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="x0[19]" valueReference="19" description="initial controller state 19 (subsystem coordinates [centre 8; shape 16], see the documentation; 0 = at rest)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="x0[19]" valueReference="20" description="initial controller state 19 (subsystem coordinates [centre 8; shape 16], see the documentation; 0 = at rest)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="x0[20]" valueReference="20" description="initial controller state 20 (subsystem coordinates [centre 8; shape 16], see the documentation; 0 = at rest)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="x0[20]" valueReference="21" description="initial controller state 20 (subsystem coordinates [centre 8; shape 16], see the documentation; 0 = at rest)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="x0[21]" valueReference="21" description="initial controller state 21 (subsystem coordinates [centre 8; shape 16], see the documentation; 0 = at rest)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="x0[21]" valueReference="22" description="initial controller state 21 (subsystem coordinates [centre 8; shape 16], see the documentation; 0 = at rest)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="x0[22]" valueReference="22" description="initial controller state 22 (subsystem coordinates [centre 8; shape 16], see the documentation; 0 = at rest)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="x0[22]" valueReference="23" description="initial controller state 22 (subsystem coordinates [centre 8; shape 16], see the documentation; 0 = at rest)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="x0[23]" valueReference="23" description="initial controller state 23 (subsystem coordinates [centre 8; shape 16], see the documentation; 0 = at rest)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="x0[23]" valueReference="24" description="initial controller state 23 (subsystem coordinates [centre 8; shape 16], see the documentation; 0 = at rest)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="x0[24]" valueReference="24" description="initial controller state 24 (subsystem coordinates [centre 8; shape 16], see the documentation; 0 = at rest)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="x0[24]" valueReference="25" description="initial controller state 24 (subsystem coordinates [centre 8; shape 16], see the documentation; 0 = at rest)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="c_ref.xc" valueReference="25" description="reference of cluster variable xc" causality="input" variability="continuous">
+    <ScalarVariable name="c_ref.xc" valueReference="26" description="reference of cluster variable xc" causality="input" variability="continuous">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="c_ref.yc" valueReference="26" description="reference of cluster variable yc" causality="input" variability="continuous">
+    <ScalarVariable name="c_ref.yc" valueReference="27" description="reference of cluster variable yc" causality="input" variability="continuous">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="c_ref.theta_c" valueReference="27" description="reference of cluster variable theta_c" causality="input" variability="continuous">
+    <ScalarVariable name="c_ref.theta_c" valueReference="28" description="reference of cluster variable theta_c" causality="input" variability="continuous">
       <Real unit="rad" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="c_ref.d" valueReference="28" description="reference of cluster variable d" causality="input" variability="continuous">
+    <ScalarVariable name="c_ref.d" valueReference="29" description="reference of cluster variable d" causality="input" variability="continuous">
       <Real unit="m" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="c_ref.phi1" valueReference="29" description="reference of cluster variable phi1" causality="input" variability="continuous">
+    <ScalarVariable name="c_ref.phi1" valueReference="30" description="reference of cluster variable phi1" causality="input" variability="continuous">
       <Real unit="rad" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="c_ref.phi2" valueReference="30" description="reference of cluster variable phi2" causality="input" variability="continuous">
+    <ScalarVariable name="c_ref.phi2" valueReference="31" description="reference of cluster variable phi2" causality="input" variability="continuous">
       <Real unit="rad" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="c.xc" valueReference="31" description="measured cluster variable xc (the plant's c.xc)" causality="input" variability="continuous">
+    <ScalarVariable name="c.xc" valueReference="32" description="measured cluster variable xc (the plant's c.xc)" causality="input" variability="continuous">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="c.yc" valueReference="32" description="measured cluster variable yc (the plant's c.yc)" causality="input" variability="continuous">
+    <ScalarVariable name="c.yc" valueReference="33" description="measured cluster variable yc (the plant's c.yc)" causality="input" variability="continuous">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="c.theta_c" valueReference="33" description="measured cluster variable theta_c (the plant's c.theta_c)" causality="input" variability="continuous">
+    <ScalarVariable name="c.theta_c" valueReference="34" description="measured cluster variable theta_c (the plant's c.theta_c)" causality="input" variability="continuous">
       <Real unit="rad" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="c.d" valueReference="34" description="measured cluster variable d (the plant's c.d)" causality="input" variability="continuous">
+    <ScalarVariable name="c.d" valueReference="35" description="measured cluster variable d (the plant's c.d)" causality="input" variability="continuous">
       <Real unit="m" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="c.phi1" valueReference="35" description="measured cluster variable phi1 (the plant's c.phi1)" causality="input" variability="continuous">
+    <ScalarVariable name="c.phi1" valueReference="36" description="measured cluster variable phi1 (the plant's c.phi1)" causality="input" variability="continuous">
       <Real unit="rad" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="c.phi2" valueReference="36" description="measured cluster variable phi2 (the plant's c.phi2)" causality="input" variability="continuous">
+    <ScalarVariable name="c.phi2" valueReference="37" description="measured cluster variable phi2 (the plant's c.phi2)" causality="input" variability="continuous">
       <Real unit="rad" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="v_cmd.x1" valueReference="37" description="robot-space velocity command x1 (to the plant's v_cmd.x1)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="v_cmd.x1" valueReference="38" description="robot-space velocity command x1 (to the plant's v_cmd.x1)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="v_cmd.y1" valueReference="38" description="robot-space velocity command y1 (to the plant's v_cmd.y1)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="v_cmd.y1" valueReference="39" description="robot-space velocity command y1 (to the plant's v_cmd.y1)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="v_cmd.theta1" valueReference="39" description="robot-space velocity command theta1 (to the plant's v_cmd.theta1)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="v_cmd.theta1" valueReference="40" description="robot-space velocity command theta1 (to the plant's v_cmd.theta1)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="v_cmd.x2" valueReference="40" description="robot-space velocity command x2 (to the plant's v_cmd.x2)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="v_cmd.x2" valueReference="41" description="robot-space velocity command x2 (to the plant's v_cmd.x2)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="v_cmd.y2" valueReference="41" description="robot-space velocity command y2 (to the plant's v_cmd.y2)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="v_cmd.y2" valueReference="42" description="robot-space velocity command y2 (to the plant's v_cmd.y2)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="v_cmd.theta2" valueReference="42" description="robot-space velocity command theta2 (to the plant's v_cmd.theta2)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="v_cmd.theta2" valueReference="43" description="robot-space velocity command theta2 (to the plant's v_cmd.theta2)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="v_cmd_cluster.xc" valueReference="43" description="cluster-space control action J v_cmd, channel xc" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="v_cmd_cluster.xc" valueReference="44" description="cluster-space control action J v_cmd, channel xc" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="v_cmd_cluster.yc" valueReference="44" description="cluster-space control action J v_cmd, channel yc" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="v_cmd_cluster.yc" valueReference="45" description="cluster-space control action J v_cmd, channel yc" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="v_cmd_cluster.theta_c" valueReference="45" description="cluster-space control action J v_cmd, channel theta_c" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="v_cmd_cluster.theta_c" valueReference="46" description="cluster-space control action J v_cmd, channel theta_c" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="v_cmd_cluster.d" valueReference="46" description="cluster-space control action J v_cmd, channel d" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="v_cmd_cluster.d" valueReference="47" description="cluster-space control action J v_cmd, channel d" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="v_cmd_cluster.phi1" valueReference="47" description="cluster-space control action J v_cmd, channel phi1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="v_cmd_cluster.phi1" valueReference="48" description="cluster-space control action J v_cmd, channel phi1" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="v_cmd_cluster.phi2" valueReference="48" description="cluster-space control action J v_cmd, channel phi2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="v_cmd_cluster.phi2" valueReference="49" description="cluster-space control action J v_cmd, channel phi2" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="e.xc" valueReference="49" description="tracking error c_ref.xc - c.xc" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="e.xc" valueReference="50" description="tracking error c_ref.xc - c.xc" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="e.yc" valueReference="50" description="tracking error c_ref.yc - c.yc" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="e.yc" valueReference="51" description="tracking error c_ref.yc - c.yc" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="e.theta_c" valueReference="51" description="tracking error c_ref.theta_c - c.theta_c, wrapped to (-pi, pi]" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="e.theta_c" valueReference="52" description="tracking error c_ref.theta_c - c.theta_c, wrapped to (-pi, pi]" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="e.d" valueReference="52" description="tracking error c_ref.d - c.d" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="e.d" valueReference="53" description="tracking error c_ref.d - c.d" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="e.phi1" valueReference="53" description="tracking error c_ref.phi1 - c.phi1, wrapped to (-pi, pi]" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="e.phi1" valueReference="54" description="tracking error c_ref.phi1 - c.phi1, wrapped to (-pi, pi]" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="e.phi2" valueReference="54" description="tracking error c_ref.phi2 - c.phi2, wrapped to (-pi, pi]" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="e.phi2" valueReference="55" description="tracking error c_ref.phi2 - c.phi2, wrapped to (-pi, pi]" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="rho_d" valueReference="55" description="scheduling value d in use (the measured c.d clamped to the design box)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="rho_d" valueReference="56" description="scheduling value d in use (the measured c.d clamped to the design box)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="rho_theta_c" valueReference="56" description="scheduling value theta_c in use (the measured c.theta_c clamped to the design box)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="rho_theta_c" valueReference="57" description="scheduling value theta_c in use (the measured c.theta_c clamped to the design box)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
     <ScalarVariable name="out_of_design" valueReference="1" description="true while the measured scheduling values are outside the box the design's guarantee covers" causality="output" variability="discrete" initial="calculated">
@@ -204,50 +207,50 @@
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="39" dependencies="35 36"/>
-      <Unknown index="40" dependencies="35 36"/>
-      <Unknown index="41" dependencies="35 36"/>
-      <Unknown index="42" dependencies="35 36"/>
-      <Unknown index="43" dependencies="35 36"/>
-      <Unknown index="44" dependencies="35 36"/>
-      <Unknown index="45" dependencies="35 36"/>
-      <Unknown index="46" dependencies="35 36"/>
-      <Unknown index="47" dependencies="35 36"/>
-      <Unknown index="48" dependencies="35 36"/>
-      <Unknown index="49" dependencies="35 36"/>
-      <Unknown index="50" dependencies="35 36"/>
-      <Unknown index="51" dependencies="27 33"/>
+      <Unknown index="40" dependencies="36 37"/>
+      <Unknown index="41" dependencies="36 37"/>
+      <Unknown index="42" dependencies="36 37"/>
+      <Unknown index="43" dependencies="36 37"/>
+      <Unknown index="44" dependencies="36 37"/>
+      <Unknown index="45" dependencies="36 37"/>
+      <Unknown index="46" dependencies="36 37"/>
+      <Unknown index="47" dependencies="36 37"/>
+      <Unknown index="48" dependencies="36 37"/>
+      <Unknown index="49" dependencies="36 37"/>
+      <Unknown index="50" dependencies="36 37"/>
+      <Unknown index="51" dependencies="36 37"/>
       <Unknown index="52" dependencies="28 34"/>
       <Unknown index="53" dependencies="29 35"/>
       <Unknown index="54" dependencies="30 36"/>
       <Unknown index="55" dependencies="31 37"/>
       <Unknown index="56" dependencies="32 38"/>
-      <Unknown index="57" dependencies="36"/>
-      <Unknown index="58" dependencies="35"/>
-      <Unknown index="59" dependencies="35 36"/>
+      <Unknown index="57" dependencies="33 39"/>
+      <Unknown index="58" dependencies="37"/>
+      <Unknown index="59" dependencies="36"/>
+      <Unknown index="60" dependencies="36 37"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="39" dependencies="3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 35 36"/>
-      <Unknown index="40" dependencies="3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 35 36"/>
-      <Unknown index="41" dependencies="3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 35 36"/>
-      <Unknown index="42" dependencies="3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 35 36"/>
-      <Unknown index="43" dependencies="3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 35 36"/>
-      <Unknown index="44" dependencies="3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 35 36"/>
-      <Unknown index="45" dependencies="3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 35 36"/>
-      <Unknown index="46" dependencies="3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 35 36"/>
-      <Unknown index="47" dependencies="3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 35 36"/>
-      <Unknown index="48" dependencies="3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 35 36"/>
-      <Unknown index="49" dependencies="3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 35 36"/>
-      <Unknown index="50" dependencies="3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 35 36"/>
-      <Unknown index="51" dependencies="27 33"/>
+      <Unknown index="40" dependencies="4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 36 37"/>
+      <Unknown index="41" dependencies="4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 36 37"/>
+      <Unknown index="42" dependencies="4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 36 37"/>
+      <Unknown index="43" dependencies="4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 36 37"/>
+      <Unknown index="44" dependencies="4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 36 37"/>
+      <Unknown index="45" dependencies="4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 36 37"/>
+      <Unknown index="46" dependencies="4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 36 37"/>
+      <Unknown index="47" dependencies="4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 36 37"/>
+      <Unknown index="48" dependencies="4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 36 37"/>
+      <Unknown index="49" dependencies="4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 36 37"/>
+      <Unknown index="50" dependencies="4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 36 37"/>
+      <Unknown index="51" dependencies="4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 36 37"/>
       <Unknown index="52" dependencies="28 34"/>
       <Unknown index="53" dependencies="29 35"/>
       <Unknown index="54" dependencies="30 36"/>
       <Unknown index="55" dependencies="31 37"/>
       <Unknown index="56" dependencies="32 38"/>
-      <Unknown index="57" dependencies="36"/>
-      <Unknown index="58" dependencies="35"/>
-      <Unknown index="59" dependencies="35 36"/>
+      <Unknown index="57" dependencies="33 39"/>
+      <Unknown index="58" dependencies="37"/>
+      <Unknown index="59" dependencies="36"/>
+      <Unknown index="60" dependencies="36 37"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,5 +1,11 @@
-//! Importing and co-simulating FMI 2.0 co-simulation FMUs natively.
+//! Importing and co-simulating FMI 2.0 co-simulation FMUs natively: the importer, scenario
+//! files, the fixed-step master and step-response metrics of its traces.
 
 pub mod importer;
+pub mod master;
+pub mod metrics;
+pub mod scenario;
 
 pub use importer::{CallError, Fmu, ImportError, LogRecord, ModelDescription, Slave};
+pub use master::{RunResult, Trace};
+pub use scenario::Scenario;

@@ -50,6 +50,7 @@ pub fn model_identifier(name: &str) -> String {
 #[derive(Debug)]
 struct Vrs {
     strict: usize,
+    box_tolerance: usize,
     tolerance: Option<usize>,
     x0: Vec<usize>,
     c_ref: [usize; 6],
@@ -97,6 +98,15 @@ impl ControllerSpec {
             false,
             "if true, a measured scheduling value outside the design box makes fmi2DoStep return fmi2Error; if false (default) it is clamped to the box, out_of_design is raised and one warning is logged per excursion",
         )];
+        let mut bt = Variable::real_parameter(
+            "box_tolerance",
+            DEFAULT_BOX_TOLERANCE,
+            None,
+            "a measurement outside the design box by at most this fraction of the box's side (per parameter) is clamped without raising out_of_design",
+        );
+        bt.min = Some(0.0);
+        bt.max = Some(1.0);
+        vars.push(bt);
         if is_lpv {
             let mut t = Variable::real_parameter(
                 "rho_tolerance",
@@ -195,6 +205,7 @@ impl ControllerSpec {
         let rn: Vec<&str> = ROBOT.iter().map(|c| c.0).collect();
         let vrs = Vrs {
             strict: vr("strict_scheduling"),
+            box_tolerance: vr("box_tolerance"),
             tolerance: is_lpv.then(|| vr("rho_tolerance")),
             x0: (1..=n_states).map(|i| vr(&format!("x0[{i}]"))).collect(),
             c_ref: six("c_ref", &cn),
@@ -293,31 +304,38 @@ fn documentation(a: &Artifact, b: &SchedulingBox) -> String {
     }
     s.push_str(
         "<h3>Out-of-range policy</h3>\n<p>Outside the box the guarantee covers, by default the scheduling values are clamped \
-         (theta_c to the nearer end of its window, measured around the circle), out_of_design is true and one warning is logged \
-         (fmi2DoStep returns fmi2Warning) each time the measurement leaves the box. With strict_scheduling = true, \
+         (theta_c to the nearer end of its window, measured around the circle); when the measurement is further out than \
+         box_tolerance times the box's side, out_of_design is true and one warning is logged (fmi2DoStep returns fmi2Warning) \
+         each time it leaves the box. With strict_scheduling = true, \
          fmi2DoStep returns fmi2Error instead. Non-finite inputs are an error. No output is ever NaN.</p>\n",
     );
     s
 }
 
 /// Clamps `theta` into the window `[lo, hi]`; outside, to the end nearer around the circle.
-fn clamp_heading(theta: f64, lo: f64, hi: f64) -> (f64, bool) {
+/// Returns the clamped value and how far outside (rad) `theta` was.
+fn clamp_heading(theta: f64, lo: f64, hi: f64) -> (f64, f64) {
     if hi - lo >= 2.0 * PI - 1e-12 {
-        return (theta, false);
+        return (theta, 0.0);
     }
-    let rel = |a: f64| (a - lo).rem_euclid(2.0 * PI); // 0 .. 2pi from lo
-    let x = rel(theta);
+    let x = (theta - lo).rem_euclid(2.0 * PI); // 0 .. 2pi from lo
     let width = hi - lo;
     if x <= width {
-        return (lo + x, false);
+        return (lo + x, 0.0);
     }
-    // distance above hi vs distance below lo (around the circle)
-    if x - width <= 2.0 * PI - x {
-        (hi, true)
+    let above = x - width; // past hi
+    let below = 2.0 * PI - x; // short of lo
+    if above <= below {
+        (hi, above)
     } else {
-        (lo, true)
+        (lo, below)
     }
 }
+
+/// Measurements outside the box by at most this fraction of the box's side are clamped
+/// without raising `out_of_design` (the paper's scenario starts on the box's corner, and
+/// transients dip micrometres below it).
+pub const DEFAULT_BOX_TOLERANCE: f64 = 1e-3;
 
 /// The scheduling values in use and whether the measurement was outside the box.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -327,10 +345,15 @@ pub struct Schedule {
     pub outside: bool,
 }
 
-pub fn schedule(b: &SchedulingBox, d: f64, theta_c: f64) -> Schedule {
+/// Clamps the measured `(d, theta_c)` into the box; `outside` when it was further out than
+/// `tol` times the box's side in either parameter.
+pub fn schedule(b: &SchedulingBox, d: f64, theta_c: f64, tol: f64) -> Schedule {
     let dd = d.clamp(b.d_min, b.d_max);
     let (t, t_out) = clamp_heading(theta_c, b.theta_c_min, b.theta_c_max);
-    Schedule { d: dd, theta_c: t, outside: t_out || dd != d }
+    let d_side = if b.d_max.is_finite() { b.d_max - b.d_min } else { b.d_min };
+    let t_side = (b.theta_c_max - b.theta_c_min).max(0.0);
+    let outside = (dd - d).abs() > tol * d_side || t_out > tol * t_side;
+    Schedule { d: dd, theta_c: t, outside }
 }
 
 #[derive(Debug, Clone)]
@@ -379,7 +402,8 @@ impl ControllerModel {
     /// Computes every output from the current inputs and state; returns the schedule and error.
     fn evaluate(&mut self) -> Result<(Schedule, [f64; 6]), String> {
         let (r, c) = self.inputs()?;
-        let s = schedule(&self.spec.scheduling_box, c[cluster::idx::D], c[cluster::idx::THETA_C]);
+        let tol = self.values.real[self.spec.vrs.box_tolerance];
+        let s = schedule(&self.spec.scheduling_box, c[cluster::idx::D], c[cluster::idx::THETA_C], tol);
         let e = cluster::cluster_error(&r, &c);
         let mut v_cmd = [0.0; 6];
         match &mut self.core {
@@ -419,7 +443,7 @@ impl ControllerModel {
     fn outside_message(&self, c_d: f64, c_thc: f64) -> String {
         let b = &self.spec.scheduling_box;
         format!(
-            "measured rho = (d = {c_d} m, theta_c = {c_thc} rad) is outside the box the design's guarantee covers (d in [{}, {}] m, theta_c in [{:.4}, {:.4}] rad)",
+            "measured rho = (d = {c_d:.6} m, theta_c = {c_thc:.6} rad) is outside the box the design's guarantee covers (d in [{}, {}] m, theta_c in [{:.4}, {:.4}] rad)",
             b.d_min, b.d_max, b.theta_c_min, b.theta_c_max
         )
     }
@@ -457,6 +481,10 @@ impl Model for ControllerModel {
                 p.q.copy_from_slice(&x0);
             }
         }
+        let bt = self.values.real[vrs.box_tolerance];
+        if !(0.0..=1.0).contains(&bt) {
+            return Err(format!("parameter box_tolerance = {bt} must be in [0, 1]"));
+        }
         self.outside = false;
         let (s, _) = self.evaluate()?;
         if s.outside {
@@ -487,7 +515,7 @@ impl Model for ControllerModel {
                 return Err(format!("{msg} (strict_scheduling)"));
             }
             if !self.outside {
-                log.warning(&format!("t = {t}: {msg}; scheduling clamped to (d = {}, theta_c = {}) until it returns", s.d, s.theta_c));
+                log.warning(&format!("t = {t:.6}: {msg}; scheduling clamped to (d = {:.6}, theta_c = {:.6}) until it returns", s.d, s.theta_c));
                 status = Status::Warning;
             }
         }

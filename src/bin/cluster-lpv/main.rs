@@ -7,6 +7,7 @@ use cluster_lpv::models;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
+mod cosim;
 mod synth;
 
 #[derive(Parser)]
@@ -58,6 +59,36 @@ enum Command {
         /// Skip the verification on the 3x denser check grid (the design grid is always checked).
         #[arg(long)]
         quick: bool,
+    },
+    /// Co-simulate FMI 2.0 co-simulation FMUs (ours or anyone's) over a scenario file, at a
+    /// fixed communication step, and write the trace (CSV).
+    Cosim {
+        /// An FMU of the run (repeatable). Outputs connect to inputs of the same name.
+        #[arg(long = "fmu", required = true)]
+        fmus: Vec<PathBuf>,
+        #[arg(long, default_value = "scenarios/paper.toml")]
+        scenario: PathBuf,
+        /// The trace (CSV).
+        #[arg(long, default_value = "out/trace.csv")]
+        out: PathBuf,
+        /// No progress bar.
+        #[arg(long)]
+        quiet: bool,
+    },
+    /// The paper's comparison: each controller FMU of --dist with the plant over the scenario;
+    /// traces and the step-response table into --out.
+    Paper {
+        #[arg(long, default_value = "dist")]
+        dist: PathBuf,
+        /// Controllers (ClusterLpv_<name>.fmu in --dist).
+        #[arg(long, value_delimiter = ',', default_value = "LPV1,LPV2,PI")]
+        controllers: Vec<String>,
+        #[arg(long, default_value = "scenarios/paper.toml")]
+        scenario: PathBuf,
+        #[arg(long, default_value = "out")]
+        out: PathBuf,
+        #[arg(long)]
+        quiet: bool,
     },
     /// Write the modelDescription.xml of every FMU into a folder (the committed copies live in
     /// model-description/; a test checks them against the generator).
@@ -114,6 +145,13 @@ fn run(cli: Cli) -> Result<(), String> {
             export(&controller, &runtime, &out)
         }
         Command::Synth { design, out, reuse, quick } => synth::run(&design, &out, reuse, quick),
+        Command::Cosim { fmus, scenario, out, quiet } => {
+            if let Some(dir) = out.parent().filter(|d| !d.as_os_str().is_empty()) {
+                std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+            }
+            cosim::cosim(&fmus, &scenario, &out, quiet)
+        }
+        Command::Paper { dist, controllers, scenario, out, quiet } => cosim::paper(&dist, &controllers, &scenario, &out, quiet),
         Command::ModelDescriptions { out, controllers } => {
             std::fs::create_dir_all(&out).map_err(|e| format!("{}: {e}", out.display()))?;
             let mut infos = vec![models::plant::info().clone()];

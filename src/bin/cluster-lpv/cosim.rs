@@ -1,0 +1,105 @@
+//! `cluster-lpv cosim` and `cluster-lpv paper`: native co-simulation runs with a progress bar,
+//! traces (CSV) and the step-response table.
+
+use cluster_lpv::cosim::{master, metrics, Scenario};
+use indicatif::{ProgressBar, ProgressStyle};
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+
+fn bar(label: &str, quiet: bool) -> ProgressBar {
+    if quiet {
+        return ProgressBar::hidden();
+    }
+    let pb = ProgressBar::new(1);
+    pb.set_style(
+        ProgressStyle::with_template("{prefix:>10} [{bar:40}] {pos}/{len} steps ({elapsed})")
+            .unwrap()
+            .progress_chars("=> "),
+    );
+    pb.set_prefix(label.to_string());
+    pb
+}
+
+/// Runs one co-simulation; returns the result and the wall time (s).
+pub fn run_one(fmus: &[PathBuf], scenario: &Scenario, label: &str, quiet: bool) -> Result<(master::RunResult, f64), String> {
+    let pb = bar(label, quiet);
+    let start = Instant::now();
+    let mut cb = |k: usize, n: usize| {
+        pb.set_length(n as u64);
+        pb.set_position(k as u64);
+    };
+    let r = master::simulate(fmus, scenario, Some(&mut cb));
+    let wall = start.elapsed().as_secs_f64();
+    pb.finish_and_clear();
+    let r = r?;
+    Ok((r, wall))
+}
+
+fn print_messages(label: &str, r: &master::RunResult) {
+    let n = r.messages.len();
+    for m in r.messages.iter().take(5) {
+        eprintln!("  [{label}] t = {:.3} {} (status {}): {}", m.time, m.fmu, m.status, m.message);
+    }
+    if n > 5 {
+        eprintln!("  [{label}] ... {} more messages", n - 5);
+    }
+}
+
+pub fn cosim(fmus: &[PathBuf], scenario: &Path, out: &Path, quiet: bool) -> Result<(), String> {
+    let sc = Scenario::load(scenario)?;
+    let (r, wall) = run_one(fmus, &sc, &sc.name, quiet)?;
+    println!("connections:");
+    for c in &r.connections {
+        println!("  {c}");
+    }
+    r.trace.write_csv(out)?;
+    println!(
+        "wrote {} ({} rows x {} columns); {} steps of {} s in {:.3} s wall",
+        out.display(),
+        r.trace.rows(),
+        r.trace.columns.len(),
+        sc.n_steps(),
+        sc.step,
+        wall
+    );
+    print_messages(&sc.name, &r);
+    if let Ok(m) = metrics::scenario_metrics(&r.trace, &sc) {
+        if !m.is_empty() {
+            print!("{}", metrics::format_table(&[("run".into(), m)]));
+        }
+    }
+    Ok(())
+}
+
+/// The paper's comparison: each controller FMU of `dist` with the plant, one trace each, and
+/// the summary table (printed and written to `out/summary.txt`).
+pub fn paper(dist: &Path, controllers: &[String], scenario: &Path, out: &Path, quiet: bool) -> Result<(), String> {
+    let sc = Scenario::load(scenario)?;
+    std::fs::create_dir_all(out).map_err(|e| format!("{}: {e}", out.display()))?;
+    let plant = dist.join("TwoRoverPlant.fmu");
+    let mut runs = Vec::new();
+    let mut walls = Vec::new();
+    for c in controllers {
+        let fmu = dist.join(format!("ClusterLpv_{c}.fmu"));
+        if !fmu.is_file() {
+            return Err(format!("{} not found (build it with `cluster-lpv build-fmus --controller ...`)", fmu.display()));
+        }
+        let (r, wall) = run_one(&[fmu, plant.clone()], &sc, c, quiet)?;
+        let csv = out.join(format!("{}_{}.csv", sc.name, c.to_lowercase()));
+        r.trace.write_csv(&csv)?;
+        println!("{c:>5}: {} steps in {wall:.3} s wall -> {}", sc.n_steps(), csv.display());
+        print_messages(c, &r);
+        runs.push((c.clone(), metrics::scenario_metrics(&r.trace, &sc)?));
+        walls.push(wall);
+    }
+    let table = metrics::format_table(&runs);
+    println!("\n{}: {}\n{table}", sc.name, sc.description);
+    println!(
+        "rise: 10-90 %; settle: last exit from the {:.0} % band, from the step; end error: at the end of the hold segment; peak |v_cmd|: robot space, over the segment",
+        metrics::SETTLING_BAND * 100.0
+    );
+    let summary = out.join(format!("{}_summary.txt", sc.name));
+    std::fs::write(&summary, format!("{}: {}\n{table}", sc.name, sc.description)).map_err(|e| format!("{}: {e}", summary.display()))?;
+    println!("wrote {}", summary.display());
+    Ok(())
+}

@@ -1,0 +1,158 @@
+//! Step-response figures of a co-simulation trace: for every step of a reference signal
+//! (`c_ref.X`, followed by the output `c.X`), the 10-90 % rise time, the overshoot, the 2 %
+//! settling time, the error at the end of the hold segment and the peak robot-space command.
+
+use super::master::Trace;
+use super::scenario::{Scenario, Shape, Signal};
+
+/// Settling band, as a fraction of the step.
+pub const SETTLING_BAND: f64 = 0.02;
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct StepMetrics {
+    /// The reference signal, e.g. `c_ref.theta_c`, and the output that follows it.
+    pub signal: String,
+    pub output: String,
+    /// Step time, end of the hold segment (the next change of any signal, or the stop time).
+    pub t_step: f64,
+    pub t_end: f64,
+    pub from: f64,
+    pub to: f64,
+    /// 10-90 % rise time (s), `None` if 90 % is not reached in the segment.
+    pub rise_time: Option<f64>,
+    /// Largest excursion beyond the target, % of the step (0 if none).
+    pub overshoot_pct: f64,
+    /// Time after the step from which the output stays within 2 % of the step; `None` if it
+    /// is not inside the band at the end of the segment.
+    pub settling_time: Option<f64>,
+    /// Output minus target at the end of the segment.
+    pub final_error: f64,
+    /// Largest |v_cmd.*| over the segment (robot space), if the trace has v_cmd.
+    pub peak_v_cmd: Option<f64>,
+}
+
+fn crossing(t: &[f64], yn: &[f64], level: f64) -> Option<f64> {
+    if yn.first().is_some_and(|&y| y >= level) {
+        return t.first().copied();
+    }
+    yn.windows(2).position(|w| w[0] < level && w[1] >= level).map(|i| {
+        let f = (level - yn[i]) / (yn[i + 1] - yn[i]);
+        t[i] + f * (t[i + 1] - t[i])
+    })
+}
+
+/// Metrics of one step of `y` from `from` to `to` at `t0`, over `[t0, t1]`.
+pub fn step_metrics(t: &[f64], y: &[f64], t0: f64, t1: f64, from: f64, to: f64) -> (Option<f64>, f64, Option<f64>, f64) {
+    let idx: Vec<usize> = (0..t.len()).filter(|&i| t[i] >= t0 - 1e-12 && t[i] <= t1 + 1e-12).collect();
+    let ts: Vec<f64> = idx.iter().map(|&i| t[i]).collect();
+    let amp = to - from;
+    let yn: Vec<f64> = idx.iter().map(|&i| (y[i] - from) / amp).collect();
+    let rise = match (crossing(&ts, &yn, 0.1), crossing(&ts, &yn, 0.9)) {
+        (Some(a), Some(b)) => Some(b - a),
+        _ => None,
+    };
+    let overshoot = yn.iter().cloned().fold(f64::NEG_INFINITY, f64::max);
+    let overshoot_pct = ((overshoot - 1.0) * 100.0).max(0.0);
+    let settling = match yn.iter().rposition(|v| (v - 1.0).abs() > SETTLING_BAND) {
+        None => Some(0.0),
+        Some(last) if last + 1 < ts.len() => Some(ts[last + 1] - t0),
+        Some(_) => None,
+    };
+    let final_error = idx.last().map(|&i| y[i] - to).unwrap_or(f64::NAN);
+    (rise, overshoot_pct, settling, final_error)
+}
+
+/// Every step event of the scenario's reference signals, measured on the trace.
+pub fn scenario_metrics(trace: &Trace, scenario: &Scenario) -> Result<Vec<StepMetrics>, String> {
+    let t = trace.column("time").ok_or("trace has no time column")?;
+    let mut all_events: Vec<f64> = scenario.signals.values().flat_map(|s| s.events()).collect();
+    all_events.push(scenario.stop_time);
+    all_events.sort_by(|a, b| a.partial_cmp(b).unwrap());
+    let v_cmd: Vec<Vec<f64>> = trace
+        .columns
+        .iter()
+        .filter(|c| c.starts_with("v_cmd."))
+        .filter_map(|c| trace.column(c))
+        .collect();
+    let mut out = Vec::new();
+    for (name, sig) in &scenario.signals {
+        let steps: Vec<(f64, f64, f64)> = match sig {
+            Signal::Shape(Shape::Step { t, from, to }) => vec![(*t, *from, *to)],
+            Signal::Shape(Shape::Pulses { start, width, low, high }) => {
+                start.iter().flat_map(|s| [(*s, *low, *high), (s + width, *high, *low)]).collect()
+            }
+            _ => vec![],
+        };
+        let Some(ch) = name.strip_prefix("c_ref.") else { continue };
+        let output = format!("c.{ch}");
+        let y = trace.column(&output).ok_or_else(|| format!("trace has no column {output} to measure {name} against"))?;
+        for (ts, from, to) in steps {
+            if from == to || ts >= scenario.stop_time {
+                continue;
+            }
+            let t_end = all_events.iter().copied().find(|&e| e > ts + 1e-12).unwrap_or(scenario.stop_time);
+            // the last sample before the next change: the hold segment is [ts, t_end)
+            let t_last = t.iter().copied().filter(|&x| x < t_end - 1e-12).last().unwrap_or(t_end);
+            let (rise, os, settle, fe) = step_metrics(&t, &y, ts, t_last, from, to);
+            let peak = (!v_cmd.is_empty()).then(|| {
+                let mut m: f64 = 0.0;
+                for (i, &ti) in t.iter().enumerate() {
+                    if ti >= ts && ti <= t_last {
+                        for c in &v_cmd {
+                            m = m.max(c[i].abs());
+                        }
+                    }
+                }
+                m
+            });
+            out.push(StepMetrics {
+                signal: name.clone(),
+                output: output.clone(),
+                t_step: ts,
+                t_end: t_last,
+                from,
+                to,
+                rise_time: rise,
+                overshoot_pct: os,
+                settling_time: settle,
+                final_error: fe,
+                peak_v_cmd: peak,
+            });
+        }
+    }
+    out.sort_by(|a, b| a.t_step.partial_cmp(&b.t_step).unwrap());
+    Ok(out)
+}
+
+fn opt(x: Option<f64>, prec: usize) -> String {
+    x.map(|v| format!("{v:.prec$}")).unwrap_or_else(|| "-".into())
+}
+
+/// One-screen table: one row per controller and step event.
+pub fn format_table(runs: &[(String, Vec<StepMetrics>)]) -> String {
+    let mut s = String::new();
+    s.push_str(&format!(
+        "{:<8} {:<14} {:>6} {:>15} {:>9} {:>10} {:>10} {:>11} {:>11}\n",
+        "ctrl", "step", "t (s)", "from -> to", "rise (s)", "overshoot", "settle (s)", "end error", "peak |v_cmd|"
+    ));
+    for (name, ms) in runs {
+        for m in ms {
+            let deg = m.signal.ends_with("theta_c") || m.signal.ends_with("phi1") || m.signal.ends_with("phi2");
+            let (f, t, e) = if deg { (m.from.to_degrees(), m.to.to_degrees(), m.final_error.to_degrees()) } else { (m.from, m.to, m.final_error) };
+            let unit = if deg { "deg" } else { "m" };
+            s.push_str(&format!(
+                "{:<8} {:<14} {:>6.2} {:>11} {unit:<3} {:>9} {:>9.1}% {:>10} {:>7.3} {unit:<3} {:>11}\n",
+                name,
+                m.signal,
+                m.t_step,
+                format!("{f:.0} -> {t:.0}"),
+                opt(m.rise_time, 3),
+                m.overshoot_pct,
+                opt(m.settling_time, 2),
+                e,
+                opt(m.peak_v_cmd, 3),
+            ));
+        }
+    }
+    s
+}
