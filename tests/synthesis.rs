@@ -238,3 +238,25 @@ fn pi_rise_time_matches_lpv1() {
     let t_pi = rise_time(&step_response(&a, &b, &c, 20.0, 1e-3), 1.0).unwrap();
     assert!((t_pi - t_lpv).abs() / t_lpv < 0.01, "PI rise {t_pi} s vs LPV1 {t_lpv} s");
 }
+
+/// The preset artifacts committed under controllers/ (what the shipped FMUs contain) still
+/// pass the independent verification on their whole design grid, and were made from the
+/// design files as they are now.
+#[test]
+fn committed_preset_artifacts_verify_and_match_their_designs() {
+    use cluster_lpv::lpv::artifact::{Artifact, ControllerData};
+    use sha2::Digest;
+    for name in ["lpv1", "lpv2", "pi"] {
+        let text = std::fs::read_to_string(root().join(format!("controllers/{name}.controller.json"))).unwrap();
+        let a = Artifact::from_json(&text).unwrap();
+        let design = std::fs::read(root().join(format!("designs/{name}.toml"))).unwrap();
+        let hash: String = sha2::Sha256::digest(&design).iter().map(|b| format!("{b:02x}")).collect();
+        assert_eq!(a.design_hash, hash, "controllers/{name}.controller.json is stale: re-run synth for designs/{name}.toml");
+        if let ControllerData::Lpv(l) = &a.controller {
+            let mut k = l.controller().unwrap();
+            let check = verify::check_grid(&mut k, &l.grid, &mut |_, _| {}).unwrap();
+            assert!(check.passed(), "{name}: worst eq. (27) eigenvalue {:e}", check.worst_eq27.eq27_max_eig);
+            assert_eq!(check.points, 70);
+        }
+    }
+}

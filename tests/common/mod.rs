@@ -18,6 +18,10 @@ pub fn fmu_dir() -> &'static PathBuf {
             &dir,
         )
         .expect("package TwoRoverPlant.fmu");
+        for name in PRESETS {
+            let text = std::fs::read_to_string(artifact_path(name)).expect("preset artifact is committed");
+            cluster_lpv::models::controller::export(&text, &runtime, &dir).expect("export the controller FMU");
+        }
         dir
     })
 }
@@ -31,4 +35,21 @@ pub const CLUSTER: [&str; 6] = ["xc", "yc", "theta_c", "d", "phi1", "phi2"];
 
 pub fn names(prefix: &str, parts: &[&str]) -> Vec<String> {
     parts.iter().map(|p| format!("{prefix}.{p}")).collect()
+}
+
+/// The preset controllers committed under controllers/.
+pub const PRESETS: [&str; 3] = ["lpv1", "lpv2", "pi"];
+
+pub fn artifact_path(name: &str) -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("controllers").join(format!("{name}.controller.json"))
+}
+
+/// `ClusterLpv_<NAME>.fmu` of a preset (`lpv1`, `lpv2`, `pi`).
+pub fn controller_fmu(name: &str) -> PathBuf {
+    fmu_dir().join(format!("ClusterLpv_{}.fmu", name.to_uppercase()))
+}
+
+pub fn scenario(name: &str) -> cluster_lpv::cosim::Scenario {
+    let p = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("scenarios").join(format!("{name}.toml"));
+    cluster_lpv::cosim::Scenario::load(&p).expect("scenario loads")
 }
