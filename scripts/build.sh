@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Builds the command-line tool (with synthesis) and the FMU runtime (without BLAS), then
-# packages the FMUs into dist/.
+# packages the plant FMU and the controller FMUs of the preset artifacts (controllers/) into dist/.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 echo "== cargo build (cluster-lpv tool)"
@@ -8,4 +8,7 @@ cargo build --release --bins
 echo "== cargo build (FMU runtime, no BLAS)"
 bash scripts/build-runtime.sh
 echo "== package FMUs into dist/"
-./target/release/cluster-lpv build-fmus --out dist
+./target/release/cluster-lpv build-fmus --out dist \
+  --controller controllers/lpv1.controller.json \
+  --controller controllers/lpv2.controller.json \
+  --controller controllers/pi.controller.json

@@ -1,19 +1,27 @@
 #!/usr/bin/env bash
-# The README's main command: installs what it needs, builds the FMUs, synthesises the paper's
-# controllers (reusing artifacts whose design hash matches) and shows that the paper's own
-# heading grid is infeasible.
+# The README's main command: installs what it needs; synthesises the paper's controllers
+# (reusing the committed artifacts in controllers/ whose design hash matches); shows that the
+# paper's own heading grid is infeasible; exports the four FMUs into dist/; runs LPV1 vs PI and
+# LPV2 vs PI natively over the paper's scenario; writes traces, the summary table and the
+# paper's Figs. 3-8 into out/.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
-bash scripts/build.sh
+echo "== cargo build (cluster-lpv tool)"
+cargo build --release --bins
 mkdir -p out
 for d in lpv1 lpv2 pi; do
-  ./target/release/cluster-lpv synth --design "designs/$d.toml" --out "out/$d.controller.json" --reuse
+  ./target/release/cluster-lpv synth --design "designs/$d.toml" --out "controllers/$d.controller.json" --reuse
 done
 echo "== the paper's literal grid (-180..180 deg) must be reported infeasible:"
 if ./target/release/cluster-lpv synth --design designs/paper-grid.toml --out out/paper-grid.controller.json; then
   echo "ERROR: the paper grid was reported feasible" >&2
   exit 1
 fi
+bash scripts/build.sh
 echo "== validate the FMUs with fmpy"
 CLUSTER_LPV_DIST="$PWD/dist" .venv/bin/cluster-lpv-harness info
+echo "== the paper's scenario, natively: LPV1, LPV2 and the PI, each with the plant"
+./target/release/cluster-lpv paper --dist dist --scenario scenarios/paper.toml --out out
+echo "== figures (the paper's Figs. 3-8)"
+.venv/bin/cluster-lpv-harness figures --traces out --out out
