@@ -105,6 +105,16 @@ pub fn eigenvalues(a: &DMatrix<f64>) -> Option<Vec<Complex<f64>>> {
 pub fn balance(a: &DMatrix<f64>) -> DMatrix<f64> {
     let n = a.nrows();
     let mut b = a.clone();
+    let mut d = vec![1.0; n];
+    balance_in_place(n, b.as_mut_slice(), &mut d);
+    b
+}
+
+/// [`balance`] on a column-major `n x n` buffer, in place, allocation-free; `scale` is
+/// multiplied by the `D` applied (`A_balanced = D^-1 A D`); start it at ones.
+pub fn balance_in_place(n: usize, a: &mut [f64], scale: &mut [f64]) {
+    debug_assert_eq!(a.len(), n * n);
+    let at = |i: usize, j: usize| i + j * n;
     for _ in 0..100 {
         let mut converged = true;
         for i in 0..n {
@@ -112,8 +122,8 @@ pub fn balance(a: &DMatrix<f64>) -> DMatrix<f64> {
             let mut r = 0.0;
             for j in 0..n {
                 if j != i {
-                    c += b[(j, i)].abs();
-                    r += b[(i, j)].abs();
+                    c += a[at(j, i)].abs();
+                    r += a[at(i, j)].abs();
                 }
             }
             if c == 0.0 || r == 0.0 {
@@ -134,9 +144,10 @@ pub fn balance(a: &DMatrix<f64>) -> DMatrix<f64> {
             }
             if (cc + rr) < 0.95 * s {
                 converged = false;
+                scale[i] *= f;
                 for j in 0..n {
-                    b[(i, j)] /= f;
-                    b[(j, i)] *= f;
+                    a[at(i, j)] /= f;
+                    a[at(j, i)] *= f;
                 }
             }
         }
@@ -144,7 +155,6 @@ pub fn balance(a: &DMatrix<f64>) -> DMatrix<f64> {
             break;
         }
     }
-    b
 }
 
 /// Spectral abscissa `max Re(lambda(A))` (`+inf` if the eigenvalues do not converge).

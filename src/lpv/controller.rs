@@ -129,12 +129,14 @@ impl CentralController {
         self.z.gemm(1.0, &g.d12, &out.ck, 1.0);
         // A^ = -A' - (t1 + C1' (C1 R + D12 C^)) / gamma
         g.a.transpose_to(&mut self.a_hat);
-        for (x, t) in self.a_hat.iter_mut().zip(self.t1.iter()) {
+        for (x, t) in self.a_hat.as_mut_slice().iter_mut().zip(self.t1.as_slice()) {
             *x = -*x - gi * t;
         }
         self.a_hat.gemm_tr(-gi, &g.c1, &self.z, 1.0);
         // tmp = A^ - B^ C2 R - S B2 C^ - S A R
-        self.a_hat -= &self.bc2r;
+        for (x, t) in self.a_hat.as_mut_slice().iter_mut().zip(self.bc2r.as_slice()) {
+            *x -= t;
+        }
         self.a_hat.gemm(-1.0, &self.sb2, &out.ck, 1.0);
         self.tmp.gemm(1.0, &g.a, &self.r, 0.0); // A R
         let (s, tmp) = (&self.s, &self.tmp);
@@ -177,6 +179,10 @@ pub struct LpvController {
     parts: Vec<(Subsystem, CentralController)>,
     plants: Vec<GenPlant>,
     kmats: Vec<ControllerMatrices>,
+    /// The plant each part's `kmats` were computed for, and whether the last
+    /// [`LpvController::evaluate_parts`] changed them.
+    evaluated: Vec<Option<GenPlant>>,
+    changed: Vec<bool>,
     t_v: nalgebra::Matrix6<f64>,
 }
 
@@ -201,12 +207,15 @@ impl LpvController {
             plants.push(g);
             kmats.push(ControllerMatrices::zeros_sized(n, sub.size(), sub.size()));
         }
+        let np = parts.len();
         Ok(LpvController {
             model: model.clone(),
             gamma,
             parts,
             plants,
             kmats,
+            evaluated: vec![None; np],
+            changed: vec![true; np],
             t_v: robot_transform(),
         })
     }
@@ -230,13 +239,38 @@ impl LpvController {
     }
 
     /// Each subsystem's controller at `rho = (d, theta_c)`, from its cluster-error channels to
-    /// its transformed robot channels `u~` (see [`Subsystem::channels`]). Allocates nothing.
+    /// its transformed robot channels `u~` (see [`Subsystem::channels`]). A part whose plant
+    /// did not change (the centre never depends on the heading, nor on `d` when the weights
+    /// are constant) is not recomputed; [`Self::last_changed`] says which were. Allocates
+    /// nothing after the first call.
     pub fn evaluate_parts(&mut self, d: f64, thc: f64) -> Result<&[ControllerMatrices], crate::cluster::KinematicsError> {
         for (k, (sub, cc)) in self.parts.iter_mut().enumerate() {
             self.model.fill_subsystem(*sub, d, thc, &mut self.plants[k])?;
-            cc.evaluate(&self.plants[k], &mut self.kmats[k]);
+            let same = self.evaluated[k].as_ref() == Some(&self.plants[k]);
+            self.changed[k] = !same;
+            if !same {
+                cc.evaluate(&self.plants[k], &mut self.kmats[k]);
+                match &mut self.evaluated[k] {
+                    Some(g) => {
+                        for (dst, src) in [(&mut g.a, &self.plants[k].a), (&mut g.c1, &self.plants[k].c1), (&mut g.b1, &self.plants[k].b1), (&mut g.b2, &self.plants[k].b2), (&mut g.c2, &self.plants[k].c2)] {
+                            dst.copy_from(src);
+                        }
+                    }
+                    slot => *slot = Some(self.plants[k].clone()),
+                }
+            }
         }
         Ok(&self.kmats)
+    }
+
+    /// The parts' matrices as the last [`Self::evaluate_parts`] left them.
+    pub fn evaluate_parts_cached(&self) -> &[ControllerMatrices] {
+        &self.kmats
+    }
+
+    /// Which parts the last [`Self::evaluate_parts`] recomputed.
+    pub fn last_changed(&self) -> &[bool] {
+        &self.changed
     }
 
     /// `K(rho)` at `rho = (d, theta_c)`, into `out` (24 states, from `e` to `v_cmd`).
@@ -250,6 +284,7 @@ impl LpvController {
         for (k, (sub, cc)) in self.parts.iter_mut().enumerate() {
             self.model.fill_subsystem(*sub, d, thc, &mut self.plants[k])?;
             cc.evaluate(&self.plants[k], &mut self.kmats[k]);
+            self.evaluated[k] = None; // kmats now hold this rho, not evaluate_parts' cache
             let km = &self.kmats[k];
             let (rows, cols) = sub.channels();
             let n = km.ak.nrows();

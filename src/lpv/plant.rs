@@ -235,25 +235,35 @@ impl DesignModel {
         let jt = transformed_jacobian(d, thc)?;
         let (rows, cols) = sub.channels();
         self.fill(d, |r, c| jt[(rows[r], cols[c])], g);
-        // x = T x~ with T diagonal: A~ = T^-1 A T, B~ = T^-1 B, C~ = C T.
+        // x = T x~ with T diagonal: A~ = T^-1 A T, B~ = T^-1 B, C~ = C T (column-major slices:
+        // this runs at every controller evaluation).
         let m = rows.len();
-        let t = |i: usize| STATE_SCALING[i / m];
         let n = 4 * m;
-        for i in 0..n {
-            for j in 0..n {
-                g.a[(i, j)] *= t(j) / t(i);
+        let t = |i: usize| STATE_SCALING[i / m];
+        let mut ti = [0.0; 24];
+        for (i, x) in ti.iter_mut().enumerate().take(n) {
+            *x = 1.0 / t(i);
+        }
+        for (j, col) in g.a.as_mut_slice().chunks_exact_mut(n).enumerate() {
+            let tj = t(j);
+            for (x, r) in col.iter_mut().zip(&ti) {
+                *x *= tj * r;
             }
-            for j in 0..g.b1.ncols() {
-                g.b1[(i, j)] /= t(i);
+        }
+        for b in [&mut g.b1, &mut g.b2] {
+            for col in b.as_mut_slice().chunks_exact_mut(n) {
+                for (x, r) in col.iter_mut().zip(&ti) {
+                    *x *= r;
+                }
             }
-            for j in 0..g.b2.ncols() {
-                g.b2[(i, j)] /= t(i);
-            }
-            for k in 0..g.c1.nrows() {
-                g.c1[(k, i)] *= t(i);
-            }
-            for k in 0..g.c2.nrows() {
-                g.c2[(k, i)] *= t(i);
+        }
+        for c in [&mut g.c1, &mut g.c2] {
+            let rows = c.nrows();
+            for (i, col) in c.as_mut_slice().chunks_exact_mut(rows).enumerate() {
+                let ti = t(i);
+                for x in col {
+                    *x *= ti;
+                }
             }
         }
         Ok(())

@@ -8,7 +8,7 @@
 //! x_K(t+h) = Phi x_K(t) + Gamma e,     [Phi Gamma; 0 I] = exp([A_K B_K; 0 0] h)
 //! ```
 //!
-//! (Van Loan's augmented exponential; nalgebra's scaling-and-squaring Pade `exp`). It is stable
+//! (Van Loan's augmented exponential; balanced scaling-and-squaring Pade, [`super::expm`]). It is stable
 //! and accurate for any `h`, also far beyond the controller's fastest time constant (about
 //! 1.4 ms for the paper's designs): the discrete poles are `exp(lambda h)`.
 //!
@@ -26,61 +26,41 @@
 use super::controller::LpvController;
 use super::plant::Subsystem;
 use crate::cluster::KinematicsError;
-use nalgebra::{DMatrix, DVector, SMatrix};
+use super::expm::Expm;
+use nalgebra::{DMatrix, DVector};
 
 /// Default scheduling tolerance (relative in `d`, radians in `theta_c`).
 pub const DEFAULT_RHO_TOLERANCE: f64 = 1e-4;
 
-/// `Phi = exp(A h)`, `Gamma = int_0^h exp(A s) ds B` from one augmented exponential of a
-/// fixed size `n + m`, on the stack (nalgebra's `exp` needs a concrete dimension).
-macro_rules! zoh_static {
-    ($name:ident, $nm:literal) => {
-        fn $name(a: &DMatrix<f64>, b: &DMatrix<f64>, h: f64, phi: &mut DMatrix<f64>, gam: &mut DMatrix<f64>) {
-            let (n, m) = (a.nrows(), b.ncols());
-            debug_assert_eq!(n + m, $nm);
-            let mut aug = SMatrix::<f64, $nm, $nm>::zeros();
-            for j in 0..n {
-                for i in 0..n {
-                    aug[(i, j)] = a[(i, j)] * h;
-                }
-            }
-            for j in 0..m {
-                for i in 0..n {
-                    aug[(i, n + j)] = b[(i, j)] * h;
-                }
-            }
-            let e = aug.exp();
-            for j in 0..n {
-                for i in 0..n {
-                    phi[(i, j)] = e[(i, j)];
-                }
-            }
-            for j in 0..m {
-                for i in 0..n {
-                    gam[(i, j)] = e[(i, n + j)];
-                }
-            }
-        }
-    };
-}
-zoh_static!(zoh_10, 10);
-zoh_static!(zoh_20, 20);
-
-/// The exact zero-order-hold pair of `x' = A x + B u` over `h` (any sizes).
-pub fn zoh(a: &DMatrix<f64>, b: &DMatrix<f64>, h: f64, phi: &mut DMatrix<f64>, gam: &mut DMatrix<f64>) {
+/// The exact zero-order-hold pair of `x' = A x + B u` over `h`, into `phi`, `gam`, using the
+/// workspace `ex` (from [`Expm::with_zero_rows`]`(n + m, n)`) and `aug`. `false` if the exponential is not finite.
+pub fn zoh_with(ex: &mut Expm, aug: &mut DMatrix<f64>, a: &DMatrix<f64>, b: &DMatrix<f64>, h: f64, phi: &mut DMatrix<f64>, gam: &mut DMatrix<f64>) -> bool {
     let (n, m) = (a.nrows(), b.ncols());
-    match n + m {
-        10 => zoh_10(a, b, h, phi, gam),
-        20 => zoh_20(a, b, h, phi, gam),
-        _ => {
-            let mut aug = DMatrix::zeros(n + m, n + m);
-            aug.view_mut((0, 0), (n, n)).copy_from(&(a * h));
-            aug.view_mut((0, n), (n, m)).copy_from(&(b * h));
-            let e = aug.exp();
-            phi.copy_from(&e.view((0, 0), (n, n)));
-            gam.copy_from(&e.view((0, n), (n, m)));
+    aug.fill(0.0);
+    for j in 0..n {
+        for i in 0..n {
+            aug[(i, j)] = a[(i, j)] * h;
         }
     }
+    for j in 0..m {
+        for i in 0..n {
+            aug[(i, n + j)] = b[(i, j)] * h;
+        }
+    }
+    match ex.compute(aug) {
+        Some(e) => {
+            phi.copy_from(&e.view((0, 0), (n, n)));
+            gam.copy_from(&e.view((0, n), (n, m)));
+            phi.iter().chain(gam.iter()).all(|x| x.is_finite())
+        }
+        None => false,
+    }
+}
+
+/// [`zoh_with`] with fresh buffers.
+pub fn zoh(a: &DMatrix<f64>, b: &DMatrix<f64>, h: f64, phi: &mut DMatrix<f64>, gam: &mut DMatrix<f64>) -> bool {
+    let nm = a.nrows() + b.ncols();
+    zoh_with(&mut Expm::with_zero_rows(nm, a.nrows()), &mut DMatrix::zeros(nm, nm), a, b, h, phi, gam)
 }
 
 #[derive(Debug, Clone)]
@@ -95,6 +75,10 @@ struct Part {
     x: DVector<f64>,
     xn: DVector<f64>,
     e: DVector<f64>,
+    expm: Expm,
+    aug: DMatrix<f64>,
+    /// `h` at which this part's `Phi, Gamma` are valid (None: stale).
+    zoh_h: Option<f64>,
 }
 
 #[derive(Debug, Clone, PartialEq)]
@@ -149,6 +133,9 @@ impl SampledLpv {
                     x: DVector::zeros(n),
                     xn: DVector::zeros(n),
                     e: DVector::zeros(m),
+                    expm: Expm::with_zero_rows(n + m, n),
+                    aug: DMatrix::zeros(n + m, n + m),
+                    zoh_h: None,
                 }
             })
             .collect();
@@ -189,7 +176,7 @@ impl SampledLpv {
         self.rho_k
     }
 
-    /// How many times `K(rho)` was evaluated and how many exponentials were computed.
+    /// How many times `K(rho)` was evaluated and how many subsystem exponentials were computed.
     pub fn counts(&self) -> (u64, u64) {
         (self.evaluations, self.discretisations)
     }
@@ -203,11 +190,16 @@ impl SampledLpv {
                 return Ok(false);
             }
         }
-        let mats = self.ctrl.evaluate_parts(d, thc).map_err(SampledError::Schedule)?;
-        for (p, k) in self.parts.iter_mut().zip(mats) {
-            p.ak.copy_from(&k.ak);
-            p.bk.copy_from(&k.bk);
-            p.ck.copy_from(&k.ck);
+        self.ctrl.evaluate_parts(d, thc).map_err(SampledError::Schedule)?;
+        let changed = self.ctrl.last_changed().to_vec();
+        let mats = self.ctrl.evaluate_parts_cached();
+        for ((p, k), ch) in self.parts.iter_mut().zip(mats).zip(changed) {
+            if ch {
+                p.ak.copy_from(&k.ak);
+                p.bk.copy_from(&k.bk);
+                p.ck.copy_from(&k.ck);
+                p.zoh_h = None;
+            }
         }
         self.rho_k = Some((d, thc));
         self.zoh_h = None;
@@ -243,13 +235,17 @@ impl SampledLpv {
         }
         if self.zoh_h != Some(h) {
             for p in &mut self.parts {
-                zoh(&p.ak, &p.bk, h, &mut p.phi, &mut p.gam);
-                if !(p.phi.iter().all(|v| v.is_finite()) && p.gam.iter().all(|v| v.is_finite())) {
-                    return Err(SampledError::NotFinite(format!("the discretisation over h = {h} s is not finite")));
+                if p.zoh_h != Some(h) {
+                    if !zoh_with(&mut p.expm, &mut p.aug, &p.ak, &p.bk, h, &mut p.phi, &mut p.gam) {
+                        p.zoh_h = None;
+                        self.zoh_h = None;
+                        return Err(SampledError::NotFinite(format!("the discretisation over h = {h} s is not finite")));
+                    }
+                    p.zoh_h = Some(h);
+                    self.discretisations += 1;
                 }
             }
             self.zoh_h = Some(h);
-            self.discretisations += 1;
         }
         for p in &mut self.parts {
             for (ii, &ch) in p.inputs.iter().enumerate() {
@@ -274,3 +270,4 @@ impl SampledLpv {
         }
     }
 }
+

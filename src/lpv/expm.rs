@@ -1,0 +1,355 @@
+//! The matrix exponential for the controller's zero-order-hold discretisation, in reusable
+//! buffers: balancing (exact power-of-two similarity, Parlett & Reinsch), then Higham's
+//! scaling and squaring with the [m/m] Pade approximant chosen from the 1-norm (N. J. Higham,
+//! "The scaling and squaring method for the matrix exponential revisited", SIAM J. Matrix Anal.
+//! Appl. 26(4), 2005, algorithm 2.3).
+//!
+//! Why not nalgebra's `exp`: it is the 2009 variant whose exact-norm estimates of `A^4, A^6,
+//! A^8` cost several extra products, it allocates, and with static sizes it multiplies without
+//! the blocked kernels (about 6 us per 20 x 20 product against 0.8 us for `gemm`). Balancing
+//! cuts the norm of our controllers about tenfold, so one exponential over 1 ms is a degree-9
+//! approximant without squaring. `tests` checks it against nalgebra's `exp`.
+
+use nalgebra::DMatrix;
+
+// Pade coefficients b_k (Higham 2005, eq. 2.7 / table 2.1) and the 1-norm bounds theta_m below
+// which the [m/m] approximant is accurate to double precision.
+const PADE3: [f64; 4] = [120.0, 60.0, 12.0, 1.0];
+const PADE5: [f64; 6] = [30240.0, 15120.0, 3360.0, 420.0, 30.0, 1.0];
+const PADE7: [f64; 8] = [17297280.0, 8648640.0, 1995840.0, 277200.0, 25200.0, 1512.0, 56.0, 1.0];
+const PADE9: [f64; 10] = [
+    17643225600.0, 8821612800.0, 2075673600.0, 302702400.0, 30270240.0, 2162160.0, 110880.0, 3960.0, 90.0, 1.0,
+];
+const PADE13: [f64; 14] = [
+    64764752532480000.0, 32382376266240000.0, 7771770303897600.0, 1187353796428800.0, 129060195264000.0,
+    10559470521600.0, 670442572800.0, 33522128640.0, 1323241920.0, 40840800.0, 960960.0, 16380.0, 182.0, 1.0,
+];
+const THETA: [(usize, f64); 4] = [(3, 1.495585217958292e-2), (5, 2.539398330063230e-1), (7, 9.504178996162932e-1), (9, 2.097847961257068)];
+const THETA13: f64 = 5.371920351148152;
+
+/// Buffers for `exp` of `n x n` matrices.
+#[derive(Debug, Clone)]
+pub struct Expm {
+    n: usize,
+    a: DMatrix<f64>,
+    a2: DMatrix<f64>,
+    a4: DMatrix<f64>,
+    a6: DMatrix<f64>,
+    pow: DMatrix<f64>,
+    u: DMatrix<f64>,
+    v: DMatrix<f64>,
+    w: DMatrix<f64>,
+    x: DMatrix<f64>,
+    scale: Vec<f64>,
+    /// Rows `top..` of the argument are zero (Van Loan's augmented matrix `[A B; 0 0]`): the
+    /// Pade denominator is block triangular and only its `top x top` block is factorised.
+    top: usize,
+    p: DMatrix<f64>,
+    rhs: DMatrix<f64>,
+}
+
+// On the contiguous storage: nalgebra's element iterators do not vectorise.
+fn add_scaled(dst: &mut DMatrix<f64>, src: &DMatrix<f64>, c: f64) {
+    for (d, s) in dst.as_mut_slice().iter_mut().zip(src.as_slice()) {
+        *d += c * s;
+    }
+}
+
+fn add_identity(dst: &mut DMatrix<f64>, c: f64) {
+    for i in 0..dst.nrows() {
+        dst[(i, i)] += c;
+    }
+}
+
+impl Expm {
+    pub fn new(n: usize) -> Self {
+        Self::with_zero_rows(n, n)
+    }
+
+    /// For arguments whose rows `top..n` are zero, e.g. `[A B; 0 0]` with `A` of size `top`.
+    pub fn with_zero_rows(n: usize, top: usize) -> Self {
+        assert!(top <= n);
+        let z = || DMatrix::zeros(n, n);
+        Expm {
+            n,
+            a: z(),
+            a2: z(),
+            a4: z(),
+            a6: z(),
+            pow: z(),
+            u: z(),
+            v: z(),
+            w: z(),
+            x: z(),
+            scale: vec![1.0; n],
+            top,
+            p: DMatrix::zeros(top, top),
+            rhs: DMatrix::zeros(top, n),
+        }
+    }
+
+    /// `exp(m)`, or `None` if `m` is not finite or the Pade denominator is singular.
+    pub fn compute(&mut self, m: &DMatrix<f64>) -> Option<&DMatrix<f64>> {
+        let n = self.n;
+        assert_eq!(m.shape(), (n, n));
+        if m.rows(self.top, n - self.top).iter().any(|&x| x != 0.0) {
+            return None; // not the structure this workspace was made for
+        }
+        // Balance, warm-started from the previous call's scaling (the controller changes
+        // little between calls, so one or two sweeps suffice).
+        if !self.scale.iter().all(|s| s.is_finite() && *s > 0.0) {
+            self.scale.fill(1.0);
+        }
+        for (j, (dst, src)) in self.a.as_mut_slice().chunks_exact_mut(n).zip(m.as_slice().chunks_exact(n)).enumerate() {
+            let sj = self.scale[j];
+            for ((d, s), si) in dst.iter_mut().zip(src).zip(&self.scale) {
+                *d = s * sj / si;
+            }
+        }
+        super::analysis::balance_in_place(n, self.a.as_mut_slice(), &mut self.scale);
+        let norm = self.a.as_slice().chunks_exact(n).map(|c| c.iter().map(|x| x.abs()).sum::<f64>()).fold(0.0, f64::max);
+        if !norm.is_finite() {
+            return None;
+        }
+        self.a2.gemm(1.0, &self.a, &self.a, 0.0);
+        let mut squarings = 0;
+        if let Some(&(deg, _)) = THETA.iter().find(|(_, t)| norm <= *t) {
+            let b: &[f64] = match deg {
+                3 => &PADE3,
+                5 => &PADE5,
+                7 => &PADE7,
+                _ => &PADE9,
+            };
+            // U = A sum_{k even} b_{k+1} A^k, V = sum_{k even} b_k A^k
+            self.w.fill(0.0); // sum for U before the final product with A
+            self.v.fill(0.0);
+            self.pow.fill(0.0);
+            add_identity(&mut self.pow, 1.0);
+            let mut k = 0;
+            loop {
+                add_scaled(&mut self.v, &self.pow, b[k]);
+                add_scaled(&mut self.w, &self.pow, b[k + 1]);
+                if k + 2 > deg {
+                    break;
+                }
+                self.x.gemm(1.0, &self.pow, &self.a2, 0.0);
+                std::mem::swap(&mut self.x, &mut self.pow);
+                k += 2;
+            }
+            self.u.gemm(1.0, &self.a, &self.w, 0.0);
+        } else {
+            squarings = ((norm / THETA13).log2().ceil()).max(0.0) as u32;
+            let sc = 0.5f64.powi(squarings as i32);
+            self.a.as_mut_slice().iter_mut().for_each(|x| *x *= sc);
+            self.a2.as_mut_slice().iter_mut().for_each(|x| *x *= sc * sc);
+            self.a4.gemm(1.0, &self.a2, &self.a2, 0.0);
+            self.a6.gemm(1.0, &self.a4, &self.a2, 0.0);
+            let b = &PADE13;
+            // U = A [A6 (b13 A6 + b11 A4 + b9 A2) + b7 A6 + b5 A4 + b3 A2 + b1 I]
+            self.pow.fill(0.0);
+            add_scaled(&mut self.pow, &self.a6, b[13]);
+            add_scaled(&mut self.pow, &self.a4, b[11]);
+            add_scaled(&mut self.pow, &self.a2, b[9]);
+            self.w.gemm(1.0, &self.a6, &self.pow, 0.0);
+            add_scaled(&mut self.w, &self.a6, b[7]);
+            add_scaled(&mut self.w, &self.a4, b[5]);
+            add_scaled(&mut self.w, &self.a2, b[3]);
+            add_identity(&mut self.w, b[1]);
+            self.u.gemm(1.0, &self.a, &self.w, 0.0);
+            // V = A6 (b12 A6 + b10 A4 + b8 A2) + b6 A6 + b4 A4 + b2 A2 + b0 I
+            self.pow.fill(0.0);
+            add_scaled(&mut self.pow, &self.a6, b[12]);
+            add_scaled(&mut self.pow, &self.a4, b[10]);
+            add_scaled(&mut self.pow, &self.a2, b[8]);
+            self.v.gemm(1.0, &self.a6, &self.pow, 0.0);
+            add_scaled(&mut self.v, &self.a6, b[6]);
+            add_scaled(&mut self.v, &self.a4, b[4]);
+            add_scaled(&mut self.v, &self.a2, b[2]);
+            add_identity(&mut self.v, b[0]);
+        }
+        // (V - U) X = V + U
+        for ((w, x), (v, u)) in self.w.as_mut_slice().iter_mut().zip(self.x.as_mut_slice().iter_mut()).zip(self.v.as_slice().iter().zip(self.u.as_slice())) {
+            *w = v - u;
+            *x = v + u;
+        }
+        let t = self.top;
+        if t == n {
+            if !lu_solve_in_place(&mut self.w, &mut self.x) {
+                return None;
+            }
+        } else {
+            // With rows t.. of the argument zero, U's are zero and V's are b0 [0 I], so
+            // V - U = [P Q; 0 b0 I], V + U = [R1 R2; 0 b0 I] and X = [P^-1 R1, P^-1 (R2 - Q); 0 I].
+            self.p.copy_from(&self.w.view((0, 0), (t, t)));
+            self.rhs.copy_from(&self.x.view((0, 0), (t, n)));
+            for j in t..n {
+                for i in 0..t {
+                    self.rhs[(i, j)] -= self.w[(i, j)];
+                }
+            }
+            if !lu_solve_in_place(&mut self.p, &mut self.rhs) {
+                return None;
+            }
+            self.x.view_mut((0, 0), (t, n)).copy_from(&self.rhs);
+            self.x.view_mut((t, 0), (n - t, n)).fill(0.0);
+            for j in t..n {
+                self.x[(j, j)] = 1.0;
+            }
+        }
+        for _ in 0..squarings {
+            self.pow.gemm(1.0, &self.x, &self.x, 0.0);
+            std::mem::swap(&mut self.pow, &mut self.x);
+        }
+        // exp(A) = D exp(D^-1 A D) D^-1
+        for (j, col) in self.x.as_mut_slice().chunks_exact_mut(n).enumerate() {
+            let sj = 1.0 / self.scale[j]; // powers of two: exact
+            for (x, si) in col.iter_mut().zip(&self.scale) {
+                *x *= si * sj;
+            }
+        }
+        Some(&self.x)
+    }
+}
+
+/// Solves `A X = B` in place (`A` is overwritten by its LU factors, `B` by `X`); partial
+/// pivoting, column-oriented on the column-major storage. `false` if `A` is singular.
+pub fn lu_solve_in_place(a: &mut DMatrix<f64>, b: &mut DMatrix<f64>) -> bool {
+    let n = a.nrows();
+    let m = b.ncols();
+    let a = a.as_mut_slice();
+    let b = b.as_mut_slice();
+    for k in 0..n {
+        let col = &a[k * n..(k + 1) * n];
+        let (mut p, mut best) = (k, col[k].abs());
+        for (i, v) in col.iter().enumerate().skip(k + 1) {
+            if v.abs() > best {
+                best = v.abs();
+                p = i;
+            }
+        }
+        if best == 0.0 || !best.is_finite() {
+            return false;
+        }
+        if p != k {
+            for j in 0..n {
+                a.swap(k + j * n, p + j * n);
+            }
+            for j in 0..m {
+                b.swap(k + j * n, p + j * n);
+            }
+        }
+        let (head, tail) = a.split_at_mut((k + 1) * n);
+        let colk = &mut head[k * n..];
+        let inv = 1.0 / colk[k];
+        for v in &mut colk[k + 1..] {
+            *v *= inv;
+        }
+        let lk = &colk[k + 1..];
+        for cj in tail.chunks_exact_mut(n) {
+            let akj = cj[k];
+            if akj != 0.0 {
+                for (x, l) in cj[k + 1..].iter_mut().zip(lk) {
+                    *x -= l * akj;
+                }
+            }
+        }
+        for bj in b.chunks_exact_mut(n) {
+            let bkj = bj[k];
+            if bkj != 0.0 {
+                for (x, l) in bj[k + 1..].iter_mut().zip(lk) {
+                    *x -= l * bkj;
+                }
+            }
+        }
+    }
+    for bj in b.chunks_exact_mut(n) {
+        for k in (0..n).rev() {
+            let colk = &a[k * n..k * n + k + 1];
+            let xk = bj[k] / colk[k];
+            bj[k] = xk;
+            if xk != 0.0 {
+                for (x, u) in bj[..k].iter_mut().zip(&colk[..k]) {
+                    *x -= u * xk;
+                }
+            }
+        }
+    }
+    true
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Against nalgebra's `exp` (an independent implementation, the 2009 variant), over norms
+    /// that select every branch, squaring included.
+    #[test]
+    fn matches_nalgebra_on_every_branch() {
+        let mut seed = 12345u64;
+        let mut rnd = || {
+            seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            ((seed >> 11) as f64 / (1u64 << 53) as f64) - 0.5
+        };
+        let mut ex = Expm::new(20);
+        let mut branches = std::collections::BTreeSet::new();
+        for &scale in &[1e-7, 1e-6, 1e-5, 1e-4, 1e-3, 1e-2, 0.05, 0.1, 0.5, 1.0, 3.0, 10.0] {
+            let mut a = DMatrix::zeros(20, 20);
+            for j in 0..20 {
+                for i in 0..20 {
+                    // badly scaled rows and columns, like the controllers
+                    a[(i, j)] = rnd() * scale * 10f64.powi((i as i32 % 4) - (j as i32 % 3));
+                }
+                a[(j, j)] -= scale * 5.0; // keep exp(a) finite
+            }
+            let theirs = a.clone().exp();
+            let ours = ex.compute(&a).unwrap().clone();
+            let err = (&ours - &theirs).abs().max() / theirs.abs().max().max(1e-300);
+            assert!(err < 1e-11, "scale {scale}: relative difference {err:e}");
+            let mut b = a.clone();
+            let mut d = vec![1.0; 20];
+            super::super::analysis::balance_in_place(20, b.as_mut_slice(), &mut d);
+            let norm = (0..20).map(|j| b.column(j).iter().map(|x| x.abs()).sum::<f64>()).fold(0.0, f64::max);
+            branches.insert(THETA.iter().find(|(_, t)| norm <= *t).map(|(m, _)| *m).unwrap_or(13));
+        }
+        assert!(branches.len() >= 4, "branches exercised: {branches:?}");
+    }
+
+    /// The block-triangular path gives the same exponential as the general one.
+    #[test]
+    fn zero_rows_structure_is_exploited_exactly() {
+        let (n, m) = (16, 4);
+        let mut aug = DMatrix::zeros(n + m, n + m);
+        for j in 0..n + m {
+            for i in 0..n {
+                aug[(i, j)] = (((i * 7 + j * 13) % 17) as f64 - 8.0) * 0.05 * if j < n { 10f64.powi(i as i32 % 3 - 1) } else { 1.0 };
+            }
+        }
+        for &s in &[1e-3, 0.3, 2.0, 30.0] {
+            let a = &aug * s;
+            let full = Expm::new(n + m).compute(&a).unwrap().clone();
+            let mut blk = Expm::with_zero_rows(n + m, n);
+            let b = blk.compute(&a).unwrap().clone();
+            let err = (&full - &b).abs().max() / full.abs().max();
+            assert!(err < 1e-12, "scale {s}: {err:e}");
+            // warm-started balancing: same answer on a second call
+            assert_eq!(blk.compute(&a).unwrap().clone(), b);
+        }
+        let mut bad = aug.clone();
+        bad[(n + 1, 0)] = 1.0;
+        assert!(Expm::with_zero_rows(n + m, n).compute(&bad).is_none(), "structure is checked");
+    }
+
+    #[test]
+    fn semigroup_and_zero() {
+        let a = DMatrix::from_fn(10, 10, |i, j| if i == j { -3.0 } else { ((i * 3 + j) % 5) as f64 * 0.2 - 0.4 });
+        let mut ex = Expm::new(10);
+        let e1 = ex.compute(&a).unwrap().clone();
+        let e_half = ex.compute(&(&a * 0.5)).unwrap().clone();
+        assert!((&e_half * &e_half - &e1).abs().max() < 1e-13);
+        let z = ex.compute(&DMatrix::zeros(10, 10)).unwrap().clone();
+        assert_eq!(z, DMatrix::identity(10, 10));
+        let mut bad = a.clone();
+        bad[(0, 0)] = f64::NAN;
+        assert!(ex.compute(&bad).is_none());
+    }
+}
