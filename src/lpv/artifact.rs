@@ -51,7 +51,16 @@ pub struct LpvData {
     pub pairs: Vec<PairData>,
     pub grid: Grid,
     pub scheduling_box: SchedulingBox,
+    /// The diagonal state scaling `[c, v, x_W1, x_W2]` of the subsystem coordinates in which
+    /// `R` and `S` are given ([`super::plant::STATE_SCALING`]); a reader must build the plant in
+    /// the same coordinates.
+    #[serde(default = "default_state_scaling")]
+    pub state_scaling: [f64; 4],
     pub verification: Option<VerificationSummary>,
+}
+
+fn default_state_scaling() -> [f64; 4] {
+    super::plant::STATE_SCALING
 }
 
 /// The paper's hand-tuned cluster-space PI: `v_cluster = Kp e + Ki int(e)`, `v_cmd = J^-1 v_cluster`.
@@ -121,6 +130,13 @@ impl Artifact {
                     }
                     check_finite("R", &p.r)?;
                     check_finite("S", &p.s)?;
+                }
+                if l.state_scaling != super::plant::STATE_SCALING {
+                    return Err(format!(
+                        "the artifact's Lyapunov data are in state coordinates scaled by {:?}; this build uses {:?}: re-synthesise it",
+                        l.state_scaling,
+                        super::plant::STATE_SCALING
+                    ));
                 }
                 if !(l.gamma.is_finite() && l.gamma > 0.0) {
                     return Err(format!("gamma = {} must be finite and > 0", l.gamma));

@@ -102,6 +102,7 @@ fn synth_lpv(
             .map(|s| PairData { subsystem: s.subsystem, n: s.r.nrows(), r: artifact::row_major(&s.r), s: artifact::row_major(&s.s), gamma_opt: s.gamma_opt })
             .collect(),
         grid: grid.clone(),
+        state_scaling: cluster_lpv::lpv::plant::STATE_SCALING,
         scheduling_box: {
             let (d0, d1) = grid.d_range();
             let (t0, t1) = grid.theta_range();
