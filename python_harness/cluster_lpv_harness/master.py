@@ -1,0 +1,348 @@
+"""A fixed-step co-simulation master on fmpy's FMU2Slave API, for any FMI 2.0 co-simulation
+FMUs, with the same semantics as the Rust master (`src/cosim/master.rs`), so the two give the
+same trace:
+
+- each FMU is named by its model identifier (a repeated one gets ``_2``, ...);
+- every output is connected to the input of the same name of every other FMU, unless the
+  scenario gives the connection explicitly (``connections = [["A.y", "B.u"]]``);
+- at each communication point ``t_k = t0 + k h``: set the scenario's signals, propagate the
+  connections (as many passes as there are FMUs), record one row, step every FMU.
+
+The record is a numpy structured array with the columns ``time``, the signals (sorted by name)
+and every output of every FMU (qualified ``FMU.name`` only where two FMUs share a name).
+Calls go through fmpy's low-level functions with preallocated ctypes arrays, so the master adds
+little to fmpy's own cost per call.
+"""
+
+from __future__ import annotations
+
+import ctypes
+import shutil
+import sys
+import tempfile
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+from fmpy import extract, read_model_description
+from fmpy.fmi2 import (
+    FMU2Slave,
+    fmi2Boolean,
+    fmi2CallbackAllocateMemoryTYPE,
+    fmi2CallbackFreeMemoryTYPE,
+    fmi2CallbackFunctions,
+    fmi2CallbackLoggerTYPE,
+    fmi2Integer,
+    fmi2Real,
+    fmi2ValueReference,
+)
+from fmpy.fmi1 import calloc, free
+
+from .scenario import Scenario, load_scenario
+
+
+class HarnessError(RuntimeError):
+    """A co-simulation that cannot be set up or run, with the reason."""
+
+
+@dataclass
+class Message:
+    time: float
+    fmu: str
+    status: int
+    category: str
+    message: str
+
+
+@dataclass
+class Participant:
+    name: str
+    path: Path
+    md: object
+    unzipdir: str
+    slave: FMU2Slave
+    variables: dict = field(default_factory=dict)
+
+
+@dataclass
+class RunResult:
+    trace: np.ndarray
+    messages: list[Message]
+    connections: list[str]
+
+
+class _Buffers:
+    """Preallocated value-reference and value arrays for one get or set call."""
+
+    def __init__(self, vrs, ctype):
+        self.n = len(vrs)
+        self.vr = (fmi2ValueReference * self.n)(*vrs)
+        self.val = (ctype * self.n)()
+
+
+def _base_type(v) -> str:
+    return v.type if v.type in ("Real", "Integer", "Boolean", "String") else "Integer"
+
+
+def load(paths, logging_on: bool = False) -> list[Participant]:
+    """Extracts, describes and instantiates each FMU."""
+    ps: list[Participant] = []
+    for p in paths:
+        p = Path(p)
+        if not p.is_file():
+            raise FileNotFoundError(f"no FMU at {p}")
+        md = read_model_description(str(p))
+        if md.fmiVersion != "2.0" or md.coSimulation is None:
+            raise HarnessError(f"{p}: not an FMI 2.0 co-simulation FMU")
+        ident = md.coSimulation.modelIdentifier
+        name, k = ident, 2
+        while any(q.name == name for q in ps):
+            name, k = f"{ident}_{k}", k + 1
+        unzipdir = extract(str(p), unzipdir=tempfile.mkdtemp(prefix="clpv-harness-"))
+        slave = FMU2Slave(guid=md.guid, unzipDirectory=unzipdir, modelIdentifier=ident, instanceName=name)
+        ps.append(Participant(name, p, md, unzipdir, slave, {v.name: v for v in md.modelVariables}))
+    return ps
+
+
+def _instantiate(ps: list[Participant], messages: list[Message], clock: list[float], logging_on: bool):
+    keep = []
+    for p in ps:
+        def log(env, instance, status, category, message, _p=p):
+            messages.append(
+                Message(clock[0], _p.name, status, (category or b"").decode(errors="replace"), (message or b"").decode(errors="replace"))
+            )
+
+        cb = fmi2CallbackFunctions()
+        cb.logger = fmi2CallbackLoggerTYPE(log)
+        cb.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
+        cb.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
+        try:
+            from fmpy.logging import addLoggerProxy  # formats the variadic message natively
+
+            addLoggerProxy(ctypes.byref(cb))
+        except Exception:  # pragma: no cover - fmpy ships it for linux64
+            pass
+        keep.append(cb)
+        try:
+            p.slave.instantiate(callbacks=cb, loggingOn=logging_on)
+        except Exception as e:
+            why = "; ".join(m.message for m in messages if m.fmu == p.name)
+            raise HarnessError(f"{p.name}: fmi2Instantiate failed: {e} {why}") from None
+    return keep
+
+
+def _split_end(end: str, ps: list[Participant]) -> tuple[int, str]:
+    for i, p in enumerate(ps):
+        if end.startswith(p.name + "."):
+            return i, end[len(p.name) + 1 :]
+    raise HarnessError(f"connection end '{end}' names no FMU of this run (they are: {', '.join(p.name for p in ps)})")
+
+
+def _plan(ps: list[Participant], sc: Scenario):
+    """Drives, links (grouped per FMU pair and type), parameters and record layout."""
+    drives = []  # (participant, vr, signal name)
+    for sig in sc.signals:
+        found = False
+        for i, p in enumerate(ps):
+            v = p.variables.get(sig)
+            if v is None:
+                continue
+            if v.causality != "input":
+                raise HarnessError(f"signal '{sig}': {p.name}.{sig} is not an input (causality {v.causality})")
+            if v.type != "Real":
+                raise HarnessError(f"signal '{sig}': {p.name}.{sig} is not a Real input")
+            drives.append((i, v.valueReference, sig))
+            found = True
+        if not found:
+            raise HarnessError(f"signal '{sig}' drives no input of any FMU of this run")
+    driven = {(i, s) for i, _, s in drives}
+    pairs = []  # (a, va, b, vb)
+
+    def taken(b, name):
+        return (b, name) in driven or any(pb == b and vb.name == name for _, _, pb, vb in pairs)
+
+    for frm, to in sc.connections:
+        a, an = _split_end(frm, ps)
+        b, bn = _split_end(to, ps)
+        va, vb = ps[a].variables.get(an), ps[b].variables.get(bn)
+        if va is None:
+            raise HarnessError(f"connection {frm} -> {to}: {ps[a].name} has no variable '{an}'")
+        if vb is None:
+            raise HarnessError(f"connection {frm} -> {to}: {ps[b].name} has no variable '{bn}'")
+        if va.causality != "output":
+            raise HarnessError(f"connection {frm} -> {to}: '{an}' is not an output (causality {va.causality})")
+        if vb.causality != "input":
+            raise HarnessError(f"connection {frm} -> {to}: '{bn}' is not an input (causality {vb.causality})")
+        if _base_type(va) != _base_type(vb) or va.type == "String":
+            raise HarnessError(f"connection {frm} -> {to}: incompatible types ({va.type} output to {vb.type} input)")
+        if taken(b, bn):
+            raise HarnessError(f"connection {frm} -> {to}: {to} is already driven")
+        pairs.append((a, va, b, vb))
+    if sc.auto_connect:
+        for b, pb in enumerate(ps):
+            for vb in pb.md.modelVariables:
+                if vb.causality != "input" or taken(b, vb.name):
+                    continue
+                srcs = [a for a, pa in enumerate(ps) if a != b and getattr(pa.variables.get(vb.name), "causality", None) == "output"]
+                if len(srcs) > 1:
+                    raise HarnessError(
+                        f"input {pb.name}.{vb.name} could be connected to the outputs of several FMUs "
+                        f"({', '.join(ps[a].name for a in srcs)}): give it in the scenario's connections"
+                    )
+                if srcs:
+                    a = srcs[0]
+                    va = ps[a].variables[vb.name]
+                    if _base_type(va) != _base_type(vb):
+                        raise HarnessError(f"{ps[a].name}.{vb.name} -> {pb.name}.{vb.name}: incompatible types ({va.type} output to {vb.type} input)")
+                    pairs.append((a, va, b, vb))
+    links = {}
+    names = []
+    for a, va, b, vb in pairs:
+        key = (a, b, _base_type(va))
+        links.setdefault(key, ([], []))
+        links[key][0].append(va.valueReference)
+        links[key][1].append(vb.valueReference)
+        names.append(f"{ps[a].name}.{va.name} -> {ps[b].name}.{vb.name}")
+    params = []
+    for name, value in sc.parameters.items():
+        found = False
+        for i, p in enumerate(ps):
+            v = p.variables.get(name)
+            if v is None:
+                continue
+            if v.causality != "parameter" or v.type != "Real":
+                raise HarnessError(f'parameters."{name}": {p.name}.{name} is not a Real parameter')
+            params.append((i, v.valueReference, value))
+            found = True
+        if not found:
+            raise HarnessError(f'parameters."{name}": no FMU of this run has a parameter of that name')
+    count = {}
+    for p in ps:
+        for v in p.md.modelVariables:
+            if v.causality == "output":
+                count[v.name] = count.get(v.name, 0) + 1
+    rec = []  # (participant, type, [vr], [column])
+    for i, p in enumerate(ps):
+        for v in p.md.modelVariables:
+            if v.causality != "output" or v.type == "String":
+                continue
+            col = f"{p.name}.{v.name}" if count[v.name] > 1 else v.name
+            bt = _base_type(v)
+            if rec and rec[-1][0] == i and rec[-1][1] == bt:
+                rec[-1][2].append(v.valueReference)
+                rec[-1][3].append(col)
+            else:
+                rec.append((i, bt, [v.valueReference], [col]))
+    return drives, links, names, params, rec
+
+
+_CTYPE = {"Real": fmi2Real, "Integer": fmi2Integer, "Boolean": fmi2Boolean}
+
+
+def run(paths, scenario: Scenario | str | Path, progress: bool = False, logging_on: bool = False) -> RunResult:
+    """Co-simulates the FMUs at `paths` over `scenario` (a Scenario or a TOML path)."""
+    sc = scenario if isinstance(scenario, Scenario) else load_scenario(scenario)
+    ps = load(paths)
+    messages: list[Message] = []
+    clock = [sc.start_time]
+    keep = []  # the callback structures must outlive the instances
+    try:
+        keep.extend(_instantiate(ps, messages, clock, logging_on))
+        drives, links, names, params, rec = _plan(ps, sc)
+        # per-participant signal setters, one setReal call each
+        sig_names = sorted(sc.signals)
+        sig_objs = [sc.signals[s] for s in sig_names]
+        per_fmu = {}
+        for i, vr, s in drives:
+            per_fmu.setdefault(i, ([], []))
+            per_fmu[i][0].append(vr)
+            per_fmu[i][1].append(sig_names.index(s))
+        setters = [(ps[i].slave, _Buffers(vrs, fmi2Real), idx) for i, (vrs, idx) in per_fmu.items()]
+        link_bufs = []
+        for (a, b, bt), (fv, tv) in links.items():
+            ct = _CTYPE[bt]
+            src, dst = _Buffers(fv, ct), _Buffers(tv, ct)
+            dst.val = src.val  # the values got are the values set
+            get = {"Real": ps[a].slave.fmi2GetReal, "Integer": ps[a].slave.fmi2GetInteger, "Boolean": ps[a].slave.fmi2GetBoolean}[bt]
+            put = {"Real": ps[b].slave.fmi2SetReal, "Integer": ps[b].slave.fmi2SetInteger, "Boolean": ps[b].slave.fmi2SetBoolean}[bt]
+            link_bufs.append((get, ps[a].slave.component, put, ps[b].slave.component, src, dst))
+        columns = ["time"] + sig_names + [c for r in rec for c in r[3]]
+        rec_bufs = []
+        off = 1 + len(sig_names)
+        for i, bt, vrs, cols in rec:
+            s = ps[i].slave
+            get = {"Real": s.fmi2GetReal, "Integer": s.fmi2GetInteger, "Boolean": s.fmi2GetBoolean}[bt]
+            buf = _Buffers(vrs, _CTYPE[bt])
+            view = np.ctypeslib.as_array(buf.val)
+            rec_bufs.append((get, s.component, buf, view, off))
+            off += len(vrs)
+        n = sc.n_steps
+        data = np.empty((n + 1, len(columns)))
+        passes = max(len(ps), 1)
+
+        def set_signals(t):
+            vals = [s.at(t) for s in sig_objs]
+            for slave, buf, idx in setters:
+                for j, k in enumerate(idx):
+                    buf.val[j] = vals[k]
+                slave.fmi2SetReal(slave.component, buf.vr, buf.n, buf.val)
+            return vals
+
+        def propagate():
+            for _ in range(passes):
+                for get, ca, put, cb, src, dst in link_bufs:
+                    get(ca, src.vr, src.n, src.val)
+                    put(cb, dst.vr, dst.n, dst.val)
+
+        for i, vr, v in params:
+            ps[i].slave.setReal([vr], [v])
+        for p in ps:
+            p.slave.setupExperiment(startTime=sc.start_time, stopTime=sc.stop_time)
+            p.slave.enterInitializationMode()
+        set_signals(sc.start_time)
+        propagate()
+        for p in ps:
+            p.slave.exitInitializationMode()
+
+        bar = None
+        if progress:
+            from tqdm import tqdm
+
+            bar = tqdm(total=n, desc=sc.name, unit="step", file=sys.stderr, mininterval=0.5)
+        h = sc.step
+        slaves = [p.slave for p in ps]
+        for k in range(n + 1):
+            t = sc.time(k)
+            clock[0] = t
+            row = data[k]
+            row[0] = t
+            row[1 : 1 + len(sig_names)] = set_signals(t)
+            propagate()
+            for get, comp, buf, view, o in rec_bufs:
+                get(comp, buf.vr, buf.n, buf.val)
+                row[o : o + buf.n] = view
+            if k == n:
+                break
+            for s in slaves:
+                try:
+                    s.fmi2DoStep(s.component, t, h, 1)
+                except Exception as e:
+                    why = "; ".join(m.message for m in messages[-5:])
+                    raise HarnessError(f"fmi2DoStep failed at t = {t}: {e} {why}") from None
+            if bar is not None and k % 250 == 0:
+                bar.update(250 if k + 250 <= n else n - k)
+        if bar is not None:
+            bar.close()
+        for p in ps:
+            p.slave.terminate()
+        trace = np.empty(n + 1, dtype=[(c, "f8") for c in columns])
+        for j, c in enumerate(columns):
+            trace[c] = data[:, j]
+        return RunResult(trace, messages, names)
+    finally:
+        for p in ps:
+            try:
+                p.slave.freeInstance()
+            except Exception:
+                pass
+            shutil.rmtree(p.unzipdir, ignore_errors=True)

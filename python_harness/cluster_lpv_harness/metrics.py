@@ -1,0 +1,106 @@
+"""Step-response figures of a trace, as the Rust master's table (`src/cosim/metrics.rs`): for
+each step of a reference `c_ref.X` (followed by `c.X`), 10-90 % rise time, overshoot, 2 %
+settling time, error at the end of the hold segment, peak |v_cmd.*| over the segment."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from .scenario import Scenario
+
+SETTLING_BAND = 0.02
+
+
+@dataclass
+class StepMetrics:
+    signal: str
+    output: str
+    t_step: float
+    t_end: float
+    start: float
+    target: float
+    rise_time: float | None
+    overshoot_pct: float
+    settling_time: float | None
+    final_error: float
+    peak_v_cmd: float | None
+
+
+def _crossing(t, yn, level):
+    if yn[0] >= level:
+        return t[0]
+    idx = np.nonzero((yn[:-1] < level) & (yn[1:] >= level))[0]
+    if idx.size == 0:
+        return None
+    i = idx[0]
+    f = (level - yn[i]) / (yn[i + 1] - yn[i])
+    return t[i] + f * (t[i + 1] - t[i])
+
+
+def step_metrics(t, y, t0, t1, start, target):
+    m = (t >= t0 - 1e-12) & (t <= t1 + 1e-12)
+    ts, yy = t[m], y[m]
+    yn = (yy - start) / (target - start)
+    a, b = _crossing(ts, yn, 0.1), _crossing(ts, yn, 0.9)
+    rise = b - a if a is not None and b is not None else None
+    overshoot = max((yn.max() - 1.0) * 100.0, 0.0)
+    out = np.nonzero(np.abs(yn - 1.0) > SETTLING_BAND)[0]
+    if out.size == 0:
+        settle = 0.0
+    elif out[-1] + 1 < ts.size:
+        settle = ts[out[-1] + 1] - t0
+    else:
+        settle = None
+    return rise, overshoot, settle, yy[-1] - target
+
+
+def scenario_metrics(trace: np.ndarray, sc: Scenario) -> list[StepMetrics]:
+    t = trace["time"]
+    events = sorted([e for s in sc.signals.values() for e in s.events()] + [sc.stop_time])
+    vcmd = [trace[c] for c in trace.dtype.names if c.startswith("v_cmd.")]
+    out = []
+    for name, sig in sc.signals.items():
+        if not name.startswith("c_ref."):
+            continue
+        a = sig.args
+        if sig.kind == "step":
+            steps = [(a["t"], a["from"], a["to"])]
+        elif sig.kind == "pulses":
+            steps = [x for s in a["start"] for x in ((s, a["low"], a["high"]), (s + a["width"], a["high"], a["low"]))]
+        else:
+            continue
+        output = "c." + name[len("c_ref."):]
+        if output not in trace.dtype.names:
+            raise KeyError(f"trace has no column {output} to measure {name} against")
+        y = trace[output]
+        for ts, f, to in steps:
+            if f == to or ts >= sc.stop_time:
+                continue
+            t_end = next((e for e in events if e > ts + 1e-12), sc.stop_time)
+            t_last = t[t < t_end - 1e-12][-1]
+            rise, os_, settle, fe = step_metrics(t, y, ts, t_last, f, to)
+            m = (t >= ts) & (t <= t_last)
+            peak = max(float(np.abs(c[m]).max()) for c in vcmd) if vcmd else None
+            out.append(StepMetrics(name, output, ts, t_last, f, to, rise, os_, settle, fe, peak))
+    out.sort(key=lambda m: m.t_step)
+    return out
+
+
+def format_table(runs: list[tuple[str, list[StepMetrics]]]) -> str:
+    """The same one-screen table as `cluster-lpv paper`."""
+    lines = [
+        f"{'ctrl':<8} {'step':<14} {'t (s)':>6} {'from -> to':>15} {'rise (s)':>9} {'overshoot':>10} {'settle (s)':>10} {'end error':>11} {'peak |v_cmd|':>11}"
+    ]
+    opt = lambda x, p: "-" if x is None else f"{x:.{p}f}"
+    for name, ms in runs:
+        for m in ms:
+            deg = m.signal.endswith(("theta_c", "phi1", "phi2"))
+            f, to, e = (np.degrees(m.start), np.degrees(m.target), np.degrees(m.final_error)) if deg else (m.start, m.target, m.final_error)
+            unit = "deg" if deg else "m"
+            lines.append(
+                f"{name:<8} {m.signal:<14} {m.t_step:>6.2f} {f'{f:.0f} -> {to:.0f}':>11} {unit:<3} {opt(m.rise_time, 3):>9} "
+                f"{m.overshoot_pct:>9.1f}% {opt(m.settling_time, 2):>10} {e:>7.3f} {unit:<3} {opt(m.peak_v_cmd, 3):>11}"
+            )
+    return "\n".join(lines) + "\n"
