@@ -30,8 +30,9 @@ struct Md {
     event_indicators: u32,
     #[serde(rename = "CoSimulation")]
     co_simulation: Cs,
-    #[serde(rename = "UnitDefinitions")]
-    units: Units,
+    /// Omitted when no variable has a unit: the schema wants at least one `Unit` inside.
+    #[serde(rename = "UnitDefinitions", skip_serializing_if = "Option::is_none")]
+    units: Option<Units>,
     #[serde(rename = "LogCategories")]
     log_categories: LogCats,
     #[serde(rename = "DefaultExperiment")]
@@ -268,6 +269,10 @@ fn deps(list: &[usize]) -> String {
 pub fn model_description_xml(info: &ModelInfo) -> String {
     let vars = info.variables.variables();
     let used_units: std::collections::BTreeSet<&str> = vars.iter().filter_map(|v| v.unit).collect();
+    for u in &used_units {
+        // A unit the description does not define would make it invalid; the tables are ours.
+        assert!(UNITS.iter().any(|d| d.name == *u), "unit '{u}' is used but not defined in fmi::model::UNITS");
+    }
     let outputs: Vec<Unknown> = vars
         .iter()
         .enumerate()
@@ -307,13 +312,13 @@ pub fn model_description_xml(info: &ModelInfo) -> String {
             serialize_state: true,
             directional_derivative: false,
         },
-        units: Units {
+        units: (!used_units.is_empty()).then(|| Units {
             unit: UNITS
                 .iter()
                 .filter(|u| used_units.contains(u.name))
                 .map(|u| UnitXml { name: u.name, base: BaseUnit { kg: u.kg, m: u.m, s: u.s, rad: u.rad } })
                 .collect(),
-        },
+        }),
         log_categories: LogCats {
             category: LOG_CATEGORIES.iter().map(|c| Cat { name: c.name, description: c.description }).collect(),
         },

@@ -2,11 +2,12 @@
 //! of the Modelica Association's Reference-FMUs), bridging the numerical core to the FMI layer.
 
 pub mod controller;
+pub mod feedthrough;
 pub mod plant;
 
 use crate::fmi::ModelFactory;
 
 /// Every model this binary can instantiate.
 pub fn factories() -> &'static [&'static dyn ModelFactory] {
-    &[&plant::PlantFactory, &controller::ControllerFactory]
+    &[&plant::PlantFactory, &controller::ControllerFactory, &feedthrough::FeedthroughFactory]
 }

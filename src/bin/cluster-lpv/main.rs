@@ -28,6 +28,9 @@ enum Command {
         /// Controller artifacts to export as well (repeatable).
         #[arg(long)]
         controller: Vec<PathBuf>,
+        /// Also package the diagnostic Feedthrough.fmu (y = u), for measuring masters' overhead.
+        #[arg(long)]
+        feedthrough: bool,
         /// The FMU runtime library (cdylib built without the synth feature).
         #[arg(long)]
         runtime: Option<PathBuf>,
@@ -130,11 +133,16 @@ fn preset_artifacts(dir: &Path) -> Result<Vec<PathBuf>, String> {
 
 fn run(cli: Cli) -> Result<(), String> {
     match cli.command {
-        Command::BuildFmus { out, controller, runtime } => {
+        Command::BuildFmus { out, controller, feedthrough, runtime } => {
             let runtime = fmu::runtime::locate_runtime(runtime.as_deref())?;
             let info = models::plant::info();
             let path = fmu::write_fmu(&fmu::FmuContents { info, binary: &runtime, resources: vec![] }, &out)?;
             report(&path, &info.guid());
+            if feedthrough {
+                let info = models::feedthrough::info();
+                let path = fmu::write_fmu(&fmu::FmuContents { info, binary: &runtime, resources: vec![] }, &out)?;
+                report(&path, &info.guid());
+            }
             for c in &controller {
                 export(c, &runtime, &out)?;
             }
