@@ -1,5 +1,5 @@
 //! The native master's own cost per communication step, on two Feedthrough FMUs (y = u) in a
-//! loop, so that the FMUs' work does not hide it; and the same count of raw calls through the
+//! chain, so that the FMUs' work does not hide it; and the same count of raw calls through the
 //! importer without the master, for comparison. Prints figures; asserts nothing.
 //! Run: `cargo bench --bench master_overhead` (needs the FMU runtime: scripts/build-runtime.sh).
 
@@ -11,7 +11,9 @@ name = "feedthrough-loop"
 stop_time = 100.0
 step = 0.001
 auto_connect = false
-connections = [["Feedthrough.y", "Feedthrough_2.u"], ["Feedthrough_2.y", "Feedthrough.u"]]
+connections = [["Feedthrough.y", "Feedthrough_2.u"]]
+[signals]
+"Feedthrough.u" = { kind = "ramp", t0 = 0.0, t1 = 100.0, from = 0.0, to = 1.0 }
 "#;
 
 fn main() {
@@ -26,12 +28,13 @@ fn main() {
     let n = sc.n_steps();
     let mut best = f64::INFINITY;
     for _ in 0..3 {
+        let mut ps = master::load(&[ft.clone(), ft.clone()]).unwrap(); // unzip and dlopen: not timed
         let start = Instant::now();
-        let r = master::simulate(&[ft.clone(), ft.clone()], &sc, None).unwrap();
+        let r = master::run(&mut ps, &sc, None).unwrap();
         best = best.min(start.elapsed().as_secs_f64());
         assert_eq!(r.trace.rows(), n + 1);
     }
-    println!("native master, 2 Feedthrough FMUs, {n} steps: {:.3} us per communication step (best of 3; 2 passes of 2 links, 2 records, 2 doSteps)", best / n as f64 * 1e6);
+    println!("native master, 2 Feedthrough FMUs in a chain, {n} steps: {:.3} us per communication step (best of 3; per step: set the signal, 1 link, 2 records, 2 doSteps)", best / n as f64 * 1e6);
 
     // The bare calls the master makes per step, without the master.
     let fmu = Fmu::load(&ft).unwrap();
@@ -44,12 +47,9 @@ fn main() {
     let start = Instant::now();
     for k in 0..n {
         let t = k as f64 * 1e-3;
-        for _ in 0..2 {
-            a.get_real_into(&[y], &mut buf).unwrap();
-            b.set_real(&[u], &buf).unwrap();
-            b.get_real_into(&[y], &mut buf).unwrap();
-            a.set_real(&[u], &buf).unwrap();
-        }
+        a.set_real(&[u], &[t / 100.0]).unwrap();
+        a.get_real_into(&[y], &mut buf).unwrap();
+        b.set_real(&[u], &buf).unwrap();
         a.get_real_into(&[y], &mut buf).unwrap();
         b.get_real_into(&[y], &mut buf).unwrap();
         a.do_step(t, 1e-3).unwrap();

@@ -1,10 +1,12 @@
-"""Masters' own cost per communication step, on two Feedthrough FMUs (y = u) in a loop, so the
-FMUs' own work does not hide it. Prints figures, asserts nothing.
+"""Masters' own cost per communication step, on two Feedthrough FMUs (y = u) in a chain (a
+signal drives the first, the first drives the second), so the FMUs' own work does not hide it.
+Prints figures, asserts nothing.
 
     python python_harness/benchmarks/master_overhead.py [--steps 100000]
 
 Measures (1) a plain fmpy loop (FMU2Slave's high-level getReal/setReal/doStep, the calls a
-hand-written script makes: per step two transfers and two steps), (2) the harness master
+hand-written script makes, the same per step as the masters: set the signal, one transfer,
+record both outputs, two steps), (2) the harness master
 (`cluster_lpv_harness.run`), and (3) the native master (`cluster-lpv cosim`, wall time of the
 whole command minus the same command over one step, so start-up and loading cancel; CSV
 writing included). Needs the tool built (`cargo build --release`) and the FMU runtime.
@@ -29,7 +31,9 @@ name = "feedthrough-loop"
 stop_time = {stop}
 step = 0.001
 auto_connect = false
-connections = [["Feedthrough.y", "Feedthrough_2.u"], ["Feedthrough_2.y", "Feedthrough.u"]]
+connections = [["Feedthrough.y", "Feedthrough_2.u"]]
+[signals]
+"Feedthrough.u" = {{ kind = "ramp", t0 = 0.0, t1 = {stop}, from = 0.0, to = 1.0 }}
 """
 
 
@@ -47,11 +51,13 @@ def plain_fmpy(fmu: Path, n: int) -> float:
         slaves.append(s)
     a, b = slaves
     u, y = [vr["u"]], [vr["y"]]
+    rows = []
     t0 = time.perf_counter()
     t = 0.0
     for k in range(n):
+        a.setReal(u, [t / (n * 1e-3)])
         b.setReal(u, a.getReal(y))
-        a.setReal(u, b.getReal(y))
+        rows.append((t, a.getReal(y)[0], b.getReal(y)[0]))
         a.doStep(currentCommunicationPoint=t, communicationStepSize=1e-3)
         b.doStep(currentCommunicationPoint=t, communicationStepSize=1e-3)
         t = (k + 1) * 1e-3
@@ -97,9 +103,9 @@ def main() -> None:
         h = harness(fmu, n)
         r = native(tool, fmu, n, tmp)
     print(f"two Feedthrough FMUs, {n} steps of 1 ms, per communication step:")
-    print(f"  plain fmpy loop (2 get/set transfers, 2 doSteps):        {p * 1e6:8.2f} us")
-    print(f"  harness master (2 passes of 2 links, record, 2 doSteps): {h * 1e6:8.2f} us  ({h / p:.2f} x plain fmpy)")
-    print(f"  native master (same work, CSV included):                 {r * 1e6:8.2f} us  ({p / r:.0f} x less than plain fmpy)")
+    print(f"  plain fmpy loop (set, transfer, 2 gets, 2 doSteps): {p * 1e6:8.2f} us")
+    print(f"  harness master (the same work):                      {h * 1e6:8.2f} us  ({h / p:.2f} x plain fmpy)")
+    print(f"  native master (the same work, CSV included):         {r * 1e6:8.2f} us  ({p / r:.0f} x less than plain fmpy)")
 
 
 if __name__ == "__main__":

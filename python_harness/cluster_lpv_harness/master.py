@@ -5,8 +5,12 @@ same trace:
 - each FMU is named by its model identifier (a repeated one gets ``_2``, ...);
 - every output is connected to the input of the same name of every other FMU, unless the
   scenario gives the connection explicitly (``connections = [["A.y", "B.u"]]``);
+- signals drive ``"FMU.input"``, or with a bare name every FMU's input of that name;
 - at each communication point ``t_k = t0 + k h``: set the scenario's signals, propagate the
-  connections (as many passes as there are FMUs), record one row, step every FMU.
+  connections, record one row, step every FMU. Propagation follows direct feedthrough (the
+  FMUs' ``ModelStructure``): links out of an FMU whose outputs depend on its inputs come after
+  the links into it, in one ordered pass; FMUs with feedthrough in a loop (an algebraic loop)
+  get as many passes as there are FMUs, and the result says so.
 
 The record is a numpy structured array with the columns ``time``, the signals (sorted by name)
 and every output of every FMU (qualified ``FMU.name`` only where two FMUs share a name).
@@ -69,6 +73,7 @@ class RunResult:
     trace: np.ndarray
     messages: list[Message]
     connections: list[str]
+    algebraic_loop: bool = False
 
 
 class _Buffers:
@@ -140,22 +145,20 @@ def _split_end(end: str, ps: list[Participant]) -> tuple[int, str]:
 
 def _plan(ps: list[Participant], sc: Scenario):
     """Drives, links (grouped per FMU pair and type), parameters and record layout."""
-    drives = []  # (participant, vr, signal name)
+    drives = []  # (participant, vr, input name, signal name)
     for sig in sc.signals:
-        found = False
-        for i, p in enumerate(ps):
-            v = p.variables.get(sig)
-            if v is None:
-                continue
-            if v.causality != "input":
-                raise HarnessError(f"signal '{sig}': {p.name}.{sig} is not an input (causality {v.causality})")
-            if v.type != "Real":
-                raise HarnessError(f"signal '{sig}': {p.name}.{sig} is not a Real input")
-            drives.append((i, v.valueReference, sig))
-            found = True
-        if not found:
+        targets = [(i, p.variables[sig[len(p.name) + 1:]]) for i, p in enumerate(ps) if sig.startswith(p.name + ".") and sig[len(p.name) + 1:] in p.variables][:1]
+        if not targets:
+            targets = [(i, p.variables[sig]) for i, p in enumerate(ps) if sig in p.variables]
+        if not targets:
             raise HarnessError(f"signal '{sig}' drives no input of any FMU of this run")
-    driven = {(i, s) for i, _, s in drives}
+        for i, v in targets:
+            if v.causality != "input":
+                raise HarnessError(f"signal '{sig}': {ps[i].name}.{v.name} is not an input (causality {v.causality})")
+            if v.type != "Real":
+                raise HarnessError(f"signal '{sig}': {ps[i].name}.{v.name} is not a Real input")
+            drives.append((i, v.valueReference, v.name, sig))
+    driven = {(i, name) for i, _, name, _ in drives}
     pairs = []  # (a, va, b, vb)
 
     def taken(b, name):
@@ -195,6 +198,7 @@ def _plan(ps: list[Participant], sc: Scenario):
                     if _base_type(va) != _base_type(vb):
                         raise HarnessError(f"{ps[a].name}.{vb.name} -> {pb.name}.{vb.name}: incompatible types ({va.type} output to {vb.type} input)")
                     pairs.append((a, va, b, vb))
+    pairs, loop = _order(ps, pairs)
     links = {}
     names = []
     for a, va, b, vb in pairs:
@@ -233,7 +237,46 @@ def _plan(ps: list[Participant], sc: Scenario):
                 rec[-1][3].append(col)
             else:
                 rec.append((i, bt, [v.valueReference], [col]))
-    return drives, links, names, params, rec
+    return drives, links, names, params, rec, loop
+
+
+def _has_feedthrough(md) -> bool:
+    inputs = {id(v) for v in md.modelVariables if v.causality == "input"}
+    if not inputs:
+        return False
+    listed = {id(u.variable): u for u in md.outputs}
+    for v in md.modelVariables:
+        if v.causality != "output":
+            continue
+        u = listed.get(id(v))
+        if u is None or u.dependencies is None or any(id(d) in inputs for d in u.dependencies):
+            return True
+    return False
+
+
+def _order(ps, pairs):
+    """Links sorted by their source FMU in an order where each FMU with direct feedthrough
+    comes after the FMUs feeding it (Kahn); (pairs, algebraic_loop)."""
+    n = len(ps)
+    ft = [_has_feedthrough(p.md) for p in ps]
+    edges = sorted({(a, b) for a, _, b, _ in pairs if ft[b] and a != b})
+    indeg = [0] * n
+    for _, b in edges:
+        indeg[b] += 1
+    ready = [i for i in range(n) if indeg[i] == 0]
+    order = []
+    while ready:
+        a = ready.pop()
+        order.append(a)
+        for x, b in edges:
+            if x == a:
+                indeg[b] -= 1
+                if indeg[b] == 0:
+                    ready.append(b)
+    if len(order) < n:
+        return pairs, True
+    rank = {i: k for k, i in enumerate(order)}
+    return sorted(pairs, key=lambda p: rank[p[0]]), False
 
 
 _CTYPE = {"Real": fmi2Real, "Integer": fmi2Integer, "Boolean": fmi2Boolean}
@@ -248,12 +291,12 @@ def run(paths, scenario: Scenario | str | Path, progress: bool = False, logging_
     keep = []  # the callback structures must outlive the instances
     try:
         keep.extend(_instantiate(ps, messages, clock, logging_on))
-        drives, links, names, params, rec = _plan(ps, sc)
+        drives, links, names, params, rec, loop = _plan(ps, sc)
         # per-participant signal setters, one setReal call each
         sig_names = sorted(sc.signals)
         sig_objs = [sc.signals[s] for s in sig_names]
         per_fmu = {}
-        for i, vr, s in drives:
+        for i, vr, _, s in drives:
             per_fmu.setdefault(i, ([], []))
             per_fmu[i][0].append(vr)
             per_fmu[i][1].append(sig_names.index(s))
@@ -278,7 +321,7 @@ def run(paths, scenario: Scenario | str | Path, progress: bool = False, logging_
             off += len(vrs)
         n = sc.n_steps
         data = np.empty((n + 1, len(columns)))
-        passes = max(len(ps), 1)
+        passes = max(len(ps), 1) if loop else 1
 
         def set_signals(t):
             vals = [s.at(t) for s in sig_objs]
@@ -338,7 +381,7 @@ def run(paths, scenario: Scenario | str | Path, progress: bool = False, logging_
         trace = np.empty(n + 1, dtype=[(c, "f8") for c in columns])
         for j, c in enumerate(columns):
             trace[c] = data[:, j]
-        return RunResult(trace, messages, names)
+        return RunResult(trace, messages, names, loop)
     finally:
         for p in ps:
             try:

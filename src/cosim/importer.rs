@@ -31,6 +31,30 @@ pub struct ModelDescription {
     pub default_experiment: Option<DefaultExperimentXml>,
     #[serde(rename = "ModelVariables")]
     pub model_variables: ModelVariablesXml,
+    #[serde(rename = "ModelStructure", default)]
+    pub model_structure: ModelStructureXml,
+}
+
+#[derive(Debug, Clone, Deserialize, Default)]
+pub struct ModelStructureXml {
+    #[serde(rename = "Outputs", default)]
+    pub outputs: UnknownsXml,
+}
+
+#[derive(Debug, Clone, Deserialize, Default)]
+pub struct UnknownsXml {
+    #[serde(rename = "Unknown", default)]
+    pub unknowns: Vec<UnknownXml>,
+}
+
+#[derive(Debug, Clone, Deserialize)]
+pub struct UnknownXml {
+    /// 1-based index into ModelVariables.
+    #[serde(rename = "@index")]
+    pub index: usize,
+    /// Absent: depends on every input (and state); empty: on none (FMI 2.0 section 2.2.8).
+    #[serde(rename = "@dependencies")]
+    pub dependencies: Option<String>,
 }
 
 #[derive(Debug, Clone, Deserialize)]
@@ -128,6 +152,27 @@ impl ModelDescription {
     }
     pub fn model_identifier(&self) -> Option<&str> {
         self.co_simulation.as_ref().map(|c| c.model_identifier.as_str())
+    }
+
+    /// Whether some output depends directly on some input (direct feedthrough), from
+    /// `ModelStructure/Outputs`: an output without a `dependencies` attribute, or listing an
+    /// input, counts; an output missing from `Outputs` is treated as depending on everything.
+    pub fn has_direct_feedthrough(&self) -> bool {
+        let vars = &self.model_variables.vars;
+        let inputs: std::collections::HashSet<usize> =
+            vars.iter().enumerate().filter(|(_, v)| v.causality == "input").map(|(i, _)| i + 1).collect();
+        if inputs.is_empty() {
+            return false;
+        }
+        let listed: std::collections::HashMap<usize, &UnknownXml> =
+            self.model_structure.outputs.unknowns.iter().map(|u| (u.index, u)).collect();
+        vars.iter().enumerate().filter(|(_, v)| v.causality == "output").any(|(i, _)| match listed.get(&(i + 1)) {
+            None => true,
+            Some(u) => match &u.dependencies {
+                None => true,
+                Some(d) => d.split_whitespace().any(|x| x.parse::<usize>().map_or(true, |k| inputs.contains(&k))),
+            },
+        })
     }
 }
 

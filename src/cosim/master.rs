@@ -1,9 +1,12 @@
 //! A fixed-step co-simulation master for any FMI 2.0 co-simulation FMUs, on the importer.
 //!
 //! Each communication point `t_k = t0 + k h`: the scenario's signals are set, the connections
-//! are propagated (output -> input, as many passes as there are FMUs, so chains through FMUs
-//! with direct feedthrough settle when they are acyclic), one row is recorded, and every FMU
-//! steps from `t_k` to `t_k + h` with its inputs held. Outputs are connected to the inputs of
+//! are propagated (output -> input), one row is recorded, and every FMU steps from `t_k` to
+//! `t_k + h` with its inputs held. Propagation follows the FMUs' direct feedthrough (their
+//! `ModelStructure`): links out of an FMU whose outputs depend on its inputs are made after the
+//! links into it, in one ordered pass; if FMUs with feedthrough form a loop (an algebraic loop,
+//! which a fixed-step master cannot solve) the links are repeated as many times as there are
+//! FMUs and the run reports it. Outputs are connected to the inputs of
 //! the same name by default; a scenario can add explicit connections.
 
 use super::importer::{BaseType, Fmu, ScalarVariableXml, Slave};
@@ -37,6 +40,7 @@ struct Link {
 struct Drive {
     participant: usize,
     vr: u32,
+    input: String,
     signal: String,
 }
 
@@ -120,6 +124,8 @@ pub struct RunMessage {
 
 pub struct RunResult {
     pub trace: Trace,
+    /// FMUs with direct feedthrough are connected in a loop (propagation repeated, not solved).
+    pub algebraic_loop: bool,
     /// Warnings and errors the FMUs logged (with the time of the call).
     pub messages: Vec<RunMessage>,
     /// Connections made (for the report).
@@ -199,24 +205,28 @@ fn call_err(p: &Participant, t: f64, e: impl std::fmt::Display) -> String {
 
 /// Runs `scenario` over the loaded FMUs.
 pub fn run(ps: &mut [Participant], scenario: &Scenario, mut progress: Option<Progress>) -> Result<RunResult, String> {
-    // --- signals: every unconnected input of that name
+    // --- signals: "FMU.input" drives that input; a bare name every input of that name
     let mut drives = Vec::new();
     for (sig, _) in &scenario.signals {
-        let mut found = false;
-        for (i, p) in ps.iter().enumerate() {
-            if let Some(v) = p.fmu.description.variable(sig) {
-                if v.causality != "input" {
-                    return Err(format!("signal '{sig}': {}.{sig} is not an input (causality {})", p.name, v.causality));
-                }
-                if v.base_type() != BaseType::Real {
-                    return Err(format!("signal '{sig}': {}.{sig} is not a Real input", p.name));
-                }
-                drives.push(Drive { participant: i, vr: v.value_reference, signal: sig.clone() });
-                found = true;
-            }
-        }
-        if !found {
+        let qualified = ps.iter().enumerate().find_map(|(i, p)| {
+            sig.strip_prefix(&p.name).and_then(|r| r.strip_prefix('.')).and_then(|r| p.fmu.description.variable(r).map(|v| (i, v)))
+        });
+        let targets: Vec<(usize, &ScalarVariableXml)> = match qualified {
+            Some(t) => vec![t],
+            None => ps.iter().enumerate().filter_map(|(i, p)| p.fmu.description.variable(sig).map(|v| (i, v))).collect(),
+        };
+        if targets.is_empty() {
             return Err(format!("signal '{sig}' drives no input of any FMU of this run"));
+        }
+        for (i, v) in targets {
+            let p = &ps[i];
+            if v.causality != "input" {
+                return Err(format!("signal '{sig}': {}.{} is not an input (causality {})", p.name, v.name, v.causality));
+            }
+            if v.base_type() != BaseType::Real {
+                return Err(format!("signal '{sig}': {}.{} is not a Real input", p.name, v.name));
+            }
+            drives.push(Drive { participant: i, vr: v.value_reference, input: v.name.clone(), signal: sig.clone() });
         }
     }
     // --- connections: explicit first, then by name
@@ -242,7 +252,7 @@ pub fn run(ps: &mut [Participant], scenario: &Scenario, mut progress: Option<Pro
                 vb.base_type()
             ));
         }
-        if driven(&pairs, b, bn) || drives.iter().any(|d| d.participant == b && d.signal == bn) {
+        if driven(&pairs, b, bn) || drives.iter().any(|d| d.participant == b && d.input == bn) {
             return Err(format!("connection {from} -> {to}: {to} is already driven"));
         }
         pairs.push((a, va.clone(), b, vb.clone()));
@@ -250,7 +260,7 @@ pub fn run(ps: &mut [Participant], scenario: &Scenario, mut progress: Option<Pro
     if scenario.auto_connect {
         for b in 0..ps.len() {
             for vb in &ps[b].fmu.description.model_variables.vars {
-                if vb.causality != "input" || driven(&pairs, b, &vb.name) || drives.iter().any(|d| d.participant == b && d.signal == vb.name) {
+                if vb.causality != "input" || driven(&pairs, b, &vb.name) || drives.iter().any(|d| d.participant == b && d.input == vb.name) {
                     continue;
                 }
                 let sources: Vec<usize> = (0..ps.len())
@@ -297,6 +307,7 @@ pub fn run(ps: &mut [Participant], scenario: &Scenario, mut progress: Option<Pro
             links.push(Link { from: *a, to: *b, btype: bt, from_vrs: vec![va.value_reference], to_vrs: vec![vb.value_reference], names: vec![name] });
         }
     }
+    let (links, algebraic_loop) = order_links(ps, links);
     // --- parameters
     let mut params: Vec<(usize, u32, f64)> = Vec::new();
     for (name, value) in &scenario.parameters {
@@ -340,17 +351,23 @@ pub fn run(ps: &mut [Participant], scenario: &Scenario, mut progress: Option<Pro
     let mut buf_b = vec![false; 64];
     let mut buf_i = vec![0i32; 64];
 
-    let sig_values = |t: f64| -> Vec<f64> { signals.iter().map(|s| s.at(t)).collect() };
-    let set_signals = |ps: &mut [Participant], t: f64| -> Result<(), String> {
-        for d in &drives {
-            let v = scenario.signals[&d.signal].at(t);
+    // Each drive's signal as an index into `signals` (same order as the record's columns),
+    // resolved once: the loop below evaluates each signal once per step, allocation-free.
+    let sig_index: Vec<usize> = drives.iter().map(|d| scenario.signals.keys().position(|k| *k == d.signal).unwrap()).collect();
+    let mut sig_now = vec![0.0; signals.len()];
+    let set_signals = |ps: &mut [Participant], t: f64, now: &mut [f64]| -> Result<(), String> {
+        for (v, s) in now.iter_mut().zip(&signals) {
+            *v = s.at(t);
+        }
+        for (d, &k) in drives.iter().zip(&sig_index) {
             let p = &mut ps[d.participant];
-            p.slave.set_real(&[d.vr], &[v]).map_err(|e| call_err(p, t, e))?;
+            p.slave.set_real(&[d.vr], &[now[k]]).map_err(|e| call_err(p, t, e))?;
         }
         Ok(())
     };
+    let passes = if algebraic_loop { ps.len().max(1) } else { 1 };
     let propagate = |ps: &mut [Participant], t: f64, br: &mut Vec<f64>, bb: &mut Vec<bool>, bi: &mut Vec<i32>| -> Result<(), String> {
-        for _pass in 0..ps.len().max(1) {
+        for _pass in 0..passes {
             for l in &links {
                 let m = l.from_vrs.len();
                 if br.len() < m {
@@ -393,7 +410,7 @@ pub fn run(ps: &mut [Participant], scenario: &Scenario, mut progress: Option<Pro
         p.slave.setup_experiment(None, t0, Some(stop)).map_err(|e| call_err(p, t0, e))?;
         p.slave.enter_initialization_mode().map_err(|e| call_err(p, t0, e))?;
     }
-    set_signals(ps, t0)?;
+    set_signals(ps, t0, &mut sig_now)?;
     propagate(ps, t0, &mut buf_r, &mut buf_b, &mut buf_i)?;
     for p in ps.iter_mut() {
         p.slave.exit_initialization_mode().map_err(|e| call_err(p, t0, e))?;
@@ -402,10 +419,10 @@ pub fn run(ps: &mut [Participant], scenario: &Scenario, mut progress: Option<Pro
 
     for k in 0..=n {
         let t = scenario.time(k);
-        set_signals(ps, t)?;
+        set_signals(ps, t, &mut sig_now)?;
         propagate(ps, t, &mut buf_r, &mut buf_b, &mut buf_i)?;
         data.push(t);
-        data.extend(sig_values(t));
+        data.extend_from_slice(&sig_now);
         for (i, bt, vrs) in &rec {
             let p = &mut ps[*i];
             match bt {
@@ -452,7 +469,50 @@ pub fn run(ps: &mut [Participant], scenario: &Scenario, mut progress: Option<Pro
     }
     take_messages(ps, stop, &mut messages);
     let connections = links.iter().flat_map(|l| l.names.iter().cloned()).collect();
-    Ok(RunResult { trace: Trace { columns, data }, messages, connections })
+    Ok(RunResult { trace: Trace { columns, data }, algebraic_loop, messages, connections })
+}
+
+/// Orders the links so that one pass propagates every value: the FMUs are sorted so that an
+/// FMU with direct feedthrough comes after every FMU feeding it (Kahn's algorithm on the
+/// feedthrough FMUs), and links go out of FMUs in that order. Returns whether the feedthrough
+/// FMUs form a loop (then the order is the given one and propagation is repeated).
+fn order_links(ps: &[Participant], links: Vec<Link>) -> (Vec<Link>, bool) {
+    let n = ps.len();
+    let ft: Vec<bool> = ps.iter().map(|p| p.fmu.description.has_direct_feedthrough()).collect();
+    // edges a -> b where b's outputs depend on what a sends it
+    let mut indeg = vec![0usize; n];
+    let mut edges: Vec<(usize, usize)> = links.iter().filter(|l| ft[l.to] && l.from != l.to).map(|l| (l.from, l.to)).collect();
+    edges.sort();
+    edges.dedup();
+    for &(_, b) in &edges {
+        indeg[b] += 1;
+    }
+    let mut order = Vec::with_capacity(n);
+    let mut ready: Vec<usize> = (0..n).filter(|&i| indeg[i] == 0).collect();
+    while let Some(a) = ready.pop() {
+        order.push(a);
+        for &(x, b) in &edges {
+            if x == a {
+                indeg[b] -= 1;
+                if indeg[b] == 0 {
+                    ready.push(b);
+                }
+            }
+        }
+    }
+    if order.len() < n {
+        return (links, true);
+    }
+    let rank: Vec<usize> = {
+        let mut r = vec![0; n];
+        for (k, &i) in order.iter().enumerate() {
+            r[i] = k;
+        }
+        r
+    };
+    let mut links = links;
+    links.sort_by_key(|l| rank[l.from]); // stable: the given order within one source
+    (links, false)
 }
 
 /// Loads the FMUs and runs the scenario.

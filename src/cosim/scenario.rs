@@ -5,7 +5,8 @@
 //! name = "paper"
 //! stop_time = 25.0
 //! step = 0.001                       # communication step (s)
-//! [signals]                          # inputs driven by the master, by variable name
+//! [signals]                          # inputs driven by the master: "FMU.input" or a bare
+//!                                    # name (every FMU's input of that name)
 //! "c_ref.d" = { kind = "step", t = 10.0, from = 1.0, to = 5.0 }
 //! "c_ref.theta_c" = { kind = "pulses", start = [1.0, 15.0], width = 3.0, low = 0.0, high = 1.5707963267948966 }
 //! "c_ref.xc" = 0.0
