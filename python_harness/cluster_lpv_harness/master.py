@@ -109,25 +109,32 @@ def load(paths, logging_on: bool = False) -> list[Participant]:
     return ps
 
 
+# The FMI logger is variadic, which ctypes callbacks cannot be. fmpy's own proxy
+# (fmpy.logging.addLoggerProxy) formats natively but keeps ONE process-wide target: a second
+# master, or fmpy.simulate_fmu, would redirect or free it under the other (a segfault). Instead
+# each instance gets its own callback, declared with the first variadic argument as a sixth
+# parameter: on x86-64 System V the first variadic pointer travels in the same register as a
+# sixth fixed argument would, so when the format is exactly "%s" (what our FMUs and most others
+# send) the message is read from it; any other format is shown as given, never dereferenced.
+_LOGGER6 = ctypes.CFUNCTYPE(None, ctypes.c_void_p, ctypes.c_char_p, ctypes.c_int, ctypes.c_char_p, ctypes.c_char_p, ctypes.c_void_p)
+_SIXTH_ARG_IS_FIRST_VARARG = sys.platform.startswith("linux") and __import__("platform").machine() in ("x86_64", "AMD64")
+
+
 def _instantiate(ps: list[Participant], messages: list[Message], clock: list[float], logging_on: bool):
     keep = []
     for p in ps:
-        def log(env, instance, status, category, message, _p=p):
-            messages.append(
-                Message(clock[0], _p.name, status, (category or b"").decode(errors="replace"), (message or b"").decode(errors="replace"))
-            )
+        def log(env, instance, status, category, fmt, arg0, _p=p):
+            text = (fmt or b"").decode(errors="replace")
+            if fmt == b"%s" and _SIXTH_ARG_IS_FIRST_VARARG and arg0:
+                text = ctypes.string_at(arg0).decode(errors="replace")
+            messages.append(Message(clock[0], _p.name, status, (category or b"").decode(errors="replace"), text))
 
+        fn = _LOGGER6(log)
         cb = fmi2CallbackFunctions()
-        cb.logger = fmi2CallbackLoggerTYPE(log)
+        cb.logger = ctypes.cast(fn, fmi2CallbackLoggerTYPE)
         cb.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
         cb.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
-        try:
-            from fmpy.logging import addLoggerProxy  # formats the variadic message natively
-
-            addLoggerProxy(ctypes.byref(cb))
-        except Exception:  # pragma: no cover - fmpy ships it for linux64
-            pass
-        keep.append(cb)
+        keep.append((fn, cb))
         try:
             p.slave.instantiate(callbacks=cb, loggingOn=logging_on)
         except Exception as e:
