@@ -25,3 +25,5 @@ echo "== the paper's scenario, natively: LPV1, LPV2 and the PI, each with the pl
 ./target/release/cluster-lpv paper --dist dist --scenario scenarios/paper.toml --out out
 echo "== figures (the paper's Figs. 3-8)"
 .venv/bin/cluster-lpv-harness figures --traces out --out out
+echo "== the same comparison through fmpy (Python master), into out/fmpy/"
+CLUSTER_LPV_DIST="$PWD/dist" .venv/bin/cluster-lpv-harness paper --out out/fmpy --quiet
