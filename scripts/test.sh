@@ -6,5 +6,8 @@ bash scripts/setup.sh
 bash scripts/build.sh
 echo "== cargo test"
 cargo test --release
+echo "== valgrind memcheck: paper co-simulations, 1000 instantiate/free cycles, FMU-state cycles"
+mc=$(cargo test --release --test memcheck --no-run 2>&1 | grep -o 'target/release/deps/memcheck-[0-9a-f]*' | head -1)
+valgrind --leak-check=full --errors-for-leak-kinds=definite --error-exitcode=99 -q "$mc" all
 echo "== pytest"
 CLUSTER_LPV_DIST="$PWD/dist" .venv/bin/python -m pytest python_harness/tests -q

@@ -20,6 +20,26 @@ use std::sync::{LazyLock, RwLock};
 /// arguments: instances share no model data, so they stay independent.
 static LIVE: LazyLock<RwLock<HashSet<usize>>> = LazyLock::new(|| RwLock::new(HashSet::new()));
 
+/// At unload (`dlclose`, or process exit) with no instance alive: free the lazily built
+/// statics (see [`super::unload`]) and the registry's buffer. Registered only in the FMU runtime
+/// build (without the `synth` feature); the CLI and tests keep their statics to the end.
+#[cfg(not(feature = "synth"))]
+#[used]
+#[link_section = ".fini_array"]
+static ON_UNLOAD: extern "C" fn() = on_unload;
+
+#[cfg(not(feature = "synth"))]
+extern "C" fn on_unload() {
+    let _ = catch_unwind(|| {
+        if let Ok(mut live) = LIVE.write() {
+            if live.is_empty() {
+                *live = HashSet::new();
+                unsafe { super::unload::release_all() };
+            }
+        }
+    });
+}
+
 /// Largest array an importer may pass in one call; anything larger is a corrupt count.
 const MAX_ARRAY: usize = 1 << 20;
 

@@ -10,6 +10,7 @@ pub mod logging;
 pub mod model;
 pub mod state;
 pub mod types;
+pub mod unload;
 pub mod uri;
 
 pub use instance::{FmiState, Instance, Model};

@@ -5,7 +5,7 @@
 use crate::fmi::model::{DefaultExperiment, Variable, VariableTable};
 use crate::fmi::{Logger, Model, ModelFactory, ModelInfo, Status};
 use std::path::Path;
-use std::sync::LazyLock;
+use crate::fmi::unload::UnloadCell;
 
 pub const MODEL_IDENTIFIER: &str = "Feedthrough";
 
@@ -26,10 +26,10 @@ fn build_info() -> ModelInfo {
     }
 }
 
-static INFO: LazyLock<ModelInfo> = LazyLock::new(build_info);
+static INFO: UnloadCell<ModelInfo> = UnloadCell::new(build_info);
 
 pub fn info() -> &'static ModelInfo {
-    &INFO
+    INFO.get(|| unsafe { INFO.release() })
 }
 
 #[derive(Clone)]

@@ -9,7 +9,7 @@ use crate::fmi::model::{DefaultExperiment, Variable, VariableTable};
 use crate::fmi::{Logger, Model, ModelFactory, ModelInfo, Status};
 use crate::plant::{step_with, PlantParams, PlantState, StepCoefficients};
 use std::path::Path;
-use std::sync::LazyLock;
+use crate::fmi::unload::UnloadCell;
 
 pub const MODEL_IDENTIFIER: &str = "TwoRoverPlant";
 
@@ -137,11 +137,15 @@ fn build_info() -> PlantInfo {
     PlantInfo { info, vrs }
 }
 
-static INFO: LazyLock<PlantInfo> = LazyLock::new(build_info);
+static INFO_CELL: UnloadCell<PlantInfo> = UnloadCell::new(build_info);
+
+fn plant_info() -> &'static PlantInfo {
+    INFO_CELL.get(|| unsafe { INFO_CELL.release() })
+}
 
 /// The plant's static description (variables, GUID, documentation).
 pub fn info() -> &'static ModelInfo {
-    &INFO.info
+    &plant_info().info
 }
 
 const DOC_HTML: &str = r#"
@@ -187,7 +191,7 @@ impl TwoRoverPlant {
     }
 
     fn read_params(&self) -> PlantParams {
-        let v = &INFO.vrs;
+        let v = &plant_info().vrs;
         let x = &self.values.real;
         PlantParams {
             m: [x[v.m[0]], x[v.m[1]]],
@@ -201,7 +205,7 @@ impl TwoRoverPlant {
 
     /// Writes r, v and c; returns a warning text when the formation is singular.
     fn write_outputs(&mut self) -> Option<String> {
-        let vrs = &INFO.vrs;
+        let vrs = &plant_info().vrs;
         for k in 0..6 {
             self.values.real[vrs.r[k]] = self.state.r[k];
             self.values.real[vrs.v[k]] = self.state.v[k];
@@ -235,7 +239,7 @@ impl TwoRoverPlant {
     fn values_c(&self) -> [f64; 6] {
         let mut c = [0.0; 6];
         for k in 0..6 {
-            c[k] = self.values.real[INFO.vrs.c[k]];
+            c[k] = self.values.real[plant_info().vrs.c[k]];
         }
         c
     }
@@ -263,7 +267,7 @@ impl Model for TwoRoverPlant {
         params.validate()?;
         let mut c0 = [0.0; 6];
         for k in 0..6 {
-            c0[k] = self.values.real[INFO.vrs.c0[k]];
+            c0[k] = self.values.real[plant_info().vrs.c0[k]];
         }
         if c0[cluster::idx::D] < cluster::D_MIN {
             return Err(format!(
@@ -294,7 +298,7 @@ impl Model for TwoRoverPlant {
         };
         let mut u = [0.0; 6];
         for k in 0..6 {
-            u[k] = self.values.real[INFO.vrs.v_cmd[k]];
+            u[k] = self.values.real[plant_info().vrs.v_cmd[k]];
         }
         let next = step_with(&self.params, &coeffs, &self.state, &u);
         if !next.r.iter().chain(next.v.iter()).all(|x| x.is_finite()) {

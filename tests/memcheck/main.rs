@@ -1,0 +1,120 @@
+//! Memory workloads for valgrind (scripts/test.sh runs this binary under
+//! `valgrind --leak-check=full --errors-for-leak-kinds=definite --error-exitcode=99`, which then
+//! fails on any definite leak or invalid read/write), and by itself (`cargo test`) a check
+//! that memory does not grow over 10^6 co-simulation steps.
+//!
+//!   memcheck [all|cosim|cycles|states|growth]
+
+#[path = "../common/mod.rs"]
+mod common;
+
+use cluster_lpv::cosim::{master, Fmu};
+use common::*;
+
+fn rss_kib() -> u64 {
+    let s = std::fs::read_to_string("/proc/self/statm").unwrap_or_default();
+    let pages: u64 = s.split_whitespace().nth(1).and_then(|x| x.parse().ok()).unwrap_or(0);
+    pages * 4
+}
+
+/// A full paper co-simulation of each controller FMU with the plant (native master).
+fn cosim() {
+    let sc = scenario("paper");
+    for name in PRESETS {
+        let r = master::simulate(&[controller_fmu(name), plant_fmu()], &sc, None).expect("co-simulation");
+        assert_eq!(r.trace.rows(), sc.n_steps() + 1);
+    }
+    println!("cosim: 3 paper co-simulations done");
+}
+
+/// 1000 instantiate/initialise/free cycles of each FMU.
+fn cycles() {
+    for path in [plant_fmu(), controller_fmu("lpv2"), controller_fmu("pi")] {
+        let fmu = Fmu::load(&path).unwrap();
+        for k in 0..1000 {
+            let mut s = fmu.instantiate(&format!("i{k}"), false).unwrap();
+            s.initialize(0.0, None).unwrap();
+            s.do_step(0.0, 1e-3).unwrap();
+        }
+        // refused instantiations (wrong GUID) must not leak either
+        for _ in 0..100 {
+            assert!(fmu.instantiate_with("bad", "{00000000-0000-0000-0000-000000000000}", None, false).is_err());
+        }
+    }
+    println!("cycles: 3 x 1000 instantiate/free");
+}
+
+/// 1000 get/set/serialise/deserialise/free cycles of FMU states.
+fn states() {
+    for path in [plant_fmu(), controller_fmu("lpv1")] {
+        let fmu = Fmu::load(&path).unwrap();
+        let mut s = fmu.instantiate("st", false).unwrap();
+        s.initialize(0.0, None).unwrap();
+        let mut t = 0.0;
+        for _ in 0..1000 {
+            let st = s.get_fmu_state().unwrap();
+            let bytes = s.serialize_fmu_state(&st).unwrap();
+            let st2 = s.deserialize_fmu_state(&bytes).unwrap();
+            s.do_step(t, 1e-3).unwrap();
+            t += 1e-3;
+            s.set_fmu_state(&st2).unwrap();
+            t -= 1e-3;
+            s.free_fmu_state(st).unwrap();
+            s.free_fmu_state(st2).unwrap();
+            s.do_step(t, 1e-3).unwrap();
+            t += 1e-3;
+        }
+    }
+    println!("states: 2 x 1000 save/serialise/restore/free cycles");
+}
+
+/// 10^6 steps of LPV2 + plant on the same two instances (references pulsing every 5 s so
+/// the scheduling keeps moving), resident memory sampled along the way.
+fn growth() {
+    let ctrl = Fmu::load(&controller_fmu("lpv2")).unwrap();
+    let plant = Fmu::load(&plant_fmu()).unwrap();
+    let mut c = ctrl.instantiate("c", false).unwrap();
+    let mut p = plant.instantiate("p", false).unwrap();
+    c.initialize(0.0, None).unwrap();
+    p.initialize(0.0, None).unwrap();
+    let vr = |f: &Fmu, pre: &str, parts: &[&str]| -> Vec<u32> { names(pre, parts).iter().map(|x| f.vr(x).unwrap()).collect() };
+    let (pc, cc, cref) = (vr(&plant, "c", &CLUSTER), vr(&ctrl, "c", &CLUSTER), vr(&ctrl, "c_ref", &CLUSTER));
+    let (cv, pv) = (vr(&ctrl, "v_cmd", &ROBOT), vr(&plant, "v_cmd", &ROBOT));
+    let (mut y, mut u) = ([0.0; 6], [0.0; 6]);
+    let mut samples = Vec::new();
+    for k in 0..1_000_000u64 {
+        let t = k as f64 * 1e-3;
+        let on = (k / 5000) % 2 == 1;
+        c.set_real(&cref, &[0.0, 0.0, if on { 1.2 } else { 0.1 }, if on { 4.0 } else { 2.0 }, 0.0, 0.0]).unwrap();
+        p.get_real_into(&pc, &mut y).unwrap();
+        c.set_real(&cc, &y).unwrap();
+        c.get_real_into(&cv, &mut u).unwrap();
+        p.set_real(&pv, &u).unwrap();
+        c.do_step(t, 1e-3).unwrap();
+        p.do_step(t, 1e-3).unwrap();
+        let _ = c.take_log();
+        if (k + 1) % 100_000 == 0 {
+            samples.push(rss_kib());
+        }
+    }
+    println!("growth: RSS every 100,000 steps (KiB): {samples:?}");
+    let growth = samples.last().unwrap().saturating_sub(samples[0]);
+    // a leak of even 8 bytes per step would show as 7 MB here
+    assert!(growth < 512, "resident memory grew by {growth} KiB from 10^5 to 10^6 steps");
+}
+
+fn main() {
+    // `cargo test` passes harness flags; take the first argument that is a workload name.
+    let what = std::env::args().skip(1).find(|a| ["all", "cosim", "cycles", "states", "growth"].contains(&a.as_str())).unwrap_or_else(|| "growth".into());
+    match what.as_str() {
+        "cosim" => cosim(),
+        "cycles" => cycles(),
+        "states" => states(),
+        "growth" => growth(),
+        _ => {
+            cosim();
+            cycles();
+            states();
+        }
+    }
+}
