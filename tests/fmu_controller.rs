@@ -304,3 +304,56 @@ fn state_save_restore_is_bit_identical() {
         assert_eq!(run(&mut b, 100, 200), tail, "{name}: restored run is bit-identical");
     }
 }
+
+#[test]
+fn resource_locations_with_spaces_escapes_or_no_folder() {
+    let fmu = load("lpv2");
+    let guid = fmu.description.guid.clone();
+    let src = fmu.unzipped_dir().join("resources/controller.json");
+    // a folder whose name needs percent-escapes: spaces and a literal '%'
+    let dir = std::env::temp_dir().join(format!("clpv res {}%done", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    std::fs::copy(&src, dir.join("controller.json")).unwrap();
+    let escaped: String = dir.to_str().unwrap().replace('%', "%25").replace(' ', "%20");
+    let uri = format!("file://{escaped}/");
+    let s = fmu.instantiate_with("c", &guid, Some(&uri), false);
+    assert!(s.is_ok(), "{uri}: {:?}", s.err());
+    // the same folder given unescaped is not a valid URI path for a space... but '%d' is a
+    // malformed escape: refused with a reason
+    let bad = format!("file://{}/", dir.to_str().unwrap());
+    let e = fmu.instantiate_with("c", &guid, Some(&bad), false).err().expect("malformed escape refused").0;
+    assert!(e.contains("escape"), "{e}");
+    // a resource location that is a file, not a folder: unreadable artifact, with the reason
+    let file = dir.join("controller.json");
+    let e = fmu.instantiate_with("c", &guid, Some(&format!("file://{}", file.to_str().unwrap().replace('%', "%25").replace(' ', "%20"))), false).err().unwrap().0;
+    assert!(e.contains("cannot read the controller artifact") || e.contains("no controller artifact"), "{e}");
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+#[test]
+fn a_reference_jump_of_two_pi_changes_nothing() {
+    for name in PRESETS {
+        let fmu = load(name);
+        let run = |offset: f64| -> Vec<f64> {
+            let mut s = started(&fmu);
+            let mut out = Vec::new();
+            for k in 0..200 {
+                let mut r = [0.0, 0.0, 0.4, 2.0, 0.1, -0.1];
+                // the heading and relative headings jump by 2 pi half-way
+                if k >= 100 {
+                    r[2] += offset;
+                    r[4] -= offset;
+                }
+                set_io(&fmu, &mut s, r, [0.0, 0.0, 0.3, 2.1, 0.0, 0.0]);
+                s.do_step(k as f64 * 1e-3, 1e-3).unwrap();
+                out.extend(s.get_real(&vrs(&fmu, "v_cmd", &ROBOT)).unwrap());
+                out.extend(s.get_real(&vrs(&fmu, "e", &CLUSTER)).unwrap());
+            }
+            out
+        };
+        let a = run(0.0);
+        let b = run(2.0 * PI);
+        let diff = a.iter().zip(&b).map(|(x, y)| (x - y).abs()).fold(0.0, f64::max);
+        assert!(diff < 1e-12, "{name}: a 2 pi jump of the reference changed the outputs by {diff:e}");
+    }
+}

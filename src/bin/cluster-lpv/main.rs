@@ -93,6 +93,20 @@ enum Command {
         #[arg(long)]
         quiet: bool,
     },
+    /// Write the FMUs in the layout of the Modelica Association's FMI Cross-Check repository:
+    /// `fmus/2.0/cs/linux64/cluster-lpv/<version>/<Model>/` with the FMU, `_in.csv`,
+    /// `_ref.csv` (from the independent reference model, tests/reference/cross-check), `_ref.opt`
+    /// and a ReadMe.
+    CrossCheck {
+        #[arg(long, default_value = "out/cross-check")]
+        out: PathBuf,
+        /// Folder with the built FMUs.
+        #[arg(long, default_value = "dist")]
+        dist: PathBuf,
+        /// Folder with `<Model>_in.csv` and `<Model>_ref.csv`.
+        #[arg(long, default_value = "tests/reference/cross-check")]
+        refs: PathBuf,
+    },
     /// Write the modelDescription.xml of every FMU into a folder (the committed copies live in
     /// model-description/; a test checks them against the generator).
     ModelDescriptions {
@@ -131,6 +145,46 @@ fn preset_artifacts(dir: &Path) -> Result<Vec<PathBuf>, String> {
     Ok(v)
 }
 
+/// The cross-check layout (FMI Cross-Check rules: one folder per model, files under 1 MB except
+/// the FMU, `_ref.opt` with StepSize, StartTime, StopTime and RelTol).
+fn cross_check(out: &Path, dist: &Path, refs: &Path) -> Result<(), String> {
+    let version = env!("CARGO_PKG_VERSION");
+    let base = out.join("fmus/2.0/cs/linux64/cluster-lpv").join(version);
+    let io = |p: &Path, e: std::io::Error| format!("{}: {e}", p.display());
+    let mut n = 0;
+    for model in ["TwoRoverPlant", "ClusterLpv_LPV1", "ClusterLpv_LPV2", "ClusterLpv_PI"] {
+        let dir = base.join(model);
+        std::fs::create_dir_all(&dir).map_err(|e| io(&dir, e))?;
+        let fmu = dist.join(format!("{model}.fmu"));
+        std::fs::copy(&fmu, dir.join(format!("{model}.fmu"))).map_err(|e| format!("{} (build the FMUs first): {e}", fmu.display()))?;
+        for suffix in ["_in.csv", "_ref.csv"] {
+            let src = refs.join(format!("{model}{suffix}"));
+            std::fs::copy(&src, dir.join(format!("{model}{suffix}"))).map_err(|e| io(&src, e))?;
+        }
+        let opt = dir.join(format!("{model}_ref.opt"));
+        std::fs::write(&opt, "StepSize,0.001\nStartTime,0\nStopTime,10\nRelTol,0.0001\n").map_err(|e| io(&opt, e))?;
+        let readme = dir.join("ReadMe.md");
+        std::fs::write(
+            &readme,
+            format!(
+                "# {model}\n\nExported by cluster-lpv {version} (FMI 2.0 co-simulation, linux64): {}.\n\n\
+                 `{model}_in.csv` holds piecewise-constant inputs (each change half-way between 1 ms communication points, as a repeated time); \
+                 `{model}_ref.csv` is the response of an independent reference model (numpy/scipy, `python_harness/reference/cross_check.py` \
+                 in the cluster-lpv repository), not of this FMU. Simulate with a fixed communication step of 1 ms from 0 to 10 s.\n",
+                match model {
+                    "TwoRoverPlant" => "two rovers with their inner velocity loops; outputs the cluster variables (default parameters)",
+                    "ClusterLpv_PI" => "the paper's cluster-space PI controller",
+                    _ => "a gridded LPV H-infinity cluster-space controller from the paper",
+                }
+            ),
+        )
+        .map_err(|e| io(&readme, e))?;
+        n += 1;
+    }
+    println!("wrote {n} models under {}", base.display());
+    Ok(())
+}
+
 fn run(cli: Cli) -> Result<(), String> {
     match cli.command {
         Command::BuildFmus { out, controller, feedthrough, runtime } => {
@@ -160,6 +214,7 @@ fn run(cli: Cli) -> Result<(), String> {
             cosim::cosim(&fmus, &scenario, &out, quiet)
         }
         Command::Paper { dist, controllers, scenario, out, quiet } => cosim::paper(&dist, &controllers, &scenario, &out, quiet),
+        Command::CrossCheck { out, dist, refs } => cross_check(&out, &dist, &refs),
         Command::ModelDescriptions { out, controllers } => {
             std::fs::create_dir_all(&out).map_err(|e| format!("{}: {e}", out.display()))?;
             let mut infos = vec![models::plant::info().clone()];

@@ -1,0 +1,54 @@
+"""The FMI Cross-Check package written by `cluster-lpv cross-check`: fmpy's own vendor-repository
+validation finds no problem, and each FMU simulated by fmpy with its `_in.csv` matches its
+`_ref.csv` (the independent reference model's response) the way the cross-check compares
+them, and more tightly than that."""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+from fmpy import simulate_fmu
+from fmpy.cross_check import validate_result
+from fmpy.cross_check.validate_vendor_repo import read_csv, validate_repo
+from fmpy.util import read_ref_opt_file
+
+from cluster_lpv_harness import dist_dir
+from cluster_lpv_harness.fmus import REPO
+
+MODELS = ["TwoRoverPlant", "ClusterLpv_LPV1", "ClusterLpv_LPV2", "ClusterLpv_PI"]
+
+
+@pytest.fixture(scope="module")
+def repo(tmp_path_factory, tool):
+    out = tmp_path_factory.mktemp("xc")
+    subprocess.run([str(tool), "cross-check", "--out", str(out), "--dist", str(dist_dir()), "--refs", str(REPO / "tests/reference/cross-check")], check=True, capture_output=True)
+    return out
+
+
+def test_vendor_repository_validation_is_clean(repo):
+    fmus, results, problems = validate_repo(str(repo))
+    assert problems == [] and fmus == 4
+    # the module's command line, as a vendor would run it
+    out = subprocess.run([sys.executable, "-m", "fmpy.cross_check.validate_vendor_repo", str(repo)], capture_output=True, text=True, check=True).stdout
+    assert "0 problems found" in out and "Validated 4 FMUs" in out, out
+
+
+@pytest.mark.parametrize("model", MODELS)
+def test_fmu_with_its_inputs_matches_its_reference(repo, model):
+    d = repo / "fmus/2.0/cs/linux64/cluster-lpv/0.1.0" / model
+    opt = read_ref_opt_file(str(d / f"{model}_ref.opt"))
+    inputs = read_csv(str(d / f"{model}_in.csv"))
+    ref = read_csv(str(d / f"{model}_ref.csv"))
+    res = simulate_fmu(str(d / f"{model}.fmu"), start_time=opt["StartTime"], stop_time=opt["StopTime"], step_size=opt["StepSize"], output_interval=opt["StepSize"], input=inputs, output=list(ref.dtype.names[1:]))
+    assert validate_result(result=res, reference=ref, t_start=opt["StartTime"], t_stop=opt["StopTime"]) is None
+    # tighter than the cross-check's band: at the reference's sample times
+    i = np.searchsorted(res["time"], ref["time"] - 1e-9)
+    assert np.allclose(res["time"][i], ref["time"], atol=1e-9)
+    scale = max(float(np.abs(ref[n]).max()) for n in ref.dtype.names[1:])
+    err = max(float(np.abs(res[n][i] - ref[n]).max()) for n in ref.dtype.names[1:])
+    # measured: plant 1e-12, PI 1e-12, LPV 1.1e-7 on commands of 5 (rounding accumulated over
+    # 10^4 exact-ZOH steps of a controller with modes from 0.01 to 700 rad/s)
+    assert err < 1e-7 * max(scale, 1.0), f"{model}: {err:.2e} (scale {scale:.2f})"
