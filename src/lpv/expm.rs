@@ -121,11 +121,13 @@ impl Expm {
                 _ => &PADE9,
             };
             // U = A sum_{k even} b_{k+1} A^k, V = sum_{k even} b_k A^k
-            self.w.fill(0.0); // sum for U before the final product with A
+            // W (U before the final product with A) and V, from A^0 = I and A^2, A^4, ...
+            self.w.fill(0.0);
             self.v.fill(0.0);
-            self.pow.fill(0.0);
-            add_identity(&mut self.pow, 1.0);
-            let mut k = 0;
+            add_identity(&mut self.v, b[0]);
+            add_identity(&mut self.w, b[1]);
+            self.pow.copy_from(&self.a2);
+            let mut k = 2;
             loop {
                 add_scaled(&mut self.v, &self.pow, b[k]);
                 add_scaled(&mut self.w, &self.pow, b[k + 1]);
