@@ -8,30 +8,12 @@ mod common;
 use cluster_lpv::cosim::{Fmu, Slave};
 use common::*;
 
-/// A closed loop driven by hand: controller and plant instances, `n` steps, a heading step
-/// that depends on `k` so every thread's run differs; returns the plant's c.* trace.
-fn closed_loop(ctrl_fmu: &Fmu, plant_fmu: &Fmu, mut c: Slave, mut p: Slave, k: usize, n: usize) -> Vec<f64> {
-    let c_vr = |f: &Fmu, pre: &str| -> Vec<u32> { names(pre, &CLUSTER).iter().map(|x| f.vr(x).unwrap()).collect() };
-    let r_vr = |f: &Fmu, pre: &str| -> Vec<u32> { names(pre, &ROBOT).iter().map(|x| f.vr(x).unwrap()).collect() };
-    let (pc, cc, cref) = (c_vr(plant_fmu, "c"), c_vr(ctrl_fmu, "c"), c_vr(ctrl_fmu, "c_ref"));
-    let (cv, pv) = (r_vr(ctrl_fmu, "v_cmd"), r_vr(plant_fmu, "v_cmd"));
-    c.initialize(0.0, None).unwrap();
-    p.initialize(0.0, None).unwrap();
+/// A closed loop driven by hand, `n` steps, a reference that depends on `k` so every thread's
+/// run differs; returns the plant's c.* trace.
+fn closed_loop(ctrl_fmu: &Fmu, plant_fmu: &Fmu, c: Slave, p: Slave, k: usize, n: usize) -> Vec<f64> {
+    let mut l = HandLoop::new(ctrl_fmu, plant_fmu, c, p);
     let reference = [0.0, 0.0, 0.2 + 0.1 * k as f64, 1.0 + 0.5 * k as f64, 0.0, 0.0];
-    c.set_real(&cref, &reference).unwrap();
-    let mut out = Vec::with_capacity(6 * n);
-    let (mut y, mut u) = ([0.0; 6], [0.0; 6]);
-    for i in 0..n {
-        let t = i as f64 * 1e-3;
-        p.get_real_into(&pc, &mut y).unwrap();
-        c.set_real(&cc, &y).unwrap();
-        c.get_real_into(&cv, &mut u).unwrap();
-        p.set_real(&pv, &u).unwrap();
-        c.do_step(t, 1e-3).unwrap();
-        p.do_step(t, 1e-3).unwrap();
-        out.extend_from_slice(&y);
-    }
-    out
+    (0..n).flat_map(|i| l.step(i as f64 * 1e-3, &reference)).collect()
 }
 
 #[test]

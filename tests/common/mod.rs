@@ -53,3 +53,46 @@ pub fn scenario(name: &str) -> cluster_lpv::cosim::Scenario {
     let p = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("scenarios").join(format!("{name}.toml"));
     cluster_lpv::cosim::Scenario::load(&p).expect("scenario loads")
 }
+
+/// A controller and a plant instance connected by hand (no master): the plant's c.* to the
+/// controller's c.*, the controller's v_cmd.* to the plant's v_cmd.*.
+pub struct HandLoop {
+    pub ctrl: cluster_lpv::cosim::Slave,
+    pub plant: cluster_lpv::cosim::Slave,
+    pc: Vec<u32>,
+    cc: Vec<u32>,
+    cref: Vec<u32>,
+    cv: Vec<u32>,
+    pv: Vec<u32>,
+}
+
+impl HandLoop {
+    /// Initialises both instances (from `ctrl_fmu` and `plant_fmu`).
+    pub fn new(ctrl_fmu: &cluster_lpv::cosim::Fmu, plant_fmu: &cluster_lpv::cosim::Fmu, mut ctrl: cluster_lpv::cosim::Slave, mut plant: cluster_lpv::cosim::Slave) -> Self {
+        let vr = |f: &cluster_lpv::cosim::Fmu, pre: &str, parts: &[&str]| -> Vec<u32> { names(pre, parts).iter().map(|x| f.vr(x).unwrap()).collect() };
+        ctrl.initialize(0.0, None).unwrap();
+        plant.initialize(0.0, None).unwrap();
+        HandLoop {
+            pc: vr(plant_fmu, "c", &CLUSTER),
+            cc: vr(ctrl_fmu, "c", &CLUSTER),
+            cref: vr(ctrl_fmu, "c_ref", &CLUSTER),
+            cv: vr(ctrl_fmu, "v_cmd", &ROBOT),
+            pv: vr(plant_fmu, "v_cmd", &ROBOT),
+            ctrl,
+            plant,
+        }
+    }
+
+    /// One communication step from `t` with the reference `r`; returns the plant's c.* at `t`.
+    pub fn step(&mut self, t: f64, r: &[f64; 6]) -> [f64; 6] {
+        let (mut y, mut u) = ([0.0; 6], [0.0; 6]);
+        self.ctrl.set_real(&self.cref, r).unwrap();
+        self.plant.get_real_into(&self.pc, &mut y).unwrap();
+        self.ctrl.set_real(&self.cc, &y).unwrap();
+        self.ctrl.get_real_into(&self.cv, &mut u).unwrap();
+        self.plant.set_real(&self.pv, &u).unwrap();
+        self.ctrl.do_step(t, 1e-3).unwrap();
+        self.plant.do_step(t, 1e-3).unwrap();
+        y
+    }
+}

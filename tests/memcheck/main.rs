@@ -73,26 +73,12 @@ fn states() {
 fn growth() {
     let ctrl = Fmu::load(&controller_fmu("lpv2")).unwrap();
     let plant = Fmu::load(&plant_fmu()).unwrap();
-    let mut c = ctrl.instantiate("c", false).unwrap();
-    let mut p = plant.instantiate("p", false).unwrap();
-    c.initialize(0.0, None).unwrap();
-    p.initialize(0.0, None).unwrap();
-    let vr = |f: &Fmu, pre: &str, parts: &[&str]| -> Vec<u32> { names(pre, parts).iter().map(|x| f.vr(x).unwrap()).collect() };
-    let (pc, cc, cref) = (vr(&plant, "c", &CLUSTER), vr(&ctrl, "c", &CLUSTER), vr(&ctrl, "c_ref", &CLUSTER));
-    let (cv, pv) = (vr(&ctrl, "v_cmd", &ROBOT), vr(&plant, "v_cmd", &ROBOT));
-    let (mut y, mut u) = ([0.0; 6], [0.0; 6]);
+    let mut l = HandLoop::new(&ctrl, &plant, ctrl.instantiate("c", false).unwrap(), plant.instantiate("p", false).unwrap());
     let mut samples = Vec::new();
     for k in 0..1_000_000u64 {
-        let t = k as f64 * 1e-3;
         let on = (k / 5000) % 2 == 1;
-        c.set_real(&cref, &[0.0, 0.0, if on { 1.2 } else { 0.1 }, if on { 4.0 } else { 2.0 }, 0.0, 0.0]).unwrap();
-        p.get_real_into(&pc, &mut y).unwrap();
-        c.set_real(&cc, &y).unwrap();
-        c.get_real_into(&cv, &mut u).unwrap();
-        p.set_real(&pv, &u).unwrap();
-        c.do_step(t, 1e-3).unwrap();
-        p.do_step(t, 1e-3).unwrap();
-        let _ = c.take_log();
+        l.step(k as f64 * 1e-3, &[0.0, 0.0, if on { 1.2 } else { 0.1 }, if on { 4.0 } else { 2.0 }, 0.0, 0.0]);
+        let _ = l.ctrl.take_log();
         if (k + 1) % 100_000 == 0 {
             samples.push(rss_kib());
         }
