@@ -109,8 +109,7 @@ struct Saved {
     bytes: Option<Vec<u8>>,
 }
 
-struct Harness<'a> {
-    fmu: &'a Fmu,
+struct Harness {
     slave: Slave,
     st: St,
     time: f64,
@@ -125,12 +124,12 @@ fn is_error(r: &Result<Status, cluster_lpv::cosim::CallError>) -> bool {
     matches!(r, Err(e) if e.status == Some(Status::Error))
 }
 
-impl<'a> Harness<'a> {
-    fn new(fmu: &'a Fmu) -> Self {
+impl Harness {
+    fn new(fmu: &Fmu) -> Self {
         let md = &fmu.description.model_variables.vars;
         let reals = md.iter().filter(|v| v.real.is_some()).map(|v| v.value_reference).collect();
         let bools = md.iter().filter(|v| v.boolean.is_some()).map(|v| v.value_reference).collect();
-        Harness { fmu, slave: fmu.instantiate("fuzz", false).unwrap(), st: St::Instantiated, time: 0.0, start: 0.0, stop: None, saved: vec![], reals, bools }
+        Harness { slave: fmu.instantiate("fuzz", false).unwrap(), st: St::Instantiated, time: 0.0, start: 0.0, stop: None, saved: vec![], reals, bools }
     }
 
     /// Applies one op; checks the state-machine property; updates the reference state.
