@@ -8,6 +8,7 @@ echo "== cargo test"
 cargo test --release
 echo "== valgrind memcheck: paper co-simulations, 1000 instantiate/free cycles, FMU-state cycles"
 mc=$(cargo test --release --test memcheck --no-run 2>&1 | grep -o 'target/release/deps/memcheck-[0-9a-f]*' | head -1)
-valgrind --leak-check=full --errors-for-leak-kinds=definite --error-exitcode=99 -q "$mc" all
+valgrind --leak-check=full --errors-for-leak-kinds=definite,possible --error-exitcode=99 \
+  --suppressions=tests/memcheck/valgrind.supp "$mc" all 2>&1 | grep -E "^(cosim|cycles|states):|lost:|reachable:|suppressed:|ERROR SUMMARY" ; test "${PIPESTATUS[0]}" = 0
 echo "== pytest"
 CLUSTER_LPV_DIST="$PWD/dist" .venv/bin/python -m pytest python_harness/tests -q

@@ -357,3 +357,42 @@ fn a_reference_jump_of_two_pi_changes_nothing() {
         assert!(diff < 1e-12, "{name}: a 2 pi jump of the reference changed the outputs by {diff:e}");
     }
 }
+
+#[test]
+fn a_collapsing_formation_is_reported_and_never_gives_nan() {
+    // The plant driven by a hostile command that brings the rovers together, its measurement
+    // fed to each controller: the controller clamps, warns once, and stays finite.
+    let plant = Fmu::load(&plant_fmu()).unwrap();
+    for name in PRESETS {
+        let fmu = load(name);
+        let mut p = plant.instantiate("p", false).unwrap();
+        p.initialize(0.0, None).unwrap();
+        let mut c = started(&fmu);
+        let pc: Vec<u32> = names("c", &CLUSTER).iter().map(|n| plant.vr(n).unwrap()).collect();
+        let pv: Vec<u32> = names("v_cmd", &ROBOT).iter().map(|n| plant.vr(n).unwrap()).collect();
+        // rover 1 at (1, 0) drives towards rover 2 at (-1, 0) and beyond
+        p.set_real(&pv, &[-1.0, 0.0, 0.0, 1.0, 0.0, 0.0]).unwrap();
+        let mut warnings = 0;
+        let mut flagged = false;
+        let mut min_d = f64::INFINITY;
+        for k in 0..3000 {
+            let t = k as f64 * 1e-3;
+            let y = p.get_real(&pc).unwrap();
+            min_d = min_d.min(y[3]);
+            set_io(&fmu, &mut c, [0.0, 0.0, 0.0, 1.0, 0.0, 0.0], y.clone().try_into().unwrap());
+            if c.do_step(t, 1e-3).unwrap() == Status::Warning {
+                warnings += 1;
+            }
+            let v = c.get_real(&vrs(&fmu, "v_cmd", &ROBOT)).unwrap();
+            let vc = c.get_real(&vrs(&fmu, "v_cmd_cluster", &CLUSTER)).unwrap();
+            assert!(v.iter().chain(&vc).all(|x| x.is_finite()), "{name} at t = {t}, d = {}: {v:?}", y[3]);
+            if y[3] < 1e-4 {
+                assert_eq!(c.get_boolean(&[fmu.vr("out_of_design").unwrap()]).unwrap(), vec![true], "{name} at d = {}", y[3]);
+                flagged = true;
+            }
+            let _ = p.do_step(t, 1e-3); // the plant warns at the collapse itself
+        }
+        assert!(min_d < 1e-4, "the formation collapsed (d reached {min_d})");
+        assert!(warnings >= 1 && flagged, "{name}: the excursion below the box was reported");
+    }
+}
