@@ -46,6 +46,11 @@ pub struct Expm {
     top: usize,
     p: DMatrix<f64>,
     rhs: DMatrix<f64>,
+    // top-row buffers (t x n) of the structured path
+    p_v: DMatrix<f64>,
+    p_w: DMatrix<f64>,
+    p_pow: DMatrix<f64>,
+    p_tmp: DMatrix<f64>,
 }
 
 // On the contiguous storage: nalgebra's element iterators do not vectorise.
@@ -85,6 +90,10 @@ impl Expm {
             top,
             p: DMatrix::zeros(top, top),
             rhs: DMatrix::zeros(top, n),
+            p_v: DMatrix::zeros(top, n),
+            p_w: DMatrix::zeros(top, n),
+            p_pow: DMatrix::zeros(top, n),
+            p_tmp: DMatrix::zeros(top, n),
         }
     }
 
@@ -110,6 +119,12 @@ impl Expm {
         let norm = self.a.as_slice().chunks_exact(n).map(|c| c.iter().map(|x| x.abs()).sum::<f64>()).fold(0.0, f64::max);
         if !norm.is_finite() {
             return None;
+        }
+        let t = self.top;
+        if t < n {
+            if let Some(&(deg, _)) = THETA.iter().find(|(_, th)| norm <= *th) {
+                return self.pade_top_rows(deg);
+            }
         }
         self.a2.gemm(1.0, &self.a, &self.a, 0.0);
         let mut squarings = 0;
@@ -174,7 +189,6 @@ impl Expm {
             *w = v - u;
             *x = v + u;
         }
-        let t = self.top;
         if t == n {
             if !lu_solve_in_place(&mut self.w, &mut self.x) {
                 return None;
@@ -205,6 +219,81 @@ impl Expm {
         // exp(A) = D exp(D^-1 A D) D^-1
         for (j, col) in self.x.as_mut_slice().chunks_exact_mut(n).enumerate() {
             let sj = 1.0 / self.scale[j]; // powers of two: exact
+            for (x, si) in col.iter_mut().zip(&self.scale) {
+                *x *= si * sj;
+            }
+        }
+        Some(&self.x)
+    }
+
+    /// The [m/m] Pade approximant without squaring for an argument `[A B; 0 0]` whose rows
+    /// `top..` are zero (balanced, in `self.a`), working on the top `t` rows only: every power
+    /// `A^k`, `k >= 1`, has zero bottom rows, so each product is `(t x t)(t x n)` instead of
+    /// `(n x n)(n x n)`. With `W = b1 I + sum b_(k+1) A^k` and `V = b0 I + sum b_k A^k`:
+    /// `U_top = A_tt W_top + b1 [0 A_top,t..]`, `V_bottom = b0 [0 I]`, `U_bottom = 0`, and
+    /// `(V - U) X = V + U` gives `X_top = P^-1 [V_tt + U_tt, 2 U_top,t..]`, `P = V_tt - U_tt`.
+    fn pade_top_rows(&mut self, deg: usize) -> Option<&DMatrix<f64>> {
+        let (n, t) = (self.n, self.top);
+        let b: &[f64] = match deg {
+            3 => &PADE3,
+            5 => &PADE5,
+            7 => &PADE7,
+            _ => &PADE9,
+        };
+        let at = self.a.rows(0, t);
+        // a2 (top rows) = A_top[:, :t] A_top
+        self.rhs.gemm(1.0, &at.columns(0, t), &at, 0.0); // rhs: scratch for A^2_top
+        let vt = &mut self.p_v;
+        let wt = &mut self.p_w;
+        vt.fill(0.0);
+        wt.fill(0.0);
+        for i in 0..t {
+            vt[(i, i)] = b[0];
+            wt[(i, i)] = b[1];
+        }
+        self.p_pow.copy_from(&self.rhs);
+        let mut k = 2;
+        loop {
+            for ((v, w), x) in vt.as_mut_slice().iter_mut().zip(wt.as_mut_slice().iter_mut()).zip(self.p_pow.as_slice()) {
+                *v += b[k] * x;
+                *w += b[k + 1] * x;
+            }
+            if k + 2 > deg {
+                break;
+            }
+            self.p_tmp.gemm(1.0, &self.p_pow.columns(0, t), &self.rhs, 0.0);
+            std::mem::swap(&mut self.p_tmp, &mut self.p_pow);
+            k += 2;
+        }
+        // U_top = A_tt W_top + b1 [0 | A_top[:, t..]]
+        let ut = &mut self.p_tmp;
+        ut.gemm(1.0, &at.columns(0, t), &*wt, 0.0);
+        for j in t..n {
+            for i in 0..t {
+                ut[(i, j)] += b[1] * self.a[(i, j)];
+            }
+        }
+        for j in 0..t {
+            for i in 0..t {
+                self.p[(i, j)] = vt[(i, j)] - ut[(i, j)];
+                self.rhs[(i, j)] = vt[(i, j)] + ut[(i, j)];
+            }
+        }
+        for j in t..n {
+            for i in 0..t {
+                self.rhs[(i, j)] = 2.0 * ut[(i, j)];
+            }
+        }
+        if !lu_solve_in_place(&mut self.p, &mut self.rhs) {
+            return None;
+        }
+        self.x.view_mut((0, 0), (t, n)).copy_from(&self.rhs);
+        self.x.view_mut((t, 0), (n - t, n)).fill(0.0);
+        for j in t..n {
+            self.x[(j, j)] = 1.0;
+        }
+        for (j, col) in self.x.as_mut_slice().chunks_exact_mut(n).enumerate() {
+            let sj = 1.0 / self.scale[j];
             for (x, si) in col.iter_mut().zip(&self.scale) {
                 *x *= si * sj;
             }
