@@ -2,7 +2,7 @@
 //! gets an error naming the field and the reason.
 
 use super::grid::{colon, logspace, Grid};
-use super::plant::DesignModel;
+use super::plant::{DesignModel, Frame};
 use super::synth::SynthOptions;
 use super::weights::{Affine, FirstOrderWeight};
 use serde::Deserialize;
@@ -40,8 +40,10 @@ struct WeightsToml {
 struct GridToml {
     /// `[a, b, n]`: `d = logspace(a, b, n)` (m).
     d_logspace: (f64, f64, usize),
-    /// `[from, step, to]` in degrees, inclusive.
-    theta_c_deg: (f64, f64, f64),
+    /// `[from, step, to]` in degrees, inclusive (world frame, the paper's design).
+    theta_c_deg: Option<(f64, f64, f64)>,
+    /// Heading-rate bound (rad/s): a rotating-frame design on `omega = +-omega_max`.
+    omega_max: Option<f64>,
 }
 
 #[derive(Debug, Clone, Deserialize, Default)]
@@ -119,15 +121,24 @@ pub fn parse(text: &str, source: &str) -> Result<Design, String> {
             if n == 0 || !(a.is_finite() && b.is_finite()) || b < a {
                 return Err(format!("{source}: grid.d_logspace = [{a}, {b}, {n}] must have n >= 1 and a <= b"));
             }
-            let (from, step, to) = g.theta_c_deg;
-            if !(step > 0.0) || to < from || !from.is_finite() || !to.is_finite() {
-                return Err(format!("{source}: grid.theta_c_deg = [{from}, {step}, {to}] must have step > 0 and from <= to"));
-            }
-            let grid = Grid {
-                d: logspace(a, b, n),
-                theta_c: colon(from, step, to + 1e-9).iter().map(|x| x.to_radians()).collect(),
+            let (second, frame) = match (g.theta_c_deg, g.omega_max) {
+                (Some((from, step, to)), None) => {
+                    if !(step > 0.0) || to < from || !from.is_finite() || !to.is_finite() {
+                        return Err(format!("{source}: grid.theta_c_deg = [{from}, {step}, {to}] must have step > 0 and from <= to"));
+                    }
+                    (colon(from, step, to + 1e-9).iter().map(|x| x.to_radians()).collect(), Frame::World)
+                }
+                (None, Some(w)) => {
+                    if !(w.is_finite() && w > 0.0) {
+                        return Err(format!("{source}: grid.omega_max = {w} must be finite and > 0 (rad/s)"));
+                    }
+                    // A is affine in omega: the two vertices cover the whole interval
+                    (vec![-w, w], Frame::Rotating)
+                }
+                _ => return Err(format!("{source}: [grid] needs exactly one of theta_c_deg (world frame) and omega_max (rotating frame)")),
             };
-            let model = DesignModel { k: p.k, w1: weight(&w.w1), w2: weight(&w.w2) };
+            let grid = Grid { d: logspace(a, b, n), theta_c: second };
+            let model = DesignModel { k: p.k, w1: weight(&w.w1), w2: weight(&w.w2), frame };
             let (d0, d1) = grid.d_range();
             if d0 <= 0.0 {
                 return Err(format!("{source}: grid.d_logspace gives d = {d0}; d must be > 0"));

@@ -85,6 +85,44 @@ impl Subsystem {
     }
 }
 
+/// The frame the design model is written in.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[serde(rename_all = "lowercase")]
+pub enum Frame {
+    /// World coordinates, `rho = (d, theta_c)`: the paper's design.
+    #[default]
+    World,
+    /// Coordinates turning with the cluster (NOTES, "rotation symmetry"): the heading drops out
+    /// and its rate enters affinely, `A = A(0, d) - omega S`, `rho = (d, omega)`. The grid's
+    /// second coordinate is then `omega` (rad/s). Synthesis and verification only so far: the
+    /// controller FMU refuses such artifacts until it rotates error and command at run time.
+    Rotating,
+}
+
+fn is_world(f: &Frame) -> bool {
+    *f == Frame::World
+}
+
+/// `S = T^-1 dT/dtheta_c` on the state: `+-1` on each planar pair `(i, j)` (a rotation
+/// generator `[0 -1; 1 0]`). Pairs of the full 24-state plant (paper coordinates): the centre
+/// `(xc, yc)`, each rover's planar velocity, their `W1` and `W2` states. In the subsystem
+/// coordinates: centre `(xc, yc)`, the mean planar velocity and their weight states; shape only
+/// the relative planar velocity and its `W2` states (`theta_c, d, phi` are invariant).
+pub fn rotation_pairs(sub: Option<Subsystem>) -> &'static [(usize, usize)] {
+    match sub {
+        None => &[(0, 1), (6, 7), (9, 10), (12, 13), (18, 19), (21, 22)],
+        Some(Subsystem::Centre) => &[(0, 1), (2, 3), (4, 5), (6, 7)],
+        Some(Subsystem::Shape) => &[(4, 5), (12, 13)],
+    }
+}
+
+fn subtract_rotation(a: &mut DMatrix<f64>, pairs: &[(usize, usize)], omega: f64) {
+    for &(i, j) in pairs {
+        a[(i, j)] += omega; // -omega * S, S(i, j) = -1
+        a[(j, i)] -= omega; // S(j, i) = +1
+    }
+}
+
 /// Design model and weights (section II.B).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct DesignModel {
@@ -94,6 +132,9 @@ pub struct DesignModel {
     pub w1: FirstOrderWeight,
     /// Control-sensitivity weight `W2` on `u`, per channel (eqs. 29, 31).
     pub w2: FirstOrderWeight,
+    /// World frame (the paper) or the rotating frame of issue 7.
+    #[serde(default, skip_serializing_if = "is_world")]
+    pub frame: Frame,
 }
 
 /// State-space data of `G(rho)` (eq. 24), `D22 = 0`.
@@ -216,9 +257,13 @@ impl DesignModel {
 
     /// `G(rho)` at `rho = (d, theta_c)`, all six channels in the paper's coordinates.
     pub fn plant(&self, d: f64, thc: f64) -> Result<GenPlant, cluster::KinematicsError> {
-        let j = cluster::jacobian_at(d, thc)?;
+        let rotating = self.frame == Frame::Rotating;
+        let j = cluster::jacobian_at(d, if rotating { 0.0 } else { thc })?;
         let mut g = GenPlant::zeros(6);
         self.fill(d, |r, c| j[(r, c)], &mut g);
+        if rotating {
+            subtract_rotation(&mut g.a, rotation_pairs(None), thc);
+        }
         Ok(g)
     }
 
@@ -232,7 +277,8 @@ impl DesignModel {
     /// Writes `G(rho)` of a subsystem into `g` (sized by [`GenPlant::zeros`]); no allocation.
     /// The subsystem's states are scaled by [`STATE_SCALING`].
     pub fn fill_subsystem(&self, sub: Subsystem, d: f64, thc: f64, g: &mut GenPlant) -> Result<(), cluster::KinematicsError> {
-        let jt = transformed_jacobian(d, thc)?;
+        let rotating = self.frame == Frame::Rotating;
+        let jt = transformed_jacobian(d, if rotating { 0.0 } else { thc })?;
         let (rows, cols) = sub.channels();
         self.fill(d, |r, c| jt[(rows[r], cols[c])], g);
         // x = T x~ with T diagonal: A~ = T^-1 A T, B~ = T^-1 B, C~ = C T (column-major slices:
@@ -265,6 +311,11 @@ impl DesignModel {
                     *x *= ti;
                 }
             }
+        }
+        if rotating {
+            // both states of a rotating pair are in the same block, so share a scale factor:
+            // S is the same in the scaled coordinates
+            subtract_rotation(&mut g.a, rotation_pairs(Some(sub)), thc);
         }
         Ok(())
     }

@@ -85,6 +85,11 @@ impl ControllerSpec {
     /// From the artifact's exact text (its hash enters the GUID).
     pub fn from_artifact_text(text: &str) -> Result<Self, String> {
         let artifact = Artifact::from_json(text)?;
+        if let ControllerData::Lpv(l) = &artifact.controller {
+            if l.model.frame != crate::lpv::plant::Frame::World {
+                return Err("this artifact is a rotating-frame design (scheduled on d and the heading rate): the controller FMU does not support it yet".into());
+            }
+        }
         let (n_states, sbox, is_lpv) = match &artifact.controller {
             ControllerData::Lpv(l) => (l.pairs.iter().map(|p| p.n).sum::<usize>(), l.scheduling_box, true),
             ControllerData::Pi(_) => (

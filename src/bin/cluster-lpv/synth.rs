@@ -142,13 +142,13 @@ fn synth_lpv(
     println!("   gamma (controller)     {:.6}   (back-off {} x gamma_opt)", res.gamma, options.backoff);
     println!("   synthesis LMIs         worst eigenvalue over all {} grid points {:+.3e}; coupling min eig {:.3e}", grid.len(), res.worst_synthesis_eig, res.coupling_min_eig);
     println!(
-        "   eq. (27), design grid  worst eigenvalue {:+.3e} at d = {:.3} m, theta_c = {:.1} deg ({} points)",
-        on_grid.worst_eq27.eq27_max_eig, on_grid.worst_eq27.point.d, on_grid.worst_eq27.point.theta_c.to_degrees(), on_grid.points
+        "   eq. (27), design grid  worst eigenvalue {:+.3e} at d = {:.3} m, {} ({} points)",
+        on_grid.worst_eq27.eq27_max_eig, on_grid.worst_eq27.point.d, second(model, on_grid.worst_eq27.point.theta_c), on_grid.points
     );
     if let Some(g) = &off_grid {
         println!(
-            "   eq. (27), check grid   worst eigenvalue {:+.3e} at d = {:.3} m, theta_c = {:.1} deg ({} points, 3x denser)",
-            g.worst_eq27.eq27_max_eig, g.worst_eq27.point.d, g.worst_eq27.point.theta_c.to_degrees(), g.points
+            "   eq. (27), check grid   worst eigenvalue {:+.3e} at d = {:.3} m, {} ({} points, 3x denser)",
+            g.worst_eq27.eq27_max_eig, g.worst_eq27.point.d, second(model, g.worst_eq27.point.theta_c), g.points
         );
     }
     println!(
@@ -161,7 +161,7 @@ fn synth_lpv(
     println!("   time                   synthesis {synth_time:.2} s, total {total:.2} s, peak memory {:.0} MiB", peak_rss_mib().unwrap_or(f64::NAN));
     println!("   -------------------------------------------------------------------------------");
     if !(on_grid.passed() && off_grid.as_ref().map(|g| g.passed()).unwrap_or(true)) {
-        let fails: Vec<String> = on_grid.failures.iter().chain(off_grid.iter().flat_map(|g| g.failures.iter())).take(5).map(|p| format!("(d = {:.3}, theta_c = {:.1} deg)", p.d, p.theta_c.to_degrees())).collect();
+        let fails: Vec<String> = on_grid.failures.iter().chain(off_grid.iter().flat_map(|g| g.failures.iter())).take(5).map(|p| format!("(d = {:.3}, {})", p.d, second(model, p.theta_c))).collect();
         return Err(format!("verification FAILED at {}: the controller is not written", fails.join(", ")));
     }
     Ok(Artifact {
@@ -172,4 +172,13 @@ fn synth_lpv(
         design_hash: hash.to_string(),
         controller: ControllerData::Lpv(LpvData { verification: Some(summary), ..lpv }),
     })
+}
+
+/// The grid's second scheduling coordinate, in words: the heading (world frame) or the heading
+/// rate (rotating frame).
+fn second(model: &cluster_lpv::lpv::plant::DesignModel, x: f64) -> String {
+    match model.frame {
+        cluster_lpv::lpv::plant::Frame::World => format!("theta_c = {:.1} deg", x.to_degrees()),
+        cluster_lpv::lpv::plant::Frame::Rotating => format!("omega = {x:+.3} rad/s"),
+    }
 }
