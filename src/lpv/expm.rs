@@ -60,6 +60,20 @@ fn add_scaled(dst: &mut DMatrix<f64>, src: &DMatrix<f64>, c: f64) {
     }
 }
 
+/// `dst = A6 (c0 A6 + c1 A4 + c2 A2) + c3 A6 + c4 A4 + c5 A2 + c6 I` (the two halves of the
+/// degree-13 Pade approximant), with `scratch` for the inner sum.
+fn even_poly13(dst: &mut DMatrix<f64>, scratch: &mut DMatrix<f64>, a6: &DMatrix<f64>, a4: &DMatrix<f64>, a2: &DMatrix<f64>, c: [f64; 7]) {
+    scratch.fill(0.0);
+    add_scaled(scratch, a6, c[0]);
+    add_scaled(scratch, a4, c[1]);
+    add_scaled(scratch, a2, c[2]);
+    dst.gemm(1.0, a6, scratch, 0.0);
+    add_scaled(dst, a6, c[3]);
+    add_scaled(dst, a4, c[4]);
+    add_scaled(dst, a2, c[5]);
+    add_identity(dst, c[6]);
+}
+
 fn add_identity(dst: &mut DMatrix<f64>, c: f64) {
     for i in 0..dst.nrows() {
         dst[(i, i)] += c;
@@ -162,27 +176,11 @@ impl Expm {
             self.a4.gemm(1.0, &self.a2, &self.a2, 0.0);
             self.a6.gemm(1.0, &self.a4, &self.a2, 0.0);
             let b = &PADE13;
-            // U = A [A6 (b13 A6 + b11 A4 + b9 A2) + b7 A6 + b5 A4 + b3 A2 + b1 I]
-            self.pow.fill(0.0);
-            add_scaled(&mut self.pow, &self.a6, b[13]);
-            add_scaled(&mut self.pow, &self.a4, b[11]);
-            add_scaled(&mut self.pow, &self.a2, b[9]);
-            self.w.gemm(1.0, &self.a6, &self.pow, 0.0);
-            add_scaled(&mut self.w, &self.a6, b[7]);
-            add_scaled(&mut self.w, &self.a4, b[5]);
-            add_scaled(&mut self.w, &self.a2, b[3]);
-            add_identity(&mut self.w, b[1]);
+            // W = A6 (b13 A6 + b11 A4 + b9 A2) + b7 A6 + b5 A4 + b3 A2 + b1 I, U = A W
+            even_poly13(&mut self.w, &mut self.pow, &self.a6, &self.a4, &self.a2, [b[13], b[11], b[9], b[7], b[5], b[3], b[1]]);
             self.u.gemm(1.0, &self.a, &self.w, 0.0);
             // V = A6 (b12 A6 + b10 A4 + b8 A2) + b6 A6 + b4 A4 + b2 A2 + b0 I
-            self.pow.fill(0.0);
-            add_scaled(&mut self.pow, &self.a6, b[12]);
-            add_scaled(&mut self.pow, &self.a4, b[10]);
-            add_scaled(&mut self.pow, &self.a2, b[8]);
-            self.v.gemm(1.0, &self.a6, &self.pow, 0.0);
-            add_scaled(&mut self.v, &self.a6, b[6]);
-            add_scaled(&mut self.v, &self.a4, b[4]);
-            add_scaled(&mut self.v, &self.a2, b[2]);
-            add_identity(&mut self.v, b[0]);
+            even_poly13(&mut self.v, &mut self.pow, &self.a6, &self.a4, &self.a2, [b[12], b[10], b[8], b[6], b[4], b[2], b[0]]);
         }
         // (V - U) X = V + U
         for ((w, x), (v, u)) in self.w.as_mut_slice().iter_mut().zip(self.x.as_mut_slice().iter_mut()).zip(self.v.as_slice().iter().zip(self.u.as_slice())) {
