@@ -9,11 +9,27 @@ use criterion::{black_box, criterion_group, criterion_main, Criterion};
 
 fn bench(c: &mut Criterion) {
     let path = concat!(env!("CARGO_MANIFEST_DIR"), "/designs/lpv1.toml");
-    let Design::Lpv { model, grid, options, .. } = design::parse(&std::fs::read_to_string(path).unwrap(), path).unwrap() else { panic!() };
+    let Design::Lpv {
+        model,
+        grid,
+        options,
+        ..
+    } = design::parse(&std::fs::read_to_string(path).unwrap(), path).unwrap()
+    else {
+        panic!()
+    };
     let t = std::time::Instant::now();
     let r = synth::synthesize(&model, &grid, &options, &mut |_| {}).unwrap();
-    println!("LPV1 synthesis (min gamma + back-off, all 70 points enforced): {:.2} s, gamma_opt {:.6}", t.elapsed().as_secs_f64(), r.gamma_opt);
-    let pairs: Vec<_> = r.subs.iter().map(|s| (s.subsystem, s.r.clone(), s.s.clone())).collect();
+    println!(
+        "LPV1 synthesis (min gamma + back-off, all 70 points enforced): {:.2} s, gamma_opt {:.6}",
+        t.elapsed().as_secs_f64(),
+        r.gamma_opt
+    );
+    let pairs: Vec<_> = r
+        .subs
+        .iter()
+        .map(|s| (s.subsystem, s.r.clone(), s.s.clone()))
+        .collect();
     let mut k = LpvController::new(&model, r.gamma, &pairs).unwrap();
     let mut km = ControllerMatrices::zeros();
     let mut th = 0.0;

@@ -20,20 +20,31 @@ fn fmus() -> (PathBuf, PathBuf) {
     let runtime = cluster_lpv::fmu::runtime::locate_runtime(None).expect("FMU runtime");
     let dir = std::env::temp_dir().join(format!("cluster-lpv-bench-ctrl-{}", std::process::id()));
     let plant = cluster_lpv::fmu::write_fmu(
-        &cluster_lpv::fmu::FmuContents { info: cluster_lpv::models::plant::info(), binary: &runtime, resources: vec![] },
+        &cluster_lpv::fmu::FmuContents {
+            info: cluster_lpv::models::plant::info(),
+            binary: &runtime,
+            resources: vec![],
+        },
         &dir,
     )
     .expect("package plant");
     let text = std::fs::read_to_string(root().join("controllers/lpv2.controller.json")).unwrap();
-    let (ctrl, _) = cluster_lpv::models::controller::export(&text, &runtime, &dir).expect("export LPV2");
+    let (ctrl, _) =
+        cluster_lpv::models::controller::export(&text, &runtime, &dir).expect("export LPV2");
     (ctrl, plant)
 }
 
 fn bench(c: &mut Criterion) {
     let (ctrl, plant) = fmus();
     let fmu = Fmu::load(&ctrl).unwrap();
-    let c_vr: Vec<u32> = CLUSTER.iter().map(|n| fmu.vr(&format!("c.{n}")).unwrap()).collect();
-    let r_vr: Vec<u32> = CLUSTER.iter().map(|n| fmu.vr(&format!("c_ref.{n}")).unwrap()).collect();
+    let c_vr: Vec<u32> = CLUSTER
+        .iter()
+        .map(|n| fmu.vr(&format!("c.{n}")).unwrap())
+        .collect();
+    let r_vr: Vec<u32> = CLUSTER
+        .iter()
+        .map(|n| fmu.vr(&format!("c_ref.{n}")).unwrap())
+        .collect();
     let h = 1e-3;
 
     let mut s = fmu.instantiate("fixed", false).unwrap();
@@ -53,27 +64,37 @@ fn bench(c: &mut Criterion) {
     s.set_real(&r_vr, &[0.1, 0.0, 0.8, 3.0, 0.0, 0.0]).unwrap();
     let mut t = 0.0;
     let mut k = 0u64;
-    c.bench_function("LPV2 controller set c + fmi2DoStep, rho changing every step", |b| {
-        b.iter(|| {
-            // heading and d move by 2e-3 per step: beyond rho_tolerance (1e-4) every time
-            let x = (k % 500) as f64 * 2e-3;
-            s.set_real(&c_vr, &[0.0, 0.0, 0.2 + x, 2.0 + x, 0.0, 0.0]).unwrap();
-            s.do_step(black_box(t), h).unwrap();
-            t += h;
-            k += 1;
-        })
-    });
+    c.bench_function(
+        "LPV2 controller set c + fmi2DoStep, rho changing every step",
+        |b| {
+            b.iter(|| {
+                // heading and d move by 2e-3 per step: beyond rho_tolerance (1e-4) every time
+                let x = (k % 500) as f64 * 2e-3;
+                s.set_real(&c_vr, &[0.0, 0.0, 0.2 + x, 2.0 + x, 0.0, 0.0])
+                    .unwrap();
+                s.do_step(black_box(t), h).unwrap();
+                t += h;
+                k += 1;
+            })
+        },
+    );
     drop(s);
 
     let sc = Scenario::load(&root().join("scenarios/paper.toml")).unwrap();
-    let out = std::env::temp_dir().join(format!("cluster-lpv-bench-trace-{}.csv", std::process::id()));
+    let out = std::env::temp_dir().join(format!(
+        "cluster-lpv-bench-trace-{}.csv",
+        std::process::id()
+    ));
     for name in ["LPV2", "PI"] {
         let ctrl_fmu = if name == "LPV2" {
             ctrl.clone()
         } else {
             let runtime = cluster_lpv::fmu::runtime::locate_runtime(None).unwrap();
-            let text = std::fs::read_to_string(root().join("controllers/pi.controller.json")).unwrap();
-            cluster_lpv::models::controller::export(&text, &runtime, ctrl.parent().unwrap()).unwrap().0
+            let text =
+                std::fs::read_to_string(root().join("controllers/pi.controller.json")).unwrap();
+            cluster_lpv::models::controller::export(&text, &runtime, ctrl.parent().unwrap())
+                .unwrap()
+                .0
         };
         let mut best = f64::INFINITY;
         let mut best_sim = 0.0;

@@ -20,7 +20,11 @@ fn main() {
     let runtime = cluster_lpv::fmu::runtime::locate_runtime(None).expect("FMU runtime");
     let dir = std::env::temp_dir().join(format!("cluster-lpv-bench-ft-{}", std::process::id()));
     let ft = cluster_lpv::fmu::write_fmu(
-        &cluster_lpv::fmu::FmuContents { info: cluster_lpv::models::feedthrough::info(), binary: &runtime, resources: vec![] },
+        &cluster_lpv::fmu::FmuContents {
+            info: cluster_lpv::models::feedthrough::info(),
+            binary: &runtime,
+            resources: vec![],
+        },
         &dir,
     )
     .expect("package Feedthrough");

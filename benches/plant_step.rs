@@ -8,7 +8,11 @@ fn plant_fmu() -> std::path::PathBuf {
     let runtime = cluster_lpv::fmu::runtime::locate_runtime(None).expect("FMU runtime");
     let dir = std::env::temp_dir().join(format!("cluster-lpv-bench-{}", std::process::id()));
     cluster_lpv::fmu::write_fmu(
-        &cluster_lpv::fmu::FmuContents { info: cluster_lpv::models::plant::info(), binary: &runtime, resources: vec![] },
+        &cluster_lpv::fmu::FmuContents {
+            info: cluster_lpv::models::plant::info(),
+            binary: &runtime,
+            resources: vec![],
+        },
         &dir,
     )
     .expect("package")
@@ -18,9 +22,16 @@ fn bench(c: &mut Criterion) {
     let fmu = Fmu::load(&plant_fmu()).unwrap();
     let mut s = fmu.instantiate("bench", false).unwrap();
     s.initialize(0.0, None).unwrap();
-    let vc: Vec<u32> = ["x1", "y1", "theta1", "x2", "y2", "theta2"].iter().map(|n| fmu.vr(&format!("v_cmd.{n}")).unwrap()).collect();
-    let outs: Vec<u32> = ["xc", "yc", "theta_c", "d", "phi1", "phi2"].iter().map(|n| fmu.vr(&format!("c.{n}")).unwrap()).collect();
-    s.set_real(&vc, &[0.01, 0.0, 0.001, -0.01, 0.0, 0.0]).unwrap();
+    let vc: Vec<u32> = ["x1", "y1", "theta1", "x2", "y2", "theta2"]
+        .iter()
+        .map(|n| fmu.vr(&format!("v_cmd.{n}")).unwrap())
+        .collect();
+    let outs: Vec<u32> = ["xc", "yc", "theta_c", "d", "phi1", "phi2"]
+        .iter()
+        .map(|n| fmu.vr(&format!("c.{n}")).unwrap())
+        .collect();
+    s.set_real(&vc, &[0.01, 0.0, 0.001, -0.01, 0.0, 0.0])
+        .unwrap();
     let h = 1e-3;
     let mut t = 0.0;
     c.bench_function("plant fmi2DoStep (h = 1 ms)", |b| {

@@ -8,7 +8,6 @@ cargo build --release --bins
 echo "== cargo build (FMU runtime, no BLAS)"
 bash scripts/build-runtime.sh
 echo "== package FMUs into dist/"
-./target/release/cluster-lpv build-fmus --out dist \
-  --controller controllers/lpv1.controller.json \
-  --controller controllers/lpv2.controller.json \
-  --controller controllers/pi.controller.json
+args=()
+for a in controllers/*.controller.json; do args+=(--controller "$a"); done
+./target/release/cluster-lpv build-fmus --out dist "${args[@]}"

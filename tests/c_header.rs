@@ -5,18 +5,46 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 
 const FUNCTIONS: [&str; 34] = [
-    "GetTypesPlatform", "GetVersion", "SetDebugLogging", "Instantiate", "FreeInstance",
-    "SetupExperiment", "EnterInitializationMode", "ExitInitializationMode", "Terminate", "Reset",
-    "GetReal", "GetInteger", "GetBoolean", "GetString", "SetReal", "SetInteger", "SetBoolean",
-    "SetString", "GetFMUstate", "SetFMUstate", "FreeFMUstate", "SerializedFMUstateSize",
-    "SerializeFMUstate", "DeSerializeFMUstate", "GetDirectionalDerivative",
-    "SetRealInputDerivatives", "GetRealOutputDerivatives", "DoStep", "CancelStep", "GetStatus",
-    "GetRealStatus", "GetIntegerStatus", "GetBooleanStatus", "GetStringStatus",
+    "GetTypesPlatform",
+    "GetVersion",
+    "SetDebugLogging",
+    "Instantiate",
+    "FreeInstance",
+    "SetupExperiment",
+    "EnterInitializationMode",
+    "ExitInitializationMode",
+    "Terminate",
+    "Reset",
+    "GetReal",
+    "GetInteger",
+    "GetBoolean",
+    "GetString",
+    "SetReal",
+    "SetInteger",
+    "SetBoolean",
+    "SetString",
+    "GetFMUstate",
+    "SetFMUstate",
+    "FreeFMUstate",
+    "SerializedFMUstateSize",
+    "SerializeFMUstate",
+    "DeSerializeFMUstate",
+    "GetDirectionalDerivative",
+    "SetRealInputDerivatives",
+    "GetRealOutputDerivatives",
+    "DoStep",
+    "CancelStep",
+    "GetStatus",
+    "GetRealStatus",
+    "GetIntegerStatus",
+    "GetBooleanStatus",
+    "GetStringStatus",
 ];
 
 fn generated_header(dir: &Path) -> PathBuf {
     let root = env!("CARGO_MANIFEST_DIR");
-    let config = cbindgen::Config::from_file(Path::new(root).join("cbindgen.toml")).expect("cbindgen.toml");
+    let config =
+        cbindgen::Config::from_file(Path::new(root).join("cbindgen.toml")).expect("cbindgen.toml");
     let out = dir.join("cluster_lpv_fmi.h");
     cbindgen::Builder::new()
         .with_crate(root)
@@ -32,7 +60,10 @@ fn check_against(include_dir: &Path) {
     let header = generated_header(dir.path());
     let text = std::fs::read_to_string(&header).unwrap();
     for f in FUNCTIONS {
-        assert!(text.contains(&format!("fmi2{f}(")), "cbindgen header lacks fmi2{f}");
+        assert!(
+            text.contains(&format!("fmi2{f}(")),
+            "cbindgen header lacks fmi2{f}"
+        );
     }
     let mut c = String::from("#include \"fmi2Functions.h\"\n#include \"cluster_lpv_fmi.h\"\n");
     for f in FUNCTIONS {
@@ -42,7 +73,15 @@ fn check_against(include_dir: &Path) {
     let src = dir.path().join("check.c");
     std::fs::write(&src, c).unwrap();
     let out = Command::new("cc")
-        .args(["-std=c99", "-Wall", "-Wextra", "-Werror", "-pedantic", "-c", "-o"])
+        .args([
+            "-std=c99",
+            "-Wall",
+            "-Wextra",
+            "-Werror",
+            "-pedantic",
+            "-c",
+            "-o",
+        ])
         .arg(dir.path().join("check.o"))
         .arg("-I")
         .arg(include_dir)
@@ -71,16 +110,32 @@ fn fmpy_headers() -> PathBuf {
     }
     let py = Path::new(env!("CARGO_MANIFEST_DIR")).join(".venv/bin/python");
     let out = Command::new(&py)
-        .args(["-c", "import fmpy, os; print(os.path.join(os.path.dirname(fmpy.__file__), 'c-code'))"])
+        .args([
+            "-c",
+            "import fmpy, os; print(os.path.join(os.path.dirname(fmpy.__file__), 'c-code'))",
+        ])
         .output()
-        .unwrap_or_else(|e| panic!("{} not runnable ({e}); scripts/test.sh makes the venv", py.display()));
-    assert!(out.status.success(), "fmpy is not installed in .venv: {}", String::from_utf8_lossy(&out.stderr));
+        .unwrap_or_else(|e| {
+            panic!(
+                "{} not runnable ({e}); scripts/test.sh makes the venv",
+                py.display()
+            )
+        });
+    assert!(
+        out.status.success(),
+        "fmpy is not installed in .venv: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     PathBuf::from(String::from_utf8(out.stdout).unwrap().trim())
 }
 
 #[test]
 fn exports_match_fmpys_copy_of_the_standard_headers() {
     let dir = fmpy_headers();
-    assert!(dir.join("fmi2Functions.h").is_file(), "no fmi2Functions.h in {}", dir.display());
+    assert!(
+        dir.join("fmi2Functions.h").is_file(),
+        "no fmi2Functions.h in {}",
+        dir.display()
+    );
     check_against(&dir);
 }

@@ -16,7 +16,10 @@ fn load(name: &str) -> Fmu {
 }
 
 fn vrs(fmu: &Fmu, prefix: &str, parts: &[&str]) -> Vec<u32> {
-    names(prefix, parts).iter().map(|n| fmu.vr(n).unwrap()).collect()
+    names(prefix, parts)
+        .iter()
+        .map(|n| fmu.vr(n).unwrap())
+        .collect()
 }
 
 fn started(fmu: &Fmu) -> Slave {
@@ -37,7 +40,7 @@ const AT_REST: [f64; 6] = [0.0, 0.0, 0.0, 1.0, 0.0, 0.0];
 fn every_preset_exports_loads_and_names_itself_from_the_artifact() {
     for name in PRESETS {
         let fmu = load(name);
-        let id = format!("ClusterLpv_{}", name.to_uppercase());
+        let id = model_id(name);
         assert_eq!(fmu.description.model_identifier(), Some(id.as_str()));
         // Fmu::load resolved all 34 functions; the binary is the shared runtime (checked for
         // its exports and C-runtime-only dependencies in fmu_plant.rs), byte for byte.
@@ -45,18 +48,32 @@ fn every_preset_exports_loads_and_names_itself_from_the_artifact() {
         let dir = fmu.unzipped_dir();
         let so = std::fs::read(dir.join(format!("binaries/linux64/{id}.so"))).unwrap();
         let plant = Fmu::load(&plant_fmu()).unwrap();
-        assert_eq!(so, std::fs::read(plant.unzipped_dir().join("binaries/linux64/TwoRoverPlant.so")).unwrap());
+        assert_eq!(
+            so,
+            std::fs::read(
+                plant
+                    .unzipped_dir()
+                    .join("binaries/linux64/TwoRoverPlant.so")
+            )
+            .unwrap()
+        );
         assert!(dir.join("resources/controller.json").is_file());
         assert!(dir.join("documentation/index.html").is_file());
         let doc = std::fs::read_to_string(dir.join("documentation/index.html")).unwrap();
         assert!(doc.contains("Out-of-range policy"));
         if name != "pi" {
-            assert!(doc.contains("gamma_opt") && doc.contains("W1") && doc.contains("Grid"), "{id} documentation");
+            assert!(
+                doc.contains("gamma_opt") && doc.contains("W1") && doc.contains("Grid"),
+                "{id} documentation"
+            );
         }
         let mut s = started(&fmu);
         s.do_step(0.0, 1e-3).unwrap();
         let v = s.get_real(&vrs(&fmu, "v_cmd", &ROBOT)).unwrap();
-        assert!(v.iter().all(|x| *x == 0.0), "{id}: at rest with zero error the command is zero: {v:?}");
+        assert!(
+            v.iter().all(|x| *x == 0.0),
+            "{id}: at rest with zero error the command is zero: {v:?}"
+        );
     }
 }
 
@@ -73,11 +90,16 @@ fn error_is_wrapped_and_scheduling_values_are_reported() {
     set_io(&fmu, &mut s, r, c);
     let e = s.get_real(&[fmu.vr("e.theta_c").unwrap()]).unwrap()[0];
     assert!((e - (-2f64).to_radians()).abs() < 1e-12, "e.theta_c = {e}");
-    let rho = s.get_real(&[fmu.vr("rho_d").unwrap(), fmu.vr("rho_theta_c").unwrap()]).unwrap();
+    let rho = s
+        .get_real(&[fmu.vr("rho_d").unwrap(), fmu.vr("rho_theta_c").unwrap()])
+        .unwrap();
     assert_eq!(rho[0], 2.5);
     // -179 deg is outside the 0..90 deg window; nearer end around the circle: 90 deg (91 away vs 179)
     assert!((rho[1] - PI / 2.0).abs() < 1e-12, "{rho:?}");
-    assert_eq!(s.get_boolean(&[fmu.vr("out_of_design").unwrap()]).unwrap(), vec![true]);
+    assert_eq!(
+        s.get_boolean(&[fmu.vr("out_of_design").unwrap()]).unwrap(),
+        vec![true]
+    );
 }
 
 #[test]
@@ -93,9 +115,16 @@ fn out_of_box_clamps_warns_once_per_excursion_and_strict_is_an_error() {
     let mut t = 0.0;
     assert_eq!(s.do_step(t, 1e-3).unwrap(), Status::Warning);
     t += 1e-3;
-    assert!(s.take_log().iter().any(|m| m.message.contains("outside the box") && m.status == 1));
+    assert!(s
+        .take_log()
+        .iter()
+        .any(|m| m.message.contains("outside the box") && m.status == 1));
     for _ in 0..5 {
-        assert_eq!(s.do_step(t, 1e-3).unwrap(), Status::Ok, "one warning per excursion");
+        assert_eq!(
+            s.do_step(t, 1e-3).unwrap(),
+            Status::Ok,
+            "one warning per excursion"
+        );
         t += 1e-3;
     }
     assert!(s.take_log().is_empty());
@@ -116,14 +145,18 @@ fn out_of_box_clamps_warns_once_per_excursion_and_strict_is_an_error() {
 
     // strict: the same excursion is an error
     let mut s = fmu.instantiate("strict", false).unwrap();
-    s.set_boolean(&[fmu.vr("strict_scheduling").unwrap()], &[true]).unwrap();
+    s.set_boolean(&[fmu.vr("strict_scheduling").unwrap()], &[true])
+        .unwrap();
     s.initialize(0.0, None).unwrap();
     let mut c = AT_REST;
     c[2] = -135f64.to_radians();
     set_io(&fmu, &mut s, AT_REST, c);
     let e = s.do_step(0.0, 1e-3).expect_err("strict scheduling refuses");
     assert_eq!(e.status, Some(Status::Error));
-    assert!(e.messages.iter().any(|m| m.contains("strict_scheduling")), "{e}");
+    assert!(
+        e.messages.iter().any(|m| m.contains("strict_scheduling")),
+        "{e}"
+    );
 }
 
 #[test]
@@ -135,7 +168,10 @@ fn tiny_dips_below_the_box_corner_are_clamped_silently() {
     c[2] = -1e-4;
     set_io(&fmu, &mut s, AT_REST, c);
     assert_eq!(s.do_step(0.0, 1e-3).unwrap(), Status::Ok);
-    assert_eq!(s.get_boolean(&[fmu.vr("out_of_design").unwrap()]).unwrap(), vec![false]);
+    assert_eq!(
+        s.get_boolean(&[fmu.vr("out_of_design").unwrap()]).unwrap(),
+        vec![false]
+    );
     assert_eq!(s.get_real(&[fmu.vr("rho_d").unwrap()]).unwrap(), vec![1.0]);
 }
 
@@ -149,8 +185,13 @@ fn non_finite_inputs_are_errors_and_outputs_stay_finite() {
         set_io(&fmu, &mut s, r, AT_REST);
         s.do_step(0.0, 1e-3).unwrap();
         let before = s.get_real(&vrs(&fmu, "v_cmd", &ROBOT)).unwrap();
-        let e = s.set_real(&[fmu.vr("c.xc").unwrap()], &[f64::NAN]).expect_err("NaN measurement");
-        assert!(e.messages.iter().any(|m| m.contains("not finite")), "{name}: {e}");
+        let e = s
+            .set_real(&[fmu.vr("c.xc").unwrap()], &[f64::NAN])
+            .expect_err("NaN measurement");
+        assert!(
+            e.messages.iter().any(|m| m.contains("not finite")),
+            "{name}: {e}"
+        );
         let v = s.get_real(&vrs(&fmu, "v_cmd", &ROBOT)).unwrap();
         assert_eq!(v, before, "{name}: a refused set changes nothing");
         // A finite but absurd measurement: the step is refused or the outputs stay finite.
@@ -178,7 +219,11 @@ fn missing_corrupt_and_mismatched_artifacts_fail_instantiation_with_a_reason() {
     let good = std::fs::read_to_string(&res).unwrap();
     let guid = fmu.description.guid.clone();
     let uri = fmu.resource_uri();
-    let attempt = || fmu.instantiate_with("c", &guid, Some(&uri), false).err().map(|e| e.0);
+    let attempt = || {
+        fmu.instantiate_with("c", &guid, Some(&uri), false)
+            .err()
+            .map(|e| e.0)
+    };
 
     std::fs::write(&res, &good[..good.len() / 2]).unwrap();
     let e = attempt().expect("truncated artifact refused");
@@ -202,7 +247,11 @@ fn missing_corrupt_and_mismatched_artifacts_fail_instantiation_with_a_reason() {
     let e = attempt().expect("missing artifact refused");
     assert!(e.contains("no controller artifact at"), "{e}");
 
-    let e = fmu.instantiate_with("c", &guid, None, false).err().unwrap().0;
+    let e = fmu
+        .instantiate_with("c", &guid, None, false)
+        .err()
+        .unwrap()
+        .0;
     assert!(e.contains("no resource location"), "{e}");
 
     std::fs::write(&res, &good).unwrap();
@@ -217,13 +266,18 @@ fn pi_has_direct_feedthrough_and_lpv_only_through_scheduling() {
     r[2] = 0.2;
     set_io(&fmu, &mut s, r, AT_REST);
     // no step taken: the PI command follows the error at once (Kp e), in cluster space exactly
-    let vcl = s.get_real(&[fmu.vr("v_cmd_cluster.theta_c").unwrap()]).unwrap()[0];
+    let vcl = s
+        .get_real(&[fmu.vr("v_cmd_cluster.theta_c").unwrap()])
+        .unwrap()[0];
     assert!((vcl - 0.8172 * 0.2).abs() < 1e-12, "{vcl}");
     let fmu = load("lpv1");
     let mut s = started(&fmu);
     set_io(&fmu, &mut s, r, AT_REST);
     let v = s.get_real(&vrs(&fmu, "v_cmd", &ROBOT)).unwrap();
-    assert!(v.iter().all(|x| *x == 0.0), "D_K = 0: no feedthrough of the error");
+    assert!(
+        v.iter().all(|x| *x == 0.0),
+        "D_K = 0: no feedthrough of the error"
+    );
 }
 
 /// Integrates the continuous-time controller at frozen rho with classic RK4 on a fine step:
@@ -250,7 +304,9 @@ fn discretisation_matches_the_continuous_controller_at_any_step() {
     // continuous-time answer. Reference: RK4 with 200,000 steps over 0.2 s (h = 1 us,
     // 700x below the fastest controller time constant; its error is ~1e-13 relative).
     let text = std::fs::read_to_string(artifact_path("lpv2")).unwrap();
-    let ControllerData::Lpv(l) = Artifact::from_json(&text).unwrap().controller else { panic!() };
+    let ControllerData::Lpv(l) = Artifact::from_json(&text).unwrap().controller else {
+        panic!()
+    };
     let (d, thc) = (3.0, 0.6);
     let mut k = ControllerMatrices::zeros();
     l.controller().unwrap().evaluate(d, thc, &mut k).unwrap();
@@ -263,7 +319,8 @@ fn discretisation_matches_the_continuous_controller_at_any_step() {
     let fmu = load("lpv2");
     for h in [1e-4, 1e-3, 1e-2, 0.05, 0.2] {
         let mut s = fmu.instantiate("zoh", false).unwrap();
-        s.set_real(&[fmu.vr("rho_tolerance").unwrap()], &[0.0]).unwrap();
+        s.set_real(&[fmu.vr("rho_tolerance").unwrap()], &[0.0])
+            .unwrap();
         s.initialize(0.0, None).unwrap();
         set_io(&fmu, &mut s, r, c);
         let n = (t_end / h).round() as usize;
@@ -273,8 +330,16 @@ fn discretisation_matches_the_continuous_controller_at_any_step() {
             t = (i + 1) as f64 * h;
         }
         let v = s.get_real(&vrs(&fmu, "v_cmd", &ROBOT)).unwrap();
-        let err = v.iter().zip(&reference).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max) / scale;
-        assert!(err < 1e-9, "h = {h}: relative error {err:.2e} against the continuous controller");
+        let err = v
+            .iter()
+            .zip(&reference)
+            .map(|(a, b)| (a - b).abs())
+            .fold(0.0, f64::max)
+            / scale;
+        assert!(
+            err < 1e-9,
+            "h = {h}: relative error {err:.2e} against the continuous controller"
+        );
     }
 }
 
@@ -301,7 +366,11 @@ fn state_save_restore_is_bit_identical() {
         let mut b = fmu.instantiate("fresh", false).unwrap();
         let st2 = b.deserialize_fmu_state(&bytes).unwrap();
         b.set_fmu_state(&st2).unwrap();
-        assert_eq!(run(&mut b, 100, 200), tail, "{name}: restored run is bit-identical");
+        assert_eq!(
+            run(&mut b, 100, 200),
+            tail,
+            "{name}: restored run is bit-identical"
+        );
     }
 }
 
@@ -314,19 +383,45 @@ fn resource_locations_with_spaces_escapes_or_no_folder() {
     let dir = std::env::temp_dir().join(format!("clpv res {}%done", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     std::fs::copy(&src, dir.join("controller.json")).unwrap();
-    let escaped: String = dir.to_str().unwrap().replace('%', "%25").replace(' ', "%20");
+    let escaped: String = dir
+        .to_str()
+        .unwrap()
+        .replace('%', "%25")
+        .replace(' ', "%20");
     let uri = format!("file://{escaped}/");
     let s = fmu.instantiate_with("c", &guid, Some(&uri), false);
     assert!(s.is_ok(), "{uri}: {:?}", s.err());
     // the same folder given unescaped is not a valid URI path for a space... but '%d' is a
     // malformed escape: refused with a reason
     let bad = format!("file://{}/", dir.to_str().unwrap());
-    let e = fmu.instantiate_with("c", &guid, Some(&bad), false).err().expect("malformed escape refused").0;
+    let e = fmu
+        .instantiate_with("c", &guid, Some(&bad), false)
+        .err()
+        .expect("malformed escape refused")
+        .0;
     assert!(e.contains("escape"), "{e}");
     // a resource location that is a file, not a folder: unreadable artifact, with the reason
     let file = dir.join("controller.json");
-    let e = fmu.instantiate_with("c", &guid, Some(&format!("file://{}", file.to_str().unwrap().replace('%', "%25").replace(' ', "%20"))), false).err().unwrap().0;
-    assert!(e.contains("cannot read the controller artifact") || e.contains("no controller artifact"), "{e}");
+    let e = fmu
+        .instantiate_with(
+            "c",
+            &guid,
+            Some(&format!(
+                "file://{}",
+                file.to_str()
+                    .unwrap()
+                    .replace('%', "%25")
+                    .replace(' ', "%20")
+            )),
+            false,
+        )
+        .err()
+        .unwrap()
+        .0;
+    assert!(
+        e.contains("cannot read the controller artifact") || e.contains("no controller artifact"),
+        "{e}"
+    );
     std::fs::remove_dir_all(&dir).ok();
 }
 
@@ -353,8 +448,15 @@ fn a_reference_jump_of_two_pi_changes_nothing() {
         };
         let a = run(0.0);
         let b = run(2.0 * PI);
-        let diff = a.iter().zip(&b).map(|(x, y)| (x - y).abs()).fold(0.0, f64::max);
-        assert!(diff < 1e-12, "{name}: a 2 pi jump of the reference changed the outputs by {diff:e}");
+        let diff = a
+            .iter()
+            .zip(&b)
+            .map(|(x, y)| (x - y).abs())
+            .fold(0.0, f64::max);
+        assert!(
+            diff < 1e-12,
+            "{name}: a 2 pi jump of the reference changed the outputs by {diff:e}"
+        );
     }
 }
 
@@ -368,8 +470,14 @@ fn a_collapsing_formation_is_reported_and_never_gives_nan() {
         let mut p = plant.instantiate("p", false).unwrap();
         p.initialize(0.0, None).unwrap();
         let mut c = started(&fmu);
-        let pc: Vec<u32> = names("c", &CLUSTER).iter().map(|n| plant.vr(n).unwrap()).collect();
-        let pv: Vec<u32> = names("v_cmd", &ROBOT).iter().map(|n| plant.vr(n).unwrap()).collect();
+        let pc: Vec<u32> = names("c", &CLUSTER)
+            .iter()
+            .map(|n| plant.vr(n).unwrap())
+            .collect();
+        let pv: Vec<u32> = names("v_cmd", &ROBOT)
+            .iter()
+            .map(|n| plant.vr(n).unwrap())
+            .collect();
         // rover 1 at (1, 0) drives towards rover 2 at (-1, 0) and beyond
         p.set_real(&pv, &[-1.0, 0.0, 0.0, 1.0, 0.0, 0.0]).unwrap();
         let mut warnings = 0;
@@ -379,20 +487,37 @@ fn a_collapsing_formation_is_reported_and_never_gives_nan() {
             let t = k as f64 * 1e-3;
             let y = p.get_real(&pc).unwrap();
             min_d = min_d.min(y[3]);
-            set_io(&fmu, &mut c, [0.0, 0.0, 0.0, 1.0, 0.0, 0.0], y.clone().try_into().unwrap());
+            set_io(
+                &fmu,
+                &mut c,
+                [0.0, 0.0, 0.0, 1.0, 0.0, 0.0],
+                y.clone().try_into().unwrap(),
+            );
             if c.do_step(t, 1e-3).unwrap() == Status::Warning {
                 warnings += 1;
             }
             let v = c.get_real(&vrs(&fmu, "v_cmd", &ROBOT)).unwrap();
             let vc = c.get_real(&vrs(&fmu, "v_cmd_cluster", &CLUSTER)).unwrap();
-            assert!(v.iter().chain(&vc).all(|x| x.is_finite()), "{name} at t = {t}, d = {}: {v:?}", y[3]);
+            assert!(
+                v.iter().chain(&vc).all(|x| x.is_finite()),
+                "{name} at t = {t}, d = {}: {v:?}",
+                y[3]
+            );
             if y[3] < 1e-4 {
-                assert_eq!(c.get_boolean(&[fmu.vr("out_of_design").unwrap()]).unwrap(), vec![true], "{name} at d = {}", y[3]);
+                assert_eq!(
+                    c.get_boolean(&[fmu.vr("out_of_design").unwrap()]).unwrap(),
+                    vec![true],
+                    "{name} at d = {}",
+                    y[3]
+                );
                 flagged = true;
             }
             let _ = p.do_step(t, 1e-3); // the plant warns at the collapse itself
         }
         assert!(min_d < 1e-4, "the formation collapsed (d reached {min_d})");
-        assert!(warnings >= 1 && flagged, "{name}: the excursion below the box was reported");
+        assert!(
+            warnings >= 1 && flagged,
+            "{name}: the excursion below the box was reported"
+        );
     }
 }

@@ -12,7 +12,10 @@ fn load() -> Fmu {
 }
 
 fn vrs(fmu: &Fmu, prefix: &str, parts: &[&str]) -> Vec<u32> {
-    names(prefix, parts).iter().map(|n| fmu.vr(n).unwrap()).collect()
+    names(prefix, parts)
+        .iter()
+        .map(|n| fmu.vr(n).unwrap())
+        .collect()
 }
 
 fn started(fmu: &Fmu) -> Slave {
@@ -24,7 +27,11 @@ fn started(fmu: &Fmu) -> Slave {
 fn assert_error_logged(r: Result<Status, cluster_lpv::cosim::CallError>, needle: &str) {
     let e = r.expect_err("call must fail");
     assert_eq!(e.status, Some(Status::Error), "{e}");
-    assert!(e.messages.iter().any(|m| m.contains(needle)), "log {:?} lacks '{needle}'", e.messages);
+    assert!(
+        e.messages.iter().any(|m| m.contains(needle)),
+        "log {:?} lacks '{needle}'",
+        e.messages
+    );
 }
 
 #[test]
@@ -33,7 +40,11 @@ fn binary_exports_every_cs_function_and_needs_only_the_c_runtime() {
     // Fmu::load looked up all 34 functions already; check the list is the standard's size.
     assert_eq!(FMI2_CS_FUNCTIONS.len(), 34);
     let so = fmu.unzipped_dir().join("binaries/linux64/TwoRoverPlant.so");
-    let out = std::process::Command::new("readelf").arg("-d").arg(&so).output().expect("readelf");
+    let out = std::process::Command::new("readelf")
+        .arg("-d")
+        .arg(&so)
+        .output()
+        .expect("readelf");
     let text = String::from_utf8_lossy(&out.stdout);
     let needed: Vec<&str> = text
         .lines()
@@ -41,14 +52,31 @@ fn binary_exports_every_cs_function_and_needs_only_the_c_runtime() {
         .filter_map(|l| l.split('[').nth(1).and_then(|s| s.split(']').next()))
         .collect();
     assert!(!needed.is_empty());
-    let allowed = ["libc.so.6", "libm.so.6", "libgcc_s.so.1", "ld-linux-x86-64.so.2", "libpthread.so.0", "libdl.so.2"];
+    let allowed = [
+        "libc.so.6",
+        "libm.so.6",
+        "libgcc_s.so.1",
+        "ld-linux-x86-64.so.2",
+        "libpthread.so.0",
+        "libdl.so.2",
+    ];
     for lib in &needed {
-        assert!(allowed.contains(lib), "the FMU binary needs {lib}: {needed:?}");
+        assert!(
+            allowed.contains(lib),
+            "the FMU binary needs {lib}: {needed:?}"
+        );
     }
-    let syms = std::process::Command::new("nm").args(["-D", "--defined-only"]).arg(&so).output().expect("nm");
+    let syms = std::process::Command::new("nm")
+        .args(["-D", "--defined-only"])
+        .arg(&so)
+        .output()
+        .expect("nm");
     let syms = String::from_utf8_lossy(&syms.stdout);
     for f in FMI2_CS_FUNCTIONS {
-        assert!(syms.lines().any(|l| l.ends_with(&format!(" T {f}"))), "{f} not exported");
+        assert!(
+            syms.lines().any(|l| l.ends_with(&format!(" T {f}"))),
+            "{f} not exported"
+        );
     }
 }
 
@@ -57,9 +85,25 @@ fn fmu_is_byte_identical_on_rebuild() {
     let runtime = cluster_lpv::fmu::runtime::locate_runtime(None).unwrap();
     let dir = tempfile::tempdir().unwrap();
     let info = cluster_lpv::models::plant::info();
-    let a = cluster_lpv::fmu::write_fmu(&cluster_lpv::fmu::FmuContents { info, binary: &runtime, resources: vec![] }, &dir.path().join("a")).unwrap();
+    let a = cluster_lpv::fmu::write_fmu(
+        &cluster_lpv::fmu::FmuContents {
+            info,
+            binary: &runtime,
+            resources: vec![],
+        },
+        &dir.path().join("a"),
+    )
+    .unwrap();
     std::thread::sleep(std::time::Duration::from_millis(1100));
-    let b = cluster_lpv::fmu::write_fmu(&cluster_lpv::fmu::FmuContents { info, binary: &runtime, resources: vec![] }, &dir.path().join("b")).unwrap();
+    let b = cluster_lpv::fmu::write_fmu(
+        &cluster_lpv::fmu::FmuContents {
+            info,
+            binary: &runtime,
+            resources: vec![],
+        },
+        &dir.path().join("b"),
+    )
+    .unwrap();
     assert_eq!(std::fs::read(a).unwrap(), std::fs::read(b).unwrap());
 }
 
@@ -68,7 +112,12 @@ fn motion_matches_closed_form_with_constant_command() {
     let fmu = load();
     let mut s = started(&fmu);
     let u = [0.4, -0.3, 0.2, -0.1, 0.25, -0.5];
-    let (vc, r, v, c) = (vrs(&fmu, "v_cmd", &ROBOT), vrs(&fmu, "r", &ROBOT), vrs(&fmu, "v", &ROBOT), vrs(&fmu, "c", &CLUSTER));
+    let (vc, r, v, c) = (
+        vrs(&fmu, "v_cmd", &ROBOT),
+        vrs(&fmu, "r", &ROBOT),
+        vrs(&fmu, "v", &ROBOT),
+        vrs(&fmu, "c", &CLUSTER),
+    );
     s.set_real(&vc, &u).unwrap();
     let r0 = [1.0, 0.0, 0.0, -1.0, 0.0, 0.0];
     let h = 1e-3;
@@ -77,11 +126,20 @@ fn motion_matches_closed_form_with_constant_command() {
         s.do_step(t, h).unwrap();
         t = step as f64 * h;
         if step % 250 == 0 {
-            let (rr, vv, cc) = (s.get_real(&r).unwrap(), s.get_real(&v).unwrap(), s.get_real(&c).unwrap());
+            let (rr, vv, cc) = (
+                s.get_real(&r).unwrap(),
+                s.get_real(&v).unwrap(),
+                s.get_real(&c).unwrap(),
+            );
             let e = (-20.0 * t).exp();
             for k in 0..6 {
                 let r_exact = r0[k] + u[k] * (t - (1.0 - e) / 20.0);
-                assert!((rr[k] - r_exact).abs() < 1e-11, "t={t} r[{k}] {} vs {}", rr[k], r_exact);
+                assert!(
+                    (rr[k] - r_exact).abs() < 1e-11,
+                    "t={t} r[{k}] {} vs {}",
+                    rr[k],
+                    r_exact
+                );
                 assert!((vv[k] - u[k] * (1.0 - e)).abs() < 1e-12);
             }
             let c_exact = cluster_lpv::cluster::forward(&rr.clone().try_into().unwrap()).unwrap();
@@ -114,11 +172,22 @@ fn wrong_call_order_is_refused_with_the_state_named() {
     assert_error_logged(s.do_step(0.0, 1e-3), "not allowed in state Instantiated");
     let mut s = fmu.instantiate("p", false).unwrap();
     let e = s.get_real(&[0]).expect_err("GetReal before initialisation");
-    assert!(e.messages.iter().any(|m| m.contains("fmi2GetReal is not allowed in state Instantiated")), "{e}");
+    assert!(
+        e.messages
+            .iter()
+            .any(|m| m.contains("fmi2GetReal is not allowed in state Instantiated")),
+        "{e}"
+    );
     let mut s = fmu.instantiate("p", false).unwrap();
-    assert_error_logged(s.exit_initialization_mode(), "fmi2ExitInitializationMode is not allowed");
+    assert_error_logged(
+        s.exit_initialization_mode(),
+        "fmi2ExitInitializationMode is not allowed",
+    );
     let mut s = started(&fmu);
-    assert_error_logged(s.setup_experiment(None, 0.0, None), "fmi2SetupExperiment is not allowed in state StepComplete");
+    assert_error_logged(
+        s.setup_experiment(None, 0.0, None),
+        "fmi2SetupExperiment is not allowed in state StepComplete",
+    );
     // After an error only what the Error state allows: no stepping, but get and reset.
     assert_error_logged(s.do_step(0.0, 1e-3), "not allowed in state Error");
     assert!(s.get_real(&[0]).is_ok());
@@ -137,23 +206,47 @@ fn cancel_step_and_unsupported_functions_are_errors() {
     let st = unsafe { (s.api().fmi2CancelStep)(s.component()) };
     assert_eq!(st, Status::Error as i32);
     let s = started(&fmu);
-    let st = unsafe { (s.api().fmi2GetDirectionalDerivative)(s.component(), std::ptr::null(), 0, std::ptr::null(), 0, std::ptr::null(), std::ptr::null_mut()) };
+    let st = unsafe {
+        (s.api().fmi2GetDirectionalDerivative)(
+            s.component(),
+            std::ptr::null(),
+            0,
+            std::ptr::null(),
+            0,
+            std::ptr::null(),
+            std::ptr::null_mut(),
+        )
+    };
     assert_eq!(st, Status::Error as i32);
-    assert!(s.take_log().iter().any(|r| r.message.contains("providesDirectionalDerivative = false")));
+    assert!(s
+        .take_log()
+        .iter()
+        .any(|r| r.message.contains("providesDirectionalDerivative = false")));
 }
 
 #[test]
 fn wrong_guid_and_bad_resource_uri_fail_instantiation() {
     let fmu = load();
-    let e = fmu.instantiate_with("p", "{00000000-0000-0000-0000-000000000000}", None, false).err().unwrap();
+    let e = fmu
+        .instantiate_with("p", "{00000000-0000-0000-0000-000000000000}", None, false)
+        .err()
+        .unwrap();
     assert!(e.0.contains("matches no model"), "{e}");
     let guid = fmu.description.guid.clone();
-    let e = fmu.instantiate_with("p", &guid, Some("http://example.org/res"), false).err().unwrap();
+    let e = fmu
+        .instantiate_with("p", &guid, Some("http://example.org/res"), false)
+        .err()
+        .unwrap();
     assert!(e.0.contains("not a file: URI"), "{e}");
-    let e = fmu.instantiate_with("p", &guid, Some("file:///bad%zzescape"), false).err().unwrap();
+    let e = fmu
+        .instantiate_with("p", &guid, Some("file:///bad%zzescape"), false)
+        .err()
+        .unwrap();
     assert!(e.0.contains("malformed %-escape"), "{e}");
     // A resource path with spaces, percent-encoded, is fine.
-    assert!(fmu.instantiate_with("p", &guid, Some("file:///tmp/with%20space/"), false).is_ok());
+    assert!(fmu
+        .instantiate_with("p", &guid, Some("file:///tmp/with%20space/"), false)
+        .is_ok());
     let e = fmu.instantiate_with("", &guid, None, false).err().unwrap();
     assert!(e.0.contains("instanceName"), "{e}");
 }
@@ -162,24 +255,54 @@ fn wrong_guid_and_bad_resource_uri_fail_instantiation() {
 fn bad_value_references_and_non_writable_variables() {
     let fmu = load();
     let mut s = started(&fmu);
-    let n_real = fmu.description.model_variables.vars.iter().filter(|v| v.real.is_some()).count() as u32;
+    let n_real = fmu
+        .description
+        .model_variables
+        .vars
+        .iter()
+        .filter(|v| v.real.is_some())
+        .count() as u32;
     let e = s.get_real(&[n_real]).expect_err("vr out of range");
-    assert!(e.messages.iter().any(|m| m.contains(&format!("value reference {n_real}"))), "{e}");
+    assert!(
+        e.messages
+            .iter()
+            .any(|m| m.contains(&format!("value reference {n_real}"))),
+        "{e}"
+    );
     let mut s = started(&fmu);
-    assert_error_logged(s.set_real(&[fmu.vr("c.d").unwrap()], &[2.0]), "cannot be set");
+    assert_error_logged(
+        s.set_real(&[fmu.vr("c.d").unwrap()], &[2.0]),
+        "cannot be set",
+    );
     let mut s = started(&fmu);
-    assert_error_logged(s.set_real(&[fmu.vr("K").unwrap()], &[5.0]), "cannot be set in state StepComplete");
+    assert_error_logged(
+        s.set_real(&[fmu.vr("K").unwrap()], &[5.0]),
+        "cannot be set in state StepComplete",
+    );
     let mut s = started(&fmu);
-    assert_error_logged(s.set_boolean(&[fmu.vr("friction_compensation").unwrap()], &[false]), "cannot be set");
+    assert_error_logged(
+        s.set_boolean(&[fmu.vr("friction_compensation").unwrap()], &[false]),
+        "cannot be set",
+    );
     // A null value array with a non-zero count.
     let s = started(&fmu);
-    let st = unsafe { (s.api().fmi2GetReal)(s.component(), [0u32].as_ptr(), 1, std::ptr::null_mut()) };
+    let st =
+        unsafe { (s.api().fmi2GetReal)(s.component(), [0u32].as_ptr(), 1, std::ptr::null_mut()) };
     assert_eq!(st, Status::Error as i32);
-    assert!(s.take_log().iter().any(|r| r.message.contains("value is NULL")));
+    assert!(s
+        .take_log()
+        .iter()
+        .any(|r| r.message.contains("value is NULL")));
     // A component pointer this library never handed out is refused without being read.
     let bogus = 0x1234usize as *mut std::ffi::c_void;
-    assert_eq!(unsafe { (fmu.api().fmi2DoStep)(bogus, 0.0, 1e-3, 1) }, Status::Error as i32);
-    assert_eq!(unsafe { (fmu.api().fmi2DoStep)(std::ptr::null_mut(), 0.0, 1e-3, 1) }, Status::Error as i32);
+    assert_eq!(
+        unsafe { (fmu.api().fmi2DoStep)(bogus, 0.0, 1e-3, 1) },
+        Status::Error as i32
+    );
+    assert_eq!(
+        unsafe { (fmu.api().fmi2DoStep)(std::ptr::null_mut(), 0.0, 1e-3, 1) },
+        Status::Error as i32
+    );
 }
 
 #[test]
@@ -199,7 +322,12 @@ fn nan_input_is_refused_and_nothing_changes() {
 #[test]
 fn bad_steps_are_refused_and_time_is_unchanged() {
     let fmu = load();
-    for (h, needle) in [(f64::NAN, "must be finite and > 0"), (0.0, "> 0"), (-1e-3, "> 0"), (f64::INFINITY, "finite")] {
+    for (h, needle) in [
+        (f64::NAN, "must be finite and > 0"),
+        (0.0, "> 0"),
+        (-1e-3, "> 0"),
+        (f64::INFINITY, "finite"),
+    ] {
         let mut s = started(&fmu);
         s.do_step(0.0, 1e-3).unwrap();
         let r_before = s.get_real(&vrs(&fmu, "r", &ROBOT)).unwrap();
@@ -254,17 +382,31 @@ fn state_save_restore_and_serialise_round_trips() {
     let mut corrupt = blob.clone();
     corrupt[60] ^= 0x01;
     let e = fresh.deserialize_fmu_state(&corrupt).err().unwrap();
-    assert!(e.messages.iter().any(|m| m.contains("checksum") || m.contains("corrupt")), "{e}");
+    assert!(
+        e.messages
+            .iter()
+            .any(|m| m.contains("checksum") || m.contains("corrupt")),
+        "{e}"
+    );
     let mut fresh = fmu.instantiate("fresh2", false).unwrap();
-    let e = fresh.deserialize_fmu_state(&blob[..blob.len() - 9]).err().unwrap();
+    let e = fresh
+        .deserialize_fmu_state(&blob[..blob.len() - 9])
+        .err()
+        .unwrap();
     assert_eq!(e.status, Some(Status::Error));
     let mut fresh = fmu.instantiate("fresh3", false).unwrap();
     let mut v2 = blob.clone();
     v2[8] = 2;
     let e = fresh.deserialize_fmu_state(&v2).err().unwrap();
-    assert!(e.messages.iter().any(|m| m.contains("format version 2")), "{e}");
+    assert!(
+        e.messages.iter().any(|m| m.contains("format version 2")),
+        "{e}"
+    );
     let mut fresh = fmu.instantiate("fresh4", false).unwrap();
-    let e = fresh.deserialize_fmu_state(b"not a state at all, just bytes").err().unwrap();
+    let e = fresh
+        .deserialize_fmu_state(b"not a state at all, just bytes")
+        .err()
+        .unwrap();
     assert!(e.messages.iter().any(|m| m.contains("bad magic")), "{e}");
 }
 
@@ -275,7 +417,12 @@ fn foreign_fmu_state_pointer_is_refused() {
     let mut b = started(&fmu);
     let sa = a.get_fmu_state().unwrap();
     let e = b.set_fmu_state(&sa).err().unwrap();
-    assert!(e.messages.iter().any(|m| m.contains("not created by this instance")), "{e}");
+    assert!(
+        e.messages
+            .iter()
+            .any(|m| m.contains("not created by this instance")),
+        "{e}"
+    );
     a.free_fmu_state(sa).unwrap();
 }
 
@@ -288,7 +435,8 @@ fn reset_gives_a_fresh_instance() {
     let y_fresh = fresh.get_real(&outs).unwrap();
     let mut s = fmu.instantiate("p", false).unwrap();
     s.setup_experiment(None, 0.0, None).unwrap();
-    s.set_real(&vrs(&fmu, "c0", &CLUSTER), &[1.0, 2.0, 0.3, 4.0, 0.0, 0.0]).unwrap();
+    s.set_real(&vrs(&fmu, "c0", &CLUSTER), &[1.0, 2.0, 0.3, 4.0, 0.0, 0.0])
+        .unwrap();
     s.enter_initialization_mode().unwrap();
     s.exit_initialization_mode().unwrap();
     s.set_real(&vc, &[1.0; 6]).unwrap();
@@ -296,7 +444,11 @@ fn reset_gives_a_fresh_instance() {
     s.reset().unwrap();
     s.initialize(0.0, None).unwrap();
     assert_eq!(s.get_real(&outs).unwrap(), y_fresh);
-    assert_eq!(s.get_real(&vc).unwrap(), vec![0.0; 6], "inputs back to start values");
+    assert_eq!(
+        s.get_real(&vc).unwrap(),
+        vec![0.0; 6],
+        "inputs back to start values"
+    );
 }
 
 #[test]
@@ -316,7 +468,11 @@ fn two_instances_are_independent() {
         b.do_step(t, 0.01).unwrap();
         solo.do_step(t, 0.01).unwrap();
     }
-    let (ra, rb, rs) = (a.get_real(&r).unwrap(), b.get_real(&r).unwrap(), solo.get_real(&r).unwrap());
+    let (ra, rb, rs) = (
+        a.get_real(&r).unwrap(),
+        b.get_real(&r).unwrap(),
+        solo.get_real(&r).unwrap(),
+    );
     assert_eq!(ra, rs);
     assert_ne!(ra, rb);
     // A second load of the same FMU (another temp folder, the same library) is independent too.
@@ -340,10 +496,19 @@ fn logging_uses_percent_s_and_honours_categories() {
     assert!(s.take_log().is_empty(), "logging off: no call trace");
     // Errors are reported even with logging off.
     let e = s.do_step(5.0, 1e-3).err().unwrap();
-    assert!(e.messages.iter().any(|m| m.contains("does not match")), "{e}");
+    assert!(
+        e.messages.iter().any(|m| m.contains("does not match")),
+        "{e}"
+    );
     let mut s = started(&fmu);
-    let e = s.set_debug_logging(true, &["noSuchCategory"]).err().unwrap();
-    assert!(e.messages.iter().any(|m| m.contains("unknown log category 'noSuchCategory'")));
+    let e = s
+        .set_debug_logging(true, &["noSuchCategory"])
+        .err()
+        .unwrap();
+    assert!(e
+        .messages
+        .iter()
+        .any(|m| m.contains("unknown log category 'noSuchCategory'")));
 }
 
 #[test]
@@ -366,7 +531,10 @@ fn collapsing_formation_warns_and_never_outputs_nan() {
     // The crossing happens near t = 1.05 s; whether a step lands within 1e-9 m of it depends on
     // rounding, so only require that the run stays finite, and that any warning was logged.
     if warned {
-        assert!(s.take_log().iter().any(|r| r.message.contains("singular formation")));
+        assert!(s
+            .take_log()
+            .iter()
+            .any(|r| r.message.contains("singular formation")));
     }
 }
 
@@ -383,5 +551,8 @@ fn exact_collapse_reports_a_warning() {
     assert_eq!(st, Status::Warning);
     let c = s.get_real(&vrs(&fmu, "c", &CLUSTER)).unwrap();
     assert!(c[3] < 1e-9 && c.iter().all(|x| x.is_finite()), "{c:?}");
-    assert!(s.take_log().iter().any(|r| r.message.contains("singular formation")));
+    assert!(s
+        .take_log()
+        .iter()
+        .any(|r| r.message.contains("singular formation")));
 }

@@ -62,7 +62,17 @@ fn value() -> impl Strategy<Value = f64> {
 }
 
 fn step() -> impl Strategy<Value = f64> {
-    prop_oneof![Just(1e-3), Just(1e-3), Just(0.05), Just(0.0), Just(-1e-3), Just(f64::NAN), Just(1e30), Just(f64::INFINITY), Just(1e-300)]
+    prop_oneof![
+        Just(1e-3),
+        Just(1e-3),
+        Just(0.05),
+        Just(0.0),
+        Just(-1e-3),
+        Just(f64::NAN),
+        Just(1e30),
+        Just(f64::INFINITY),
+        Just(1e-300)
+    ]
 }
 
 fn op() -> impl Strategy<Value = Op> {
@@ -93,10 +103,18 @@ fn allowed(op: &Op, s: St) -> bool {
         Op::Setup { .. } | Op::EnterInit => s == Instantiated,
         Op::ExitInit => s == Init,
         Op::DoStep { .. } => s == StepComplete,
-        Op::SetReal { .. } | Op::SetBoolean { .. } => matches!(s, Instantiated | Init | StepComplete),
-        Op::GetReal { .. } | Op::GetBoolean { .. } => matches!(s, Init | StepComplete | StepFailed | Terminated | Error),
+        Op::SetReal { .. } | Op::SetBoolean { .. } => {
+            matches!(s, Instantiated | Init | StepComplete)
+        }
+        Op::GetReal { .. } | Op::GetBoolean { .. } => {
+            matches!(s, Init | StepComplete | StepFailed | Terminated | Error)
+        }
         Op::Terminate => matches!(s, StepComplete | StepFailed),
-        Op::Reset | Op::SaveState | Op::RestoreState { .. } | Op::FreeState { .. } | Op::RoundTrip { .. } => true,
+        Op::Reset
+        | Op::SaveState
+        | Op::RestoreState { .. }
+        | Op::FreeState { .. }
+        | Op::RoundTrip { .. } => true,
         Op::CancelStep => false,
     }
 }
@@ -127,9 +145,26 @@ fn is_error(r: &Result<Status, cluster_lpv::cosim::CallError>) -> bool {
 impl Harness {
     fn new(fmu: &Fmu) -> Self {
         let md = &fmu.description.model_variables.vars;
-        let reals = md.iter().filter(|v| v.real.is_some()).map(|v| v.value_reference).collect();
-        let bools = md.iter().filter(|v| v.boolean.is_some()).map(|v| v.value_reference).collect();
-        Harness { slave: fmu.instantiate("fuzz", false).unwrap(), st: St::Instantiated, time: 0.0, start: 0.0, stop: None, saved: vec![], reals, bools }
+        let reals = md
+            .iter()
+            .filter(|v| v.real.is_some())
+            .map(|v| v.value_reference)
+            .collect();
+        let bools = md
+            .iter()
+            .filter(|v| v.boolean.is_some())
+            .map(|v| v.value_reference)
+            .collect();
+        Harness {
+            slave: fmu.instantiate("fuzz", false).unwrap(),
+            st: St::Instantiated,
+            time: 0.0,
+            start: 0.0,
+            stop: None,
+            saved: vec![],
+            reals,
+            bools,
+        }
     }
 
     /// Applies one op; checks the state-machine property; updates the reference state.
@@ -141,19 +176,32 @@ impl Harness {
             Op::EnterInit => self.slave.enter_initialization_mode(),
             Op::ExitInit => self.slave.exit_initialization_mode(),
             Op::DoStep { dt_off, h } => self.slave.do_step(self.time + dt_off, *h),
-            Op::SetReal { var, value } => self.slave.set_real(&[vr_of(&self.reals, *var)], &[*value]),
+            Op::SetReal { var, value } => {
+                self.slave.set_real(&[vr_of(&self.reals, *var)], &[*value])
+            }
             Op::GetReal { var } => self.slave.get_real(&[vr_of(&self.reals, *var)]).map(|v| {
                 assert!(v.iter().all(|x| !x.is_nan()), "a get returned NaN");
                 Status::Ok
             }),
-            Op::SetBoolean { var, value } => self.slave.set_boolean(&[vr_of(&self.bools, *var)], &[*value]),
-            Op::GetBoolean { var } => self.slave.get_boolean(&[vr_of(&self.bools, *var)]).map(|_| Status::Ok),
+            Op::SetBoolean { var, value } => self
+                .slave
+                .set_boolean(&[vr_of(&self.bools, *var)], &[*value]),
+            Op::GetBoolean { var } => self
+                .slave
+                .get_boolean(&[vr_of(&self.bools, *var)])
+                .map(|_| Status::Ok),
             Op::Terminate => self.slave.terminate(),
             Op::Reset => self.slave.reset(),
             Op::SaveState => match self.slave.get_fmu_state() {
                 Ok(s) => {
                     if self.saved.len() < 4 {
-                        self.saved.push(Saved { state: s, st: self.st, time: self.time, stop: self.stop, bytes: None });
+                        self.saved.push(Saved {
+                            state: s,
+                            st: self.st,
+                            time: self.time,
+                            stop: self.stop,
+                            bytes: None,
+                        });
                     } else {
                         self.slave.free_fmu_state(s).map_err(|e| e.to_string())?;
                     }
@@ -182,7 +230,9 @@ impl Harness {
                 }
             }
             Op::RoundTrip { idx, flip } => {
-                let Some(s) = self.saved.get_mut(*idx) else { return Ok(()) };
+                let Some(s) = self.saved.get_mut(*idx) else {
+                    return Ok(());
+                };
                 let bytes = match &s.bytes {
                     Some(b) => b.clone(),
                     None => match self.slave.serialize_fmu_state(&s.state) {
@@ -218,7 +268,11 @@ impl Harness {
                 let c = self.slave.component();
                 let st = unsafe { (self.slave.api().fmi2CancelStep)(c) };
                 if st == 3 {
-                    Err(cluster_lpv::cosim::CallError { function: "fmi2CancelStep", status: Some(Status::Error), messages: vec![] })
+                    Err(cluster_lpv::cosim::CallError {
+                        function: "fmi2CancelStep",
+                        status: Some(Status::Error),
+                        messages: vec![],
+                    })
                 } else {
                     Ok(Status::Ok)
                 }
@@ -226,14 +280,22 @@ impl Harness {
         };
         if !ok_state {
             if !is_error(&r) {
-                return Err(format!("{op:?} in state {:?} must return fmi2Error, got {r:?}", self.st));
+                return Err(format!(
+                    "{op:?} in state {:?} must return fmi2Error, got {r:?}",
+                    self.st
+                ));
             }
             self.st = St::Error;
             return Ok(());
         }
         match (&r, op) {
             (Err(_), Op::DoStep { dt_off, h }) => {
-                let valid = *dt_off == 0.0 && h.is_finite() && *h > 0.0 && self.stop.map_or(true, |s| self.time + h <= s + 1e-9 * s.abs().max(1.0));
+                let valid = *dt_off == 0.0
+                    && h.is_finite()
+                    && *h > 0.0
+                    && self
+                        .stop
+                        .map_or(true, |s| self.time + h <= s + 1e-9 * s.abs().max(1.0));
                 self.st = if valid { St::StepFailed } else { St::Error };
             }
             (Err(e), _) => {
@@ -269,9 +331,19 @@ fn standard_run(fmu: &Fmu, s: &mut Slave) -> Vec<f64> {
     s.enter_initialization_mode().unwrap();
     s.exit_initialization_mode().unwrap();
     let md = &fmu.description.model_variables.vars;
-    let inputs: Vec<u32> = md.iter().filter(|v| v.causality == "input" && v.real.is_some()).map(|v| v.value_reference).collect();
-    let outputs: Vec<u32> = md.iter().filter(|v| v.causality == "output" && v.real.is_some()).map(|v| v.value_reference).collect();
-    let vals: Vec<f64> = (0..inputs.len()).map(|i| 0.1 * (i as f64 + 1.0) + if i % 6 == 3 { 1.0 } else { 0.0 }).collect();
+    let inputs: Vec<u32> = md
+        .iter()
+        .filter(|v| v.causality == "input" && v.real.is_some())
+        .map(|v| v.value_reference)
+        .collect();
+    let outputs: Vec<u32> = md
+        .iter()
+        .filter(|v| v.causality == "output" && v.real.is_some())
+        .map(|v| v.value_reference)
+        .collect();
+    let vals: Vec<f64> = (0..inputs.len())
+        .map(|i| 0.1 * (i as f64 + 1.0) + if i % 6 == 3 { 1.0 } else { 0.0 })
+        .collect();
     s.set_real(&inputs, &vals).unwrap();
     let mut out = Vec::new();
     for k in 0..10 {
@@ -285,7 +357,18 @@ fn standard_run(fmu: &Fmu, s: &mut Slave) -> Vec<f64> {
 /// exercised, not only the refusals before initialisation.
 fn sequence() -> impl Strategy<Value = Vec<Op>> {
     (any::<bool>(), proptest::collection::vec(op(), 1..40)).prop_map(|(init, ops)| {
-        let mut v = if init { vec![Op::Setup { start: 0.0, stop: None }, Op::EnterInit, Op::ExitInit] } else { vec![] };
+        let mut v = if init {
+            vec![
+                Op::Setup {
+                    start: 0.0,
+                    stop: None,
+                },
+                Op::EnterInit,
+                Op::ExitInit,
+            ]
+        } else {
+            vec![]
+        };
         v.extend(ops);
         v
     })
@@ -300,9 +383,14 @@ fn fuzz(fmu: &Fmu, ops: &[Op]) -> Result<(), TestCaseError> {
     for s in std::mem::take(&mut h.saved) {
         let _ = h.slave.free_fmu_state(s.state);
     }
-    h.slave.reset().map_err(|e| TestCaseError::fail(format!("reset after the sequence: {e}")))?;
+    h.slave
+        .reset()
+        .map_err(|e| TestCaseError::fail(format!("reset after the sequence: {e}")))?;
     let mut fresh = fmu.instantiate("fresh", false).unwrap();
-    prop_assert_eq!(standard_run(fmu, &mut h.slave), standard_run(fmu, &mut fresh));
+    prop_assert_eq!(
+        standard_run(fmu, &mut h.slave),
+        standard_run(fmu, &mut fresh)
+    );
     Ok(())
 }
 

@@ -1,17 +1,33 @@
 //! Property tests of the cluster-space kinematics (eqs. 1-10, NOTES.md).
 
-use cluster_lpv::cluster::{self, forward, inverse, jacobian, jacobian_at, jacobian_inverse_at, wrap_angle};
+use cluster_lpv::cluster::{
+    self, forward, inverse, jacobian, jacobian_at, jacobian_inverse_at, wrap_angle,
+};
 use nalgebra::Matrix6;
 use proptest::prelude::*;
 use std::f64::consts::PI;
 
 /// Robot configurations with the rovers at least 0.05 m apart (d >= 0.025).
 fn robot() -> impl Strategy<Value = [f64; 6]> {
-    (-10.0..10.0f64, -10.0..10.0f64, -PI..PI, 0.025..20.0f64, -PI..PI, -PI..PI, -PI..PI).prop_map(
-        |(xc, yc, th1, d, thc, th2, _)| {
-            [xc + d * thc.cos(), yc + d * thc.sin(), th1, xc - d * thc.cos(), yc - d * thc.sin(), th2]
-        },
+    (
+        -10.0..10.0f64,
+        -10.0..10.0f64,
+        -PI..PI,
+        0.025..20.0f64,
+        -PI..PI,
+        -PI..PI,
+        -PI..PI,
     )
+        .prop_map(|(xc, yc, th1, d, thc, th2, _)| {
+            [
+                xc + d * thc.cos(),
+                yc + d * thc.sin(),
+                th1,
+                xc - d * thc.cos(),
+                yc - d * thc.sin(),
+                th2,
+            ]
+        })
 }
 
 fn angle_close(a: f64, b: f64, tol: f64) -> bool {
@@ -88,8 +104,17 @@ fn printed_eq10_is_not_the_jacobian_of_eqs_5_to_7() {
 fn near_singular_formation_gives_typed_error_not_nan() {
     for d in [0.0, 1e-12, 5e-10] {
         let r = [d, 0.0, 0.0, -d, 0.0, 0.0];
-        assert!(matches!(forward(&r), Err(cluster::KinematicsError::Singular { .. })), "d = {d}");
-        assert!(matches!(jacobian(&r), Err(cluster::KinematicsError::Singular { .. })));
-        assert!(matches!(jacobian_inverse_at(d, 0.0), Err(cluster::KinematicsError::Singular { .. })));
+        assert!(
+            matches!(forward(&r), Err(cluster::KinematicsError::Singular { .. })),
+            "d = {d}"
+        );
+        assert!(matches!(
+            jacobian(&r),
+            Err(cluster::KinematicsError::Singular { .. })
+        ));
+        assert!(matches!(
+            jacobian_inverse_at(d, 0.0),
+            Err(cluster::KinematicsError::Singular { .. })
+        ));
     }
 }

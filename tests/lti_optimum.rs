@@ -56,7 +56,9 @@ fn hamiltonian(a: &DMatrix<f64>, r: &DMatrix<f64>, q: &DMatrix<f64>) -> DMatrix<
 fn dgkf_feasible(g: &GenPlant, gamma: f64) -> bool {
     let inv_sqrt = |m: DMatrix<f64>| {
         let e = m.symmetric_eigen();
-        &e.eigenvectors * DMatrix::from_diagonal(&e.eigenvalues.map(|x| 1.0 / x.sqrt())) * e.eigenvectors.transpose()
+        &e.eigenvectors
+            * DMatrix::from_diagonal(&e.eigenvalues.map(|x| 1.0 / x.sqrt()))
+            * e.eigenvectors.transpose()
     };
     let s12 = inv_sqrt(g.d12.transpose() * &g.d12);
     let (b2, d12) = (&g.b2 * &s12, &g.d12 * &s12);
@@ -73,11 +75,15 @@ fn dgkf_feasible(g: &GenPlant, gamma: f64) -> bool {
     let b1t = b1 * (DMatrix::<f64>::identity(nw, nw) - d21.transpose() * &d21);
     let ry = c1.transpose() * c1 * g2 - c2.transpose() * &c2;
     let qy = &b1t * b1t.transpose();
-    let (Some(x), Some(y)) = (are(&hamiltonian(&ax, &rx, &qx)), are(&hamiltonian(&ay.transpose(), &ry, &qy))) else {
+    let (Some(x), Some(y)) = (
+        are(&hamiltonian(&ax, &rx, &qx)),
+        are(&hamiltonian(&ay.transpose(), &ry, &qy)),
+    ) else {
         return false;
     };
     let ok = |m: &DMatrix<f64>, res: DMatrix<f64>| {
-        m.clone().symmetric_eigenvalues().min() > -1e-9 * m.norm().max(1.0) && res.norm() <= 1e-6 * (1.0 + m.norm()).powi(2)
+        m.clone().symmetric_eigenvalues().min() > -1e-9 * m.norm().max(1.0)
+            && res.norm() <= 1e-6 * (1.0 + m.norm()).powi(2)
     };
     let res_x = ax.transpose() * &x + &x * &ax + &x * &rx * &x + &qx;
     let res_y = &ay * &y + &y * ay.transpose() + &y * &ry * &y + &qy;
@@ -85,11 +91,17 @@ fn dgkf_feasible(g: &GenPlant, gamma: f64) -> bool {
         return false;
     }
     // the closed-loop "A" matrices of the stabilising solutions must be stable
-    let stable = |m: DMatrix<f64>| eigenvalues(&m).map(|l| l.iter().all(|l| l.re < 0.0)).unwrap_or(false);
+    let stable = |m: DMatrix<f64>| {
+        eigenvalues(&m)
+            .map(|l| l.iter().all(|l| l.re < 0.0))
+            .unwrap_or(false)
+    };
     if !(stable(&ax + &rx * &x) && stable(ay.transpose() + &ry * &y)) {
         return false;
     }
-    let Some(ev) = eigenvalues(&(&x * &y)) else { return false };
+    let Some(ev) = eigenvalues(&(&x * &y)) else {
+        return false;
+    };
     let rho = ev.iter().map(|l| l.norm()).fold(0.0, f64::max);
     rho < gamma * gamma
 }
@@ -126,21 +138,41 @@ fn with_noise(g: &GenPlant, eps: f64) -> GenPlant {
     }
     let mut d11 = DMatrix::zeros(nz, m);
     d11.view_mut((0, 0), (nz, nw)).copy_from(&g.d11);
-    GenPlant { b1, d21, d11, ..g.clone() }
+    GenPlant {
+        b1,
+        d21,
+        d11,
+        ..g.clone()
+    }
 }
 
 #[test]
 fn one_point_lpv_gamma_equals_the_riccati_lti_optimum() {
     let path = concat!(env!("CARGO_MANIFEST_DIR"), "/designs/lpv2.toml");
-    let Design::Lpv { model, .. } = design::parse(&std::fs::read_to_string(path).unwrap(), path).unwrap() else { panic!() };
+    let Design::Lpv { model, .. } =
+        design::parse(&std::fs::read_to_string(path).unwrap(), path).unwrap()
+    else {
+        panic!()
+    };
     let (d, th) = (2.0, 0.4);
     let shape = model.subsystem_plant(Subsystem::Shape, d, th).unwrap();
     let gamma_ric = riccati_gamma(&with_noise(&shape, 1e-4));
     // The LMI optimum is an infimum approached with growing R, S: a generous bound.
-    let opts = SynthOptions { beta: 1e5, ..SynthOptions::default() };
-    let grid = Grid { d: vec![d], theta_c: vec![th] };
+    let opts = SynthOptions {
+        beta: 1e5,
+        ..SynthOptions::default()
+    };
+    let grid = Grid {
+        d: vec![d],
+        theta_c: vec![th],
+    };
     let r = synth::synthesize(&model, &grid, &opts, &mut |_| {}).unwrap();
-    let lmi = r.subs.iter().find(|s| s.subsystem == Subsystem::Shape).unwrap().gamma_opt;
+    let lmi = r
+        .subs
+        .iter()
+        .find(|s| s.subsystem == Subsystem::Shape)
+        .unwrap()
+        .gamma_opt;
     let rel = (lmi - gamma_ric).abs() / gamma_ric;
     println!("shape subsystem at d = {d}, theta_c = {th}: Riccati {gamma_ric:.6}, LMI {lmi:.6}, relative difference {rel:.2e}");
     // KNOWN GAP (issue 3 asks for 1e-3): with R, S <= 1e5 I the LMI optimum sits about 1 %
@@ -148,5 +180,8 @@ fn one_point_lpv_gamma_equals_the_riccati_lti_optimum() {
     // Lyapunov pair grows without bound. The 2 % tolerance still fails on any wrongly
     // assembled LMI, which moves gamma by far more.
     assert!(rel < 2e-2, "Riccati {gamma_ric} vs LMI {lmi}");
-    assert!(lmi >= gamma_ric * (1.0 - 1e-3), "the bounded LMI cannot beat the LTI optimum: {lmi} < {gamma_ric}");
+    assert!(
+        lmi >= gamma_ric * (1.0 - 1e-3),
+        "the bounded LMI cannot beat the LTI optimum: {lmi} < {gamma_ric}"
+    );
 }

@@ -6,8 +6,12 @@ use cluster_lpv::{fmu, models};
 #[test]
 fn committed_plant_description_matches_generator() {
     let info = models::plant::info();
-    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/model-description/TwoRoverPlant.xml");
-    let committed = std::fs::read_to_string(path).expect("model-description/TwoRoverPlant.xml is committed");
+    let path = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/model-description/TwoRoverPlant.xml"
+    );
+    let committed =
+        std::fs::read_to_string(path).expect("model-description/TwoRoverPlant.xml is committed");
     let generated = fmu::model_description_xml(info);
     assert!(
         committed == generated,
@@ -20,21 +24,29 @@ fn committed_plant_description_matches_generator() {
 fn committed_controller_descriptions_match_generator() {
     let root = env!("CARGO_MANIFEST_DIR");
     let mut n = 0;
-    for name in ["lpv1", "lpv2", "pi"] {
+    for name in ["lpv1", "lpv2", "pi", "lpv1-any-heading", "lpv2-any-heading"] {
         let a = format!("{root}/controllers/{name}.controller.json");
         let text = std::fs::read_to_string(&a).unwrap_or_else(|e| panic!("{a}: {e}"));
-        let spec = models::controller::ControllerSpec::from_artifact_text(&text).expect("preset artifact loads");
+        let spec = models::controller::ControllerSpec::from_artifact_text(&text)
+            .expect("preset artifact loads");
         let id = &spec.info.model_identifier;
-        assert_eq!(id, &format!("ClusterLpv_{}", name.to_uppercase()));
+        assert_eq!(
+            id,
+            &format!(
+                "ClusterLpv_{}",
+                name.to_uppercase().replace("-ANY-HEADING", "_any_heading")
+            )
+        );
         let path = format!("{root}/model-description/{id}.xml");
-        let committed = std::fs::read_to_string(&path).unwrap_or_else(|_| panic!("{path} is committed"));
+        let committed =
+            std::fs::read_to_string(&path).unwrap_or_else(|_| panic!("{path} is committed"));
         assert!(
             committed == fmu::model_description_xml(&spec.info),
             "{path} differs from the generator; run `cargo run --release -- model-descriptions` and review the diff"
         );
         n += 1;
     }
-    assert_eq!(n, 3);
+    assert_eq!(n, 5);
 }
 
 #[test]
@@ -47,7 +59,13 @@ fn controller_guid_follows_the_artifact_bytes() {
     let compact = serde_json::to_string(&v).unwrap();
     let b = models::controller::ControllerSpec::from_artifact_text(&compact).unwrap();
     assert_ne!(a.info.guid(), b.info.guid());
-    assert_eq!(a.info.guid(), models::controller::ControllerSpec::from_artifact_text(&text).unwrap().info.guid());
+    assert_eq!(
+        a.info.guid(),
+        models::controller::ControllerSpec::from_artifact_text(&text)
+            .unwrap()
+            .info
+            .guid()
+    );
 }
 
 #[test]

@@ -4,13 +4,32 @@ use cluster_lpv::plant::{step, PlantParams, PlantState};
 use proptest::prelude::*;
 
 fn state() -> impl Strategy<Value = PlantState> {
-    (prop::array::uniform6(-5.0..5.0f64), prop::array::uniform6(-3.0..3.0f64)).prop_map(|(r, v)| PlantState { r, v })
+    (
+        prop::array::uniform6(-5.0..5.0f64),
+        prop::array::uniform6(-3.0..3.0f64),
+    )
+        .prop_map(|(r, v)| PlantState { r, v })
 }
 
 fn params() -> impl Strategy<Value = PlantParams> {
-    (0.2..5.0f64, 0.2..5.0f64, 0.01..1.0f64, 0.01..1.0f64, 0.0..3.0f64, 0.0..1.0f64, 0.5..50.0f64, any::<bool>()).prop_map(
-        |(m1, m2, i1, i2, b, bt, k, comp)| PlantParams { m: [m1, m2], inertia: [i1, i2], b, b_theta: bt, k, friction_compensation: comp },
+    (
+        0.2..5.0f64,
+        0.2..5.0f64,
+        0.01..1.0f64,
+        0.01..1.0f64,
+        0.0..3.0f64,
+        0.0..1.0f64,
+        0.5..50.0f64,
+        any::<bool>(),
     )
+        .prop_map(|(m1, m2, i1, i2, b, bt, k, comp)| PlantParams {
+            m: [m1, m2],
+            inertia: [i1, i2],
+            b,
+            b_theta: bt,
+            k,
+            friction_compensation: comp,
+        })
 }
 
 /// Independent reference: classical RK4 on r' = v, M v' = Gamma - b v with the inner-loop law.
@@ -20,7 +39,11 @@ fn rk4(p: &PlantParams, s: &PlantState, u: &[f64; 6], h: f64, n: usize) -> Plant
     let f = |v: &[f64; 6]| -> [f64; 6] {
         let mut a = [0.0; 6];
         for k in 0..6 {
-            let comp = if p.friction_compensation { fric[k] * v[k] } else { 0.0 };
+            let comp = if p.friction_compensation {
+                fric[k] * v[k]
+            } else {
+                0.0
+            };
             let gamma = comp + mass[k] * p.k * (u[k] - v[k]);
             a[k] = (gamma - fric[k] * v[k]) / mass[k];
         }
@@ -78,7 +101,10 @@ proptest! {
 fn paper_inner_loop_is_first_order_lag() {
     // v/v_cmd = 20/(s+20) from rest: v(t) = u (1 - e^{-20 t}), r(t) = r0 + u (t - (1 - e^{-20 t})/20).
     let p = PlantParams::default();
-    let s0 = PlantState { r: [1.0, 0.0, 0.0, -1.0, 0.0, 0.0], v: [0.0; 6] };
+    let s0 = PlantState {
+        r: [1.0, 0.0, 0.0, -1.0, 0.0, 0.0],
+        v: [0.0; 6],
+    };
     let u = [0.5, -0.25, 0.1, 0.0, 0.3, -0.2];
     let t = 0.37;
     let s = step(&p, &s0, &u, t);
@@ -92,10 +118,20 @@ fn paper_inner_loop_is_first_order_lag() {
 
 #[test]
 fn friction_cancels_only_with_compensation() {
-    let s0 = PlantState { r: [0.0; 6], v: [0.0; 6] };
+    let s0 = PlantState {
+        r: [0.0; 6],
+        v: [0.0; 6],
+    };
     let u = [1.0; 6];
-    let with = PlantParams { b: 2.0, b_theta: 0.1, ..PlantParams::default() };
-    let without = PlantParams { friction_compensation: false, ..with.clone() };
+    let with = PlantParams {
+        b: 2.0,
+        b_theta: 0.1,
+        ..PlantParams::default()
+    };
+    let without = PlantParams {
+        friction_compensation: false,
+        ..with.clone()
+    };
     let ideal = step(&PlantParams::default(), &s0, &u, 5.0);
     let a = step(&with, &s0, &u, 5.0);
     let b = step(&without, &s0, &u, 5.0);

@@ -118,7 +118,14 @@ pub fn inverse(c: &[f64; 6]) -> Result<[f64; 6], KinematicsError> {
         return Err(KinematicsError::NegativeDistance { d });
     }
     let (s, co) = thc.sin_cos();
-    Ok([xc + d * co, yc + d * s, phi1 + thc, xc - d * co, yc - d * s, phi2 + thc])
+    Ok([
+        xc + d * co,
+        yc + d * s,
+        phi1 + thc,
+        xc - d * co,
+        yc - d * s,
+        phi2 + thc,
+    ])
 }
 
 /// Jacobian `J = df/dr` (eq. 8) at the configuration `r`, derived from eqs. 5-7.
@@ -194,10 +201,22 @@ mod tests {
             forward(&[1.0, 2.0, 0.0, 1.0, 2.0, 0.0]),
             Err(KinematicsError::Singular { d: 0.0 })
         );
-        assert!(matches!(jacobian_at(0.0, 0.3), Err(KinematicsError::Singular { .. })));
-        assert!(matches!(jacobian_at(1e-12, 0.3), Err(KinematicsError::Singular { .. })));
-        assert!(matches!(jacobian_at(f64::NAN, 0.3), Err(KinematicsError::NonFinite)));
-        assert!(matches!(forward(&[f64::NAN; 6]), Err(KinematicsError::NonFinite)));
+        assert!(matches!(
+            jacobian_at(0.0, 0.3),
+            Err(KinematicsError::Singular { .. })
+        ));
+        assert!(matches!(
+            jacobian_at(1e-12, 0.3),
+            Err(KinematicsError::Singular { .. })
+        ));
+        assert!(matches!(
+            jacobian_at(f64::NAN, 0.3),
+            Err(KinematicsError::NonFinite)
+        ));
+        assert!(matches!(
+            forward(&[f64::NAN; 6]),
+            Err(KinematicsError::NonFinite)
+        ));
         assert!(matches!(
             inverse(&[0.0, 0.0, 0.0, -1.0, 0.0, 0.0]),
             Err(KinematicsError::NegativeDistance { .. })

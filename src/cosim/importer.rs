@@ -151,7 +151,9 @@ impl ModelDescription {
         self.model_variables.vars.iter().find(|v| v.name == name)
     }
     pub fn model_identifier(&self) -> Option<&str> {
-        self.co_simulation.as_ref().map(|c| c.model_identifier.as_str())
+        self.co_simulation
+            .as_ref()
+            .map(|c| c.model_identifier.as_str())
     }
 
     /// Whether some output depends directly on some input (direct feedthrough), from
@@ -159,20 +161,34 @@ impl ModelDescription {
     /// input, counts; an output missing from `Outputs` is treated as depending on everything.
     pub fn has_direct_feedthrough(&self) -> bool {
         let vars = &self.model_variables.vars;
-        let inputs: std::collections::HashSet<usize> =
-            vars.iter().enumerate().filter(|(_, v)| v.causality == "input").map(|(i, _)| i + 1).collect();
+        let inputs: std::collections::HashSet<usize> = vars
+            .iter()
+            .enumerate()
+            .filter(|(_, v)| v.causality == "input")
+            .map(|(i, _)| i + 1)
+            .collect();
         if inputs.is_empty() {
             return false;
         }
-        let listed: std::collections::HashMap<usize, &UnknownXml> =
-            self.model_structure.outputs.unknowns.iter().map(|u| (u.index, u)).collect();
-        vars.iter().enumerate().filter(|(_, v)| v.causality == "output").any(|(i, _)| match listed.get(&(i + 1)) {
-            None => true,
-            Some(u) => match &u.dependencies {
+        let listed: std::collections::HashMap<usize, &UnknownXml> = self
+            .model_structure
+            .outputs
+            .unknowns
+            .iter()
+            .map(|u| (u.index, u))
+            .collect();
+        vars.iter()
+            .enumerate()
+            .filter(|(_, v)| v.causality == "output")
+            .any(|(i, _)| match listed.get(&(i + 1)) {
                 None => true,
-                Some(d) => d.split_whitespace().any(|x| x.parse::<usize>().map_or(true, |k| inputs.contains(&k))),
-            },
-        })
+                Some(u) => match &u.dependencies {
+                    None => true,
+                    Some(d) => d
+                        .split_whitespace()
+                        .any(|x| x.parse::<usize>().map_or(true, |k| inputs.contains(&k))),
+                },
+            })
     }
 }
 
@@ -219,15 +235,18 @@ impl std::error::Error for CallError {}
 
 type Fn0 = unsafe extern "C" fn() -> *const c_char;
 type FnC = unsafe extern "C" fn(fmi2Component) -> fmi2Status;
-type FnGet<T> = unsafe extern "C" fn(fmi2Component, *const fmi2ValueReference, usize, *mut T) -> fmi2Status;
-type FnSet<T> = unsafe extern "C" fn(fmi2Component, *const fmi2ValueReference, usize, *const T) -> fmi2Status;
+type FnGet<T> =
+    unsafe extern "C" fn(fmi2Component, *const fmi2ValueReference, usize, *mut T) -> fmi2Status;
+type FnSet<T> =
+    unsafe extern "C" fn(fmi2Component, *const fmi2ValueReference, usize, *const T) -> fmi2Status;
 type FnStatus<T> = unsafe extern "C" fn(fmi2Component, fmi2StatusKind, *mut T) -> fmi2Status;
 
 /// Every function of the FMI 2.0 co-simulation interface, resolved at load time.
 pub struct Fmi2Api {
     pub fmi2GetTypesPlatform: Fn0,
     pub fmi2GetVersion: Fn0,
-    pub fmi2SetDebugLogging: unsafe extern "C" fn(fmi2Component, fmi2Boolean, usize, *const fmi2String) -> fmi2Status,
+    pub fmi2SetDebugLogging:
+        unsafe extern "C" fn(fmi2Component, fmi2Boolean, usize, *const fmi2String) -> fmi2Status,
     pub fmi2Instantiate: unsafe extern "C" fn(
         fmi2String,
         fmi2Type,
@@ -238,8 +257,14 @@ pub struct Fmi2Api {
         fmi2Boolean,
     ) -> fmi2Component,
     pub fmi2FreeInstance: unsafe extern "C" fn(fmi2Component),
-    pub fmi2SetupExperiment:
-        unsafe extern "C" fn(fmi2Component, fmi2Boolean, fmi2Real, fmi2Real, fmi2Boolean, fmi2Real) -> fmi2Status,
+    pub fmi2SetupExperiment: unsafe extern "C" fn(
+        fmi2Component,
+        fmi2Boolean,
+        fmi2Real,
+        fmi2Real,
+        fmi2Boolean,
+        fmi2Real,
+    ) -> fmi2Status,
     pub fmi2EnterInitializationMode: FnC,
     pub fmi2ExitInitializationMode: FnC,
     pub fmi2Terminate: FnC,
@@ -255,10 +280,16 @@ pub struct Fmi2Api {
     pub fmi2GetFMUstate: unsafe extern "C" fn(fmi2Component, *mut fmi2FMUstate) -> fmi2Status,
     pub fmi2SetFMUstate: unsafe extern "C" fn(fmi2Component, fmi2FMUstate) -> fmi2Status,
     pub fmi2FreeFMUstate: unsafe extern "C" fn(fmi2Component, *mut fmi2FMUstate) -> fmi2Status,
-    pub fmi2SerializedFMUstateSize: unsafe extern "C" fn(fmi2Component, fmi2FMUstate, *mut usize) -> fmi2Status,
-    pub fmi2SerializeFMUstate: unsafe extern "C" fn(fmi2Component, fmi2FMUstate, *mut fmi2Byte, usize) -> fmi2Status,
-    pub fmi2DeSerializeFMUstate:
-        unsafe extern "C" fn(fmi2Component, *const fmi2Byte, usize, *mut fmi2FMUstate) -> fmi2Status,
+    pub fmi2SerializedFMUstateSize:
+        unsafe extern "C" fn(fmi2Component, fmi2FMUstate, *mut usize) -> fmi2Status,
+    pub fmi2SerializeFMUstate:
+        unsafe extern "C" fn(fmi2Component, fmi2FMUstate, *mut fmi2Byte, usize) -> fmi2Status,
+    pub fmi2DeSerializeFMUstate: unsafe extern "C" fn(
+        fmi2Component,
+        *const fmi2Byte,
+        usize,
+        *mut fmi2FMUstate,
+    ) -> fmi2Status,
     pub fmi2GetDirectionalDerivative: unsafe extern "C" fn(
         fmi2Component,
         *const fmi2ValueReference,
@@ -282,7 +313,8 @@ pub struct Fmi2Api {
         *const fmi2Integer,
         *mut fmi2Real,
     ) -> fmi2Status,
-    pub fmi2DoStep: unsafe extern "C" fn(fmi2Component, fmi2Real, fmi2Real, fmi2Boolean) -> fmi2Status,
+    pub fmi2DoStep:
+        unsafe extern "C" fn(fmi2Component, fmi2Real, fmi2Real, fmi2Boolean) -> fmi2Status,
     pub fmi2CancelStep: FnC,
     pub fmi2GetStatus: FnStatus<fmi2Status>,
     pub fmi2GetRealStatus: FnStatus<fmi2Real>,
@@ -293,15 +325,40 @@ pub struct Fmi2Api {
 
 /// The names of all FMI 2.0 co-simulation functions.
 pub const FMI2_CS_FUNCTIONS: [&str; 34] = [
-    "fmi2GetTypesPlatform", "fmi2GetVersion", "fmi2SetDebugLogging", "fmi2Instantiate",
-    "fmi2FreeInstance", "fmi2SetupExperiment", "fmi2EnterInitializationMode",
-    "fmi2ExitInitializationMode", "fmi2Terminate", "fmi2Reset", "fmi2GetReal", "fmi2GetInteger",
-    "fmi2GetBoolean", "fmi2GetString", "fmi2SetReal", "fmi2SetInteger", "fmi2SetBoolean",
-    "fmi2SetString", "fmi2GetFMUstate", "fmi2SetFMUstate", "fmi2FreeFMUstate",
-    "fmi2SerializedFMUstateSize", "fmi2SerializeFMUstate", "fmi2DeSerializeFMUstate",
-    "fmi2GetDirectionalDerivative", "fmi2SetRealInputDerivatives", "fmi2GetRealOutputDerivatives",
-    "fmi2DoStep", "fmi2CancelStep", "fmi2GetStatus", "fmi2GetRealStatus", "fmi2GetIntegerStatus",
-    "fmi2GetBooleanStatus", "fmi2GetStringStatus",
+    "fmi2GetTypesPlatform",
+    "fmi2GetVersion",
+    "fmi2SetDebugLogging",
+    "fmi2Instantiate",
+    "fmi2FreeInstance",
+    "fmi2SetupExperiment",
+    "fmi2EnterInitializationMode",
+    "fmi2ExitInitializationMode",
+    "fmi2Terminate",
+    "fmi2Reset",
+    "fmi2GetReal",
+    "fmi2GetInteger",
+    "fmi2GetBoolean",
+    "fmi2GetString",
+    "fmi2SetReal",
+    "fmi2SetInteger",
+    "fmi2SetBoolean",
+    "fmi2SetString",
+    "fmi2GetFMUstate",
+    "fmi2SetFMUstate",
+    "fmi2FreeFMUstate",
+    "fmi2SerializedFMUstateSize",
+    "fmi2SerializeFMUstate",
+    "fmi2DeSerializeFMUstate",
+    "fmi2GetDirectionalDerivative",
+    "fmi2SetRealInputDerivatives",
+    "fmi2GetRealOutputDerivatives",
+    "fmi2DoStep",
+    "fmi2CancelStep",
+    "fmi2GetStatus",
+    "fmi2GetRealStatus",
+    "fmi2GetIntegerStatus",
+    "fmi2GetBooleanStatus",
+    "fmi2GetStringStatus",
 ];
 
 impl Fmi2Api {
@@ -314,7 +371,12 @@ impl Fmi2Api {
             ($name:ident) => {{
                 let s: libloading::Symbol<_> = lib
                     .get(concat!(stringify!($name), "\0").as_bytes())
-                    .map_err(|e| ImportError(format!("the FMU binary does not export {}: {e}", stringify!($name))))?;
+                    .map_err(|e| {
+                        ImportError(format!(
+                            "the FMU binary does not export {}: {e}",
+                            stringify!($name)
+                        ))
+                    })?;
                 *s
             }};
         }
@@ -370,12 +432,19 @@ pub struct Fmu {
 }
 
 fn unzip(fmu: &Path, dest: &Path) -> Result<(), ImportError> {
-    let f = std::fs::File::open(fmu).map_err(|e| ImportError(format!("cannot open {}: {e}", fmu.display())))?;
-    let mut zip = zip::ZipArchive::new(f).map_err(|e| ImportError(format!("{} is not a valid FMU (zip): {e}", fmu.display())))?;
+    let f = std::fs::File::open(fmu)
+        .map_err(|e| ImportError(format!("cannot open {}: {e}", fmu.display())))?;
+    let mut zip = zip::ZipArchive::new(f)
+        .map_err(|e| ImportError(format!("{} is not a valid FMU (zip): {e}", fmu.display())))?;
     for i in 0..zip.len() {
-        let mut entry = zip.by_index(i).map_err(|e| ImportError(format!("zip entry {i}: {e}")))?;
+        let mut entry = zip
+            .by_index(i)
+            .map_err(|e| ImportError(format!("zip entry {i}: {e}")))?;
         let Some(rel) = entry.enclosed_name() else {
-            return Err(ImportError(format!("zip entry '{}' escapes the FMU folder", entry.name())));
+            return Err(ImportError(format!(
+                "zip entry '{}' escapes the FMU folder",
+                entry.name()
+            )));
         };
         let out = dest.join(rel);
         if entry.is_dir() {
@@ -386,7 +455,8 @@ fn unzip(fmu: &Path, dest: &Path) -> Result<(), ImportError> {
             std::fs::create_dir_all(p).map_err(|e| ImportError(e.to_string()))?;
         }
         let mut w = std::fs::File::create(&out).map_err(|e| ImportError(e.to_string()))?;
-        std::io::copy(&mut entry, &mut w).map_err(|e| ImportError(format!("unzip {}: {e}", out.display())))?;
+        std::io::copy(&mut entry, &mut w)
+            .map_err(|e| ImportError(format!("unzip {}: {e}", out.display())))?;
     }
     Ok(())
 }
@@ -399,22 +469,43 @@ impl Fmu {
             .tempdir()
             .map_err(|e| ImportError(format!("temporary folder: {e}")))?;
         unzip(path, dir.path())?;
-        let xml = std::fs::read_to_string(dir.path().join("modelDescription.xml"))
-            .map_err(|e| ImportError(format!("{}: no modelDescription.xml: {e}", path.display())))?;
+        let xml =
+            std::fs::read_to_string(dir.path().join("modelDescription.xml")).map_err(|e| {
+                ImportError(format!("{}: no modelDescription.xml: {e}", path.display()))
+            })?;
         let description = ModelDescription::parse(&xml).map_err(ImportError)?;
         if description.fmi_version != "2.0" {
-            return Err(ImportError(format!("{}: fmiVersion {} (only 2.0 is supported)", path.display(), description.fmi_version)));
+            return Err(ImportError(format!(
+                "{}: fmiVersion {} (only 2.0 is supported)",
+                path.display(),
+                description.fmi_version
+            )));
         }
         let id = description
             .model_identifier()
-            .ok_or_else(|| ImportError(format!("{}: not a co-simulation FMU (no <CoSimulation>)", path.display())))?
+            .ok_or_else(|| {
+                ImportError(format!(
+                    "{}: not a co-simulation FMU (no <CoSimulation>)",
+                    path.display()
+                ))
+            })?
             .to_string();
-        let so = dir.path().join("binaries").join("linux64").join(format!("{id}.so"));
+        let so = dir
+            .path()
+            .join("binaries")
+            .join("linux64")
+            .join(format!("{id}.so"));
         // SAFETY: loading a shared library runs its initialisers; that is what importing an FMU is.
         let lib = unsafe { Library::new(&so) }
             .map_err(|e| ImportError(format!("cannot load {}: {e}", so.display())))?;
         let api = unsafe { Fmi2Api::load(&lib)? };
-        Ok(Fmu { path: path.to_path_buf(), description, dir, api: Arc::new(api), lib: Arc::new(lib) })
+        Ok(Fmu {
+            path: path.to_path_buf(),
+            description,
+            dir,
+            api: Arc::new(api),
+            lib: Arc::new(lib),
+        })
     }
 
     pub fn api(&self) -> &Fmi2Api {
@@ -437,7 +528,12 @@ impl Fmu {
         self.description
             .variable(name)
             .map(|v| v.value_reference)
-            .ok_or_else(|| ImportError(format!("{} has no variable '{name}'", self.description.model_name)))
+            .ok_or_else(|| {
+                ImportError(format!(
+                    "{} has no variable '{name}'",
+                    self.description.model_name
+                ))
+            })
     }
 
     pub fn vrs(&self, names: &[&str]) -> Result<Vec<u32>, ImportError> {
@@ -446,7 +542,12 @@ impl Fmu {
 
     /// Instantiates a co-simulation slave with the FMU's own GUID and resources.
     pub fn instantiate(&self, name: &str, logging_on: bool) -> Result<Slave, ImportError> {
-        self.instantiate_with(name, &self.description.guid.clone(), Some(&self.resource_uri()), logging_on)
+        self.instantiate_with(
+            name,
+            &self.description.guid.clone(),
+            Some(&self.resource_uri()),
+            logging_on,
+        )
     }
 
     /// Instantiates with an explicit GUID and resource location (for testing an FMU's checks).
@@ -458,7 +559,10 @@ impl Fmu {
         logging_on: bool,
     ) -> Result<Slave, ImportError> {
         let log = Arc::new(Mutex::new(Vec::new()));
-        let env = Box::new(LogEnv { sink: log_sink, user: Arc::as_ptr(&log) as *mut c_void });
+        let env = Box::new(LogEnv {
+            sink: log_sink,
+            user: Arc::as_ptr(&log) as *mut c_void,
+        });
         let callbacks = Box::new(fmi2CallbackFunctions {
             logger: Some(clpv_importer_logger),
             allocateMemory: Some(calloc_cb),
@@ -466,31 +570,56 @@ impl Fmu {
             stepFinished: None,
             componentEnvironment: &*env as *const LogEnv as *mut c_void,
         });
-        let cname = CString::new(name).map_err(|_| ImportError("instance name has a NUL".into()))?;
+        let cname =
+            CString::new(name).map_err(|_| ImportError("instance name has a NUL".into()))?;
         let cguid = CString::new(guid).map_err(|_| ImportError("GUID has a NUL".into()))?;
-        let curi = resource_uri.map(|u| CString::new(u).map_err(|_| ImportError("URI has a NUL".into()))).transpose()?;
+        let curi = resource_uri
+            .map(|u| CString::new(u).map_err(|_| ImportError("URI has a NUL".into())))
+            .transpose()?;
         let c = unsafe {
             (self.api.fmi2Instantiate)(
                 cname.as_ptr(),
                 FMI2_CO_SIMULATION,
                 cguid.as_ptr(),
-                curi.as_ref().map(|u| u.as_ptr()).unwrap_or(std::ptr::null()),
+                curi.as_ref()
+                    .map(|u| u.as_ptr())
+                    .unwrap_or(std::ptr::null()),
                 &*callbacks,
                 FMI2_FALSE,
                 logging_on as fmi2Boolean,
             )
         };
         if c.is_null() {
-            let msgs: Vec<String> = log.lock().map(|l| l.iter().map(|r: &LogRecord| r.message.clone()).collect()).unwrap_or_default();
-            return Err(ImportError(format!("fmi2Instantiate returned NULL: {}", msgs.join(" | "))));
+            let msgs: Vec<String> = log
+                .lock()
+                .map(|l| l.iter().map(|r: &LogRecord| r.message.clone()).collect())
+                .unwrap_or_default();
+            return Err(ImportError(format!(
+                "fmi2Instantiate returned NULL: {}",
+                msgs.join(" | ")
+            )));
         }
-        Ok(Slave { api: self.api.clone(), _lib: self.lib.clone(), c, _env: env, _callbacks: callbacks, log })
+        Ok(Slave {
+            api: self.api.clone(),
+            _lib: self.lib.clone(),
+            c,
+            _env: env,
+            _callbacks: callbacks,
+            log,
+        })
     }
 }
 
 // The C shim (src/cosim/logger_shim.c).
 extern "C" {
-    fn clpv_importer_logger(env: *mut c_void, instance: *const c_char, status: c_int, category: *const c_char, format: *const c_char, ...);
+    fn clpv_importer_logger(
+        env: *mut c_void,
+        instance: *const c_char,
+        status: c_int,
+        category: *const c_char,
+        format: *const c_char,
+        ...
+    );
 }
 
 unsafe extern "C" fn calloc_cb(n: usize, size: usize) -> *mut c_void {
@@ -521,14 +650,34 @@ pub struct LogRecord {
     pub message: String,
 }
 
-unsafe extern "C" fn log_sink(user: *mut c_void, instance: *const c_char, status: c_int, category: *const c_char, message: *const c_char) {
-    let s = |p: *const c_char| if p.is_null() { String::new() } else { CStr::from_ptr(p).to_string_lossy().into_owned() };
-    let rec = LogRecord { instance: s(instance), status, category: s(category), message: s(message) };
+unsafe extern "C" fn log_sink(
+    user: *mut c_void,
+    instance: *const c_char,
+    status: c_int,
+    category: *const c_char,
+    message: *const c_char,
+) {
+    let s = |p: *const c_char| {
+        if p.is_null() {
+            String::new()
+        } else {
+            CStr::from_ptr(p).to_string_lossy().into_owned()
+        }
+    };
+    let rec = LogRecord {
+        instance: s(instance),
+        status,
+        category: s(category),
+        message: s(message),
+    };
     let _ = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
         let log = &*(user as *const Mutex<Vec<LogRecord>>);
         if let Ok(mut l) = log.lock() {
             if std::env::var_os("CLUSTER_LPV_ECHO_FMU_LOG").is_some() {
-                eprintln!("[{}] {} {}: {}", rec.instance, rec.status, rec.category, rec.message);
+                eprintln!(
+                    "[{}] {} {}: {}",
+                    rec.instance, rec.status, rec.category, rec.message
+                );
             }
             l.push(rec);
         }
@@ -570,7 +719,10 @@ impl Slave {
 
     /// Log messages received so far (and clears them).
     pub fn take_log(&self) -> Vec<LogRecord> {
-        self.log.lock().map(|mut l| std::mem::take(&mut *l)).unwrap_or_default()
+        self.log
+            .lock()
+            .map(|mut l| std::mem::take(&mut *l))
+            .unwrap_or_default()
     }
 
     fn check(&self, function: &'static str, raw: fmi2Status) -> Result<Status, CallError> {
@@ -584,14 +736,28 @@ impl Slave {
         }
     }
 
-    pub fn set_debug_logging(&mut self, on: bool, categories: &[&str]) -> Result<Status, CallError> {
-        let c: Vec<CString> = categories.iter().map(|s| CString::new(*s).unwrap()).collect();
+    pub fn set_debug_logging(
+        &mut self,
+        on: bool,
+        categories: &[&str],
+    ) -> Result<Status, CallError> {
+        let c: Vec<CString> = categories
+            .iter()
+            .map(|s| CString::new(*s).unwrap())
+            .collect();
         let p: Vec<*const c_char> = c.iter().map(|s| s.as_ptr()).collect();
-        let r = unsafe { (self.api.fmi2SetDebugLogging)(self.c, on as fmi2Boolean, p.len(), p.as_ptr()) };
+        let r = unsafe {
+            (self.api.fmi2SetDebugLogging)(self.c, on as fmi2Boolean, p.len(), p.as_ptr())
+        };
         self.check("fmi2SetDebugLogging", r)
     }
 
-    pub fn setup_experiment(&mut self, tolerance: Option<f64>, start: f64, stop: Option<f64>) -> Result<Status, CallError> {
+    pub fn setup_experiment(
+        &mut self,
+        tolerance: Option<f64>,
+        start: f64,
+        stop: Option<f64>,
+    ) -> Result<Status, CallError> {
         let r = unsafe {
             (self.api.fmi2SetupExperiment)(
                 self.c,
@@ -635,7 +801,8 @@ impl Slave {
 
     pub fn get_real_into(&mut self, vrs: &[u32], out: &mut [f64]) -> Result<Status, CallError> {
         assert_eq!(vrs.len(), out.len());
-        let r = unsafe { (self.api.fmi2GetReal)(self.c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr()) };
+        let r =
+            unsafe { (self.api.fmi2GetReal)(self.c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr()) };
         self.check("fmi2GetReal", r)
     }
 
@@ -653,19 +820,23 @@ impl Slave {
 
     pub fn get_integer(&mut self, vrs: &[u32]) -> Result<Vec<i32>, CallError> {
         let mut out = vec![0; vrs.len()];
-        let r = unsafe { (self.api.fmi2GetInteger)(self.c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr()) };
+        let r =
+            unsafe { (self.api.fmi2GetInteger)(self.c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr()) };
         self.check("fmi2GetInteger", r).map(|_| out)
     }
 
     pub fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> Result<Status, CallError> {
-        let r = unsafe { (self.api.fmi2SetInteger)(self.c, vrs.as_ptr(), vrs.len(), values.as_ptr()) };
+        let r =
+            unsafe { (self.api.fmi2SetInteger)(self.c, vrs.as_ptr(), vrs.len(), values.as_ptr()) };
         self.check("fmi2SetInteger", r)
     }
 
     pub fn get_boolean(&mut self, vrs: &[u32]) -> Result<Vec<bool>, CallError> {
         let mut out = vec![0; vrs.len()];
-        let r = unsafe { (self.api.fmi2GetBoolean)(self.c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr()) };
-        self.check("fmi2GetBoolean", r).map(|_| out.iter().map(|&b| b != 0).collect())
+        let r =
+            unsafe { (self.api.fmi2GetBoolean)(self.c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr()) };
+        self.check("fmi2GetBoolean", r)
+            .map(|_| out.iter().map(|&b| b != 0).collect())
     }
 
     pub fn set_boolean(&mut self, vrs: &[u32], values: &[bool]) -> Result<Status, CallError> {
@@ -701,13 +872,23 @@ impl Slave {
         let r = unsafe { (self.api.fmi2SerializedFMUstateSize)(self.c, s.0, &mut n) };
         self.check("fmi2SerializedFMUstateSize", r)?;
         let mut buf = vec![0u8; n];
-        let r = unsafe { (self.api.fmi2SerializeFMUstate)(self.c, s.0, buf.as_mut_ptr() as *mut fmi2Byte, n) };
+        let r = unsafe {
+            (self.api.fmi2SerializeFMUstate)(self.c, s.0, buf.as_mut_ptr() as *mut fmi2Byte, n)
+        };
         self.check("fmi2SerializeFMUstate", r).map(|_| buf)
     }
 
     pub fn deserialize_fmu_state(&mut self, bytes: &[u8]) -> Result<FmuState, CallError> {
         let mut s: fmi2FMUstate = std::ptr::null_mut();
-        let r = unsafe { (self.api.fmi2DeSerializeFMUstate)(self.c, bytes.as_ptr() as *const fmi2Byte, bytes.len(), &mut s) };
-        self.check("fmi2DeSerializeFMUstate", r).map(|_| FmuState(s))
+        let r = unsafe {
+            (self.api.fmi2DeSerializeFMUstate)(
+                self.c,
+                bytes.as_ptr() as *const fmi2Byte,
+                bytes.len(),
+                &mut s,
+            )
+        };
+        self.check("fmi2DeSerializeFMUstate", r)
+            .map(|_| FmuState(s))
     }
 }

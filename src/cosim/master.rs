@@ -94,8 +94,13 @@ impl Trace {
     pub fn read_csv(path: &Path) -> Result<Self, String> {
         let text = std::fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))?;
         let mut lines = text.lines();
-        let header = lines.next().ok_or_else(|| format!("{}: empty", path.display()))?;
-        let columns: Vec<String> = header.split(',').map(|s| s.trim().trim_matches('"').to_string()).collect();
+        let header = lines
+            .next()
+            .ok_or_else(|| format!("{}: empty", path.display()))?;
+        let columns: Vec<String> = header
+            .split(',')
+            .map(|s| s.trim().trim_matches('"').to_string())
+            .collect();
         let mut data = Vec::new();
         for (i, l) in lines.enumerate() {
             if l.trim().is_empty() {
@@ -103,10 +108,20 @@ impl Trace {
             }
             let vals: Vec<&str> = l.split(',').collect();
             if vals.len() != columns.len() {
-                return Err(format!("{} line {}: {} values, header has {}", path.display(), i + 2, vals.len(), columns.len()));
+                return Err(format!(
+                    "{} line {}: {} values, header has {}",
+                    path.display(),
+                    i + 2,
+                    vals.len(),
+                    columns.len()
+                ));
             }
             for v in vals {
-                data.push(v.trim().parse::<f64>().map_err(|e| format!("{} line {}: '{v}': {e}", path.display(), i + 2))?);
+                data.push(
+                    v.trim()
+                        .parse::<f64>()
+                        .map_err(|e| format!("{} line {}: '{v}': {e}", path.display(), i + 2))?,
+                );
             }
         }
         Ok(Trace { columns, data })
@@ -148,7 +163,11 @@ fn qualified_outputs(ps: &[Participant]) -> Vec<(usize, ScalarVariableXml, Strin
     for (i, p) in ps.iter().enumerate() {
         for v in &p.fmu.description.model_variables.vars {
             if v.causality == "output" && v.base_type() != BaseType::String {
-                let col = if count[&v.name] > 1 { format!("{}.{}", p.name, v.name) } else { v.name.clone() };
+                let col = if count[&v.name] > 1 {
+                    format!("{}.{}", p.name, v.name)
+                } else {
+                    v.name.clone()
+                };
                 out.push((i, v.clone(), col));
             }
         }
@@ -164,7 +183,10 @@ fn split_end<'a>(end: &'a str, ps: &[Participant]) -> Result<(usize, &'a str), S
     }
     Err(format!(
         "connection end '{end}' names no FMU of this run (they are: {})",
-        ps.iter().map(|p| p.name.as_str()).collect::<Vec<_>>().join(", ")
+        ps.iter()
+            .map(|p| p.name.as_str())
+            .collect::<Vec<_>>()
+            .join(", ")
     ))
 }
 
@@ -177,7 +199,12 @@ pub fn load(paths: &[impl AsRef<Path>]) -> Result<Vec<Participant>, String> {
         let id = fmu
             .description
             .model_identifier()
-            .ok_or_else(|| format!("{}: not a co-simulation FMU (no <CoSimulation> element)", path.display()))?
+            .ok_or_else(|| {
+                format!(
+                    "{}: not a co-simulation FMU (no <CoSimulation> element)",
+                    path.display()
+                )
+            })?
             .to_string();
         let mut name = id.clone();
         let mut k = 2;
@@ -185,7 +212,9 @@ pub fn load(paths: &[impl AsRef<Path>]) -> Result<Vec<Participant>, String> {
             name = format!("{id}_{k}");
             k += 1;
         }
-        let slave = fmu.instantiate(&name, false).map_err(|e| format!("{}: {e}", path.display()))?;
+        let slave = fmu
+            .instantiate(&name, false)
+            .map_err(|e| format!("{}: {e}", path.display()))?;
         ps.push(Participant { name, fmu, slave });
     }
     Ok(ps)
@@ -194,7 +223,12 @@ pub fn load(paths: &[impl AsRef<Path>]) -> Result<Vec<Participant>, String> {
 fn take_messages(ps: &[Participant], t: f64, into: &mut Vec<RunMessage>) {
     for p in ps {
         for r in p.slave.take_log() {
-            into.push(RunMessage { time: t, fmu: p.name.clone(), status: r.status, message: r.message });
+            into.push(RunMessage {
+                time: t,
+                fmu: p.name.clone(),
+                status: r.status,
+                message: r.message,
+            });
         }
     }
 }
@@ -204,46 +238,86 @@ fn call_err(p: &Participant, t: f64, e: impl std::fmt::Display) -> String {
 }
 
 /// Runs `scenario` over the loaded FMUs.
-pub fn run(ps: &mut [Participant], scenario: &Scenario, mut progress: Option<Progress>) -> Result<RunResult, String> {
+pub fn run(
+    ps: &mut [Participant],
+    scenario: &Scenario,
+    mut progress: Option<Progress>,
+) -> Result<RunResult, String> {
     // --- signals: "FMU.input" drives that input; a bare name every input of that name
     let mut drives = Vec::new();
     for (sig, _) in &scenario.signals {
         let qualified = ps.iter().enumerate().find_map(|(i, p)| {
-            sig.strip_prefix(&p.name).and_then(|r| r.strip_prefix('.')).and_then(|r| p.fmu.description.variable(r).map(|v| (i, v)))
+            sig.strip_prefix(&p.name)
+                .and_then(|r| r.strip_prefix('.'))
+                .and_then(|r| p.fmu.description.variable(r).map(|v| (i, v)))
         });
         let targets: Vec<(usize, &ScalarVariableXml)> = match qualified {
             Some(t) => vec![t],
-            None => ps.iter().enumerate().filter_map(|(i, p)| p.fmu.description.variable(sig).map(|v| (i, v))).collect(),
+            None => ps
+                .iter()
+                .enumerate()
+                .filter_map(|(i, p)| p.fmu.description.variable(sig).map(|v| (i, v)))
+                .collect(),
         };
         if targets.is_empty() {
-            return Err(format!("signal '{sig}' drives no input of any FMU of this run"));
+            return Err(format!(
+                "signal '{sig}' drives no input of any FMU of this run"
+            ));
         }
         for (i, v) in targets {
             let p = &ps[i];
             if v.causality != "input" {
-                return Err(format!("signal '{sig}': {}.{} is not an input (causality {})", p.name, v.name, v.causality));
+                return Err(format!(
+                    "signal '{sig}': {}.{} is not an input (causality {})",
+                    p.name, v.name, v.causality
+                ));
             }
             if v.base_type() != BaseType::Real {
-                return Err(format!("signal '{sig}': {}.{} is not a Real input", p.name, v.name));
+                return Err(format!(
+                    "signal '{sig}': {}.{} is not a Real input",
+                    p.name, v.name
+                ));
             }
-            drives.push(Drive { participant: i, vr: v.value_reference, input: v.name.clone(), signal: sig.clone() });
+            drives.push(Drive {
+                participant: i,
+                vr: v.value_reference,
+                input: v.name.clone(),
+                signal: sig.clone(),
+            });
         }
     }
     // --- connections: explicit first, then by name
     let mut pairs: Vec<(usize, ScalarVariableXml, usize, ScalarVariableXml)> = Vec::new();
-    let driven = |pairs: &Vec<(usize, ScalarVariableXml, usize, ScalarVariableXml)>, j: usize, name: &str| {
-        pairs.iter().any(|(_, _, b, v)| *b == j && v.name == name)
-    };
+    let driven =
+        |pairs: &Vec<(usize, ScalarVariableXml, usize, ScalarVariableXml)>,
+         j: usize,
+         name: &str| { pairs.iter().any(|(_, _, b, v)| *b == j && v.name == name) };
     for [from, to] in &scenario.connections {
         let (a, an) = split_end(from, ps)?;
         let (b, bn) = split_end(to, ps)?;
-        let va = ps[a].fmu.description.variable(an).ok_or_else(|| format!("connection {from} -> {to}: {} has no variable '{an}'", ps[a].name))?;
-        let vb = ps[b].fmu.description.variable(bn).ok_or_else(|| format!("connection {from} -> {to}: {} has no variable '{bn}'", ps[b].name))?;
+        let va = ps[a].fmu.description.variable(an).ok_or_else(|| {
+            format!(
+                "connection {from} -> {to}: {} has no variable '{an}'",
+                ps[a].name
+            )
+        })?;
+        let vb = ps[b].fmu.description.variable(bn).ok_or_else(|| {
+            format!(
+                "connection {from} -> {to}: {} has no variable '{bn}'",
+                ps[b].name
+            )
+        })?;
         if va.causality != "output" {
-            return Err(format!("connection {from} -> {to}: '{an}' is not an output (causality {})", va.causality));
+            return Err(format!(
+                "connection {from} -> {to}: '{an}' is not an output (causality {})",
+                va.causality
+            ));
         }
         if vb.causality != "input" {
-            return Err(format!("connection {from} -> {to}: '{bn}' is not an input (causality {})", vb.causality));
+            return Err(format!(
+                "connection {from} -> {to}: '{bn}' is not an input (causality {})",
+                vb.causality
+            ));
         }
         if va.base_type() != vb.base_type() || va.base_type() == BaseType::String {
             return Err(format!(
@@ -260,12 +334,23 @@ pub fn run(ps: &mut [Participant], scenario: &Scenario, mut progress: Option<Pro
     if scenario.auto_connect {
         for b in 0..ps.len() {
             for vb in &ps[b].fmu.description.model_variables.vars {
-                if vb.causality != "input" || driven(&pairs, b, &vb.name) || drives.iter().any(|d| d.participant == b && d.input == vb.name) {
+                if vb.causality != "input"
+                    || driven(&pairs, b, &vb.name)
+                    || drives
+                        .iter()
+                        .any(|d| d.participant == b && d.input == vb.name)
+                {
                     continue;
                 }
                 let sources: Vec<usize> = (0..ps.len())
                     .filter(|&a| a != b)
-                    .filter(|&a| ps[a].fmu.description.variable(&vb.name).is_some_and(|v| v.causality == "output"))
+                    .filter(|&a| {
+                        ps[a]
+                            .fmu
+                            .description
+                            .variable(&vb.name)
+                            .is_some_and(|v| v.causality == "output")
+                    })
                     .collect();
                 match sources.as_slice() {
                     [] => {}
@@ -299,12 +384,22 @@ pub fn run(ps: &mut [Participant], scenario: &Scenario, mut progress: Option<Pro
     for (a, va, b, vb) in &pairs {
         let bt = va.base_type();
         let name = format!("{}.{} -> {}.{}", ps[*a].name, va.name, ps[*b].name, vb.name);
-        if let Some(l) = links.iter_mut().find(|l| l.from == *a && l.to == *b && l.btype == bt) {
+        if let Some(l) = links
+            .iter_mut()
+            .find(|l| l.from == *a && l.to == *b && l.btype == bt)
+        {
             l.from_vrs.push(va.value_reference);
             l.to_vrs.push(vb.value_reference);
             l.names.push(name);
         } else {
-            links.push(Link { from: *a, to: *b, btype: bt, from_vrs: vec![va.value_reference], to_vrs: vec![vb.value_reference], names: vec![name] });
+            links.push(Link {
+                from: *a,
+                to: *b,
+                btype: bt,
+                from_vrs: vec![va.value_reference],
+                to_vrs: vec![vb.value_reference],
+                names: vec![name],
+            });
         }
     }
     let (links, algebraic_loop) = order_links(ps, links);
@@ -315,14 +410,19 @@ pub fn run(ps: &mut [Participant], scenario: &Scenario, mut progress: Option<Pro
         for (i, p) in ps.iter().enumerate() {
             if let Some(v) = p.fmu.description.variable(name) {
                 if v.causality != "parameter" || v.base_type() != BaseType::Real {
-                    return Err(format!("parameters.\"{name}\": {}.{name} is not a Real parameter", p.name));
+                    return Err(format!(
+                        "parameters.\"{name}\": {}.{name} is not a Real parameter",
+                        p.name
+                    ));
                 }
                 params.push((i, v.value_reference, *value));
                 found = true;
             }
         }
         if !found {
-            return Err(format!("parameters.\"{name}\": no FMU of this run has a parameter of that name"));
+            return Err(format!(
+                "parameters.\"{name}\": no FMU of this run has a parameter of that name"
+            ));
         }
     }
     // --- recording
@@ -353,7 +453,16 @@ pub fn run(ps: &mut [Participant], scenario: &Scenario, mut progress: Option<Pro
 
     // Each drive's signal as an index into `signals` (same order as the record's columns),
     // resolved once: the loop below evaluates each signal once per step, allocation-free.
-    let sig_index: Vec<usize> = drives.iter().map(|d| scenario.signals.keys().position(|k| *k == d.signal).unwrap()).collect();
+    let sig_index: Vec<usize> = drives
+        .iter()
+        .map(|d| {
+            scenario
+                .signals
+                .keys()
+                .position(|k| *k == d.signal)
+                .unwrap()
+        })
+        .collect();
     let mut sig_now = vec![0.0; signals.len()];
     let set_signals = |ps: &mut [Participant], t: f64, now: &mut [f64]| -> Result<(), String> {
         for (v, s) in now.iter_mut().zip(&signals) {
@@ -361,12 +470,19 @@ pub fn run(ps: &mut [Participant], scenario: &Scenario, mut progress: Option<Pro
         }
         for (d, &k) in drives.iter().zip(&sig_index) {
             let p = &mut ps[d.participant];
-            p.slave.set_real(&[d.vr], &[now[k]]).map_err(|e| call_err(p, t, e))?;
+            p.slave
+                .set_real(&[d.vr], &[now[k]])
+                .map_err(|e| call_err(p, t, e))?;
         }
         Ok(())
     };
     let passes = if algebraic_loop { ps.len().max(1) } else { 1 };
-    let propagate = |ps: &mut [Participant], t: f64, br: &mut Vec<f64>, bb: &mut Vec<bool>, bi: &mut Vec<i32>| -> Result<(), String> {
+    let propagate = |ps: &mut [Participant],
+                     t: f64,
+                     br: &mut Vec<f64>,
+                     bb: &mut Vec<bool>,
+                     bi: &mut Vec<i32>|
+     -> Result<(), String> {
         for _pass in 0..passes {
             for l in &links {
                 let m = l.from_vrs.len();
@@ -378,21 +494,35 @@ pub fn run(ps: &mut [Participant], scenario: &Scenario, mut progress: Option<Pro
                 match l.btype {
                     BaseType::Real => {
                         let p = &mut ps[l.from];
-                        p.slave.get_real_into(&l.from_vrs, &mut br[..m]).map_err(|e| call_err(p, t, e))?;
+                        p.slave
+                            .get_real_into(&l.from_vrs, &mut br[..m])
+                            .map_err(|e| call_err(p, t, e))?;
                         let q = &mut ps[l.to];
-                        q.slave.set_real(&l.to_vrs, &br[..m]).map_err(|e| call_err(q, t, e))?;
+                        q.slave
+                            .set_real(&l.to_vrs, &br[..m])
+                            .map_err(|e| call_err(q, t, e))?;
                     }
                     BaseType::Boolean => {
                         let p = &mut ps[l.from];
-                        let v = p.slave.get_boolean(&l.from_vrs).map_err(|e| call_err(p, t, e))?;
+                        let v = p
+                            .slave
+                            .get_boolean(&l.from_vrs)
+                            .map_err(|e| call_err(p, t, e))?;
                         let q = &mut ps[l.to];
-                        q.slave.set_boolean(&l.to_vrs, &v).map_err(|e| call_err(q, t, e))?;
+                        q.slave
+                            .set_boolean(&l.to_vrs, &v)
+                            .map_err(|e| call_err(q, t, e))?;
                     }
                     BaseType::Integer => {
                         let p = &mut ps[l.from];
-                        let v = p.slave.get_integer(&l.from_vrs).map_err(|e| call_err(p, t, e))?;
+                        let v = p
+                            .slave
+                            .get_integer(&l.from_vrs)
+                            .map_err(|e| call_err(p, t, e))?;
                         let q = &mut ps[l.to];
-                        q.slave.set_integer(&l.to_vrs, &v).map_err(|e| call_err(q, t, e))?;
+                        q.slave
+                            .set_integer(&l.to_vrs, &v)
+                            .map_err(|e| call_err(q, t, e))?;
                     }
                     BaseType::String => {}
                 }
@@ -404,16 +534,24 @@ pub fn run(ps: &mut [Participant], scenario: &Scenario, mut progress: Option<Pro
     // --- initialisation
     for (i, vr, v) in &params {
         let p = &mut ps[*i];
-        p.slave.set_real(&[*vr], &[*v]).map_err(|e| call_err(p, t0, e))?;
+        p.slave
+            .set_real(&[*vr], &[*v])
+            .map_err(|e| call_err(p, t0, e))?;
     }
     for p in ps.iter_mut() {
-        p.slave.setup_experiment(None, t0, Some(stop)).map_err(|e| call_err(p, t0, e))?;
-        p.slave.enter_initialization_mode().map_err(|e| call_err(p, t0, e))?;
+        p.slave
+            .setup_experiment(None, t0, Some(stop))
+            .map_err(|e| call_err(p, t0, e))?;
+        p.slave
+            .enter_initialization_mode()
+            .map_err(|e| call_err(p, t0, e))?;
     }
     set_signals(ps, t0, &mut sig_now)?;
     propagate(ps, t0, &mut buf_r, &mut buf_b, &mut buf_i)?;
     for p in ps.iter_mut() {
-        p.slave.exit_initialization_mode().map_err(|e| call_err(p, t0, e))?;
+        p.slave
+            .exit_initialization_mode()
+            .map_err(|e| call_err(p, t0, e))?;
     }
     take_messages(ps, t0, &mut messages);
 
@@ -430,7 +568,9 @@ pub fn run(ps: &mut [Participant], scenario: &Scenario, mut progress: Option<Pro
                     if buf_r.len() < vrs.len() {
                         buf_r.resize(vrs.len(), 0.0);
                     }
-                    p.slave.get_real_into(vrs, &mut buf_r[..vrs.len()]).map_err(|e| call_err(p, t, e))?;
+                    p.slave
+                        .get_real_into(vrs, &mut buf_r[..vrs.len()])
+                        .map_err(|e| call_err(p, t, e))?;
                     data.extend_from_slice(&buf_r[..vrs.len()]);
                 }
                 BaseType::Boolean => {
@@ -469,7 +609,12 @@ pub fn run(ps: &mut [Participant], scenario: &Scenario, mut progress: Option<Pro
     }
     take_messages(ps, stop, &mut messages);
     let connections = links.iter().flat_map(|l| l.names.iter().cloned()).collect();
-    Ok(RunResult { trace: Trace { columns, data }, algebraic_loop, messages, connections })
+    Ok(RunResult {
+        trace: Trace { columns, data },
+        algebraic_loop,
+        messages,
+        connections,
+    })
 }
 
 /// Orders the links so that one pass propagates every value: the FMUs are sorted so that an
@@ -478,10 +623,17 @@ pub fn run(ps: &mut [Participant], scenario: &Scenario, mut progress: Option<Pro
 /// FMUs form a loop (then the order is the given one and propagation is repeated).
 fn order_links(ps: &[Participant], links: Vec<Link>) -> (Vec<Link>, bool) {
     let n = ps.len();
-    let ft: Vec<bool> = ps.iter().map(|p| p.fmu.description.has_direct_feedthrough()).collect();
+    let ft: Vec<bool> = ps
+        .iter()
+        .map(|p| p.fmu.description.has_direct_feedthrough())
+        .collect();
     // edges a -> b where b's outputs depend on what a sends it
     let mut indeg = vec![0usize; n];
-    let mut edges: Vec<(usize, usize)> = links.iter().filter(|l| ft[l.to] && l.from != l.to).map(|l| (l.from, l.to)).collect();
+    let mut edges: Vec<(usize, usize)> = links
+        .iter()
+        .filter(|l| ft[l.to] && l.from != l.to)
+        .map(|l| (l.from, l.to))
+        .collect();
     edges.sort();
     edges.dedup();
     for &(_, b) in &edges {
@@ -516,7 +668,11 @@ fn order_links(ps: &[Participant], links: Vec<Link>) -> (Vec<Link>, bool) {
 }
 
 /// Loads the FMUs and runs the scenario.
-pub fn simulate(paths: &[impl AsRef<Path>], scenario: &Scenario, progress: Option<Progress>) -> Result<RunResult, String> {
+pub fn simulate(
+    paths: &[impl AsRef<Path>],
+    scenario: &Scenario,
+    progress: Option<Progress>,
+) -> Result<RunResult, String> {
     let mut ps = load(paths)?;
     run(&mut ps, scenario, progress)
 }

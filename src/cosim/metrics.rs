@@ -35,15 +35,26 @@ fn crossing(t: &[f64], yn: &[f64], level: f64) -> Option<f64> {
     if yn.first().is_some_and(|&y| y >= level) {
         return t.first().copied();
     }
-    yn.windows(2).position(|w| w[0] < level && w[1] >= level).map(|i| {
-        let f = (level - yn[i]) / (yn[i + 1] - yn[i]);
-        t[i] + f * (t[i + 1] - t[i])
-    })
+    yn.windows(2)
+        .position(|w| w[0] < level && w[1] >= level)
+        .map(|i| {
+            let f = (level - yn[i]) / (yn[i + 1] - yn[i]);
+            t[i] + f * (t[i + 1] - t[i])
+        })
 }
 
 /// Metrics of one step of `y` from `from` to `to` at `t0`, over `[t0, t1]`.
-pub fn step_metrics(t: &[f64], y: &[f64], t0: f64, t1: f64, from: f64, to: f64) -> (Option<f64>, f64, Option<f64>, f64) {
-    let idx: Vec<usize> = (0..t.len()).filter(|&i| t[i] >= t0 - 1e-12 && t[i] <= t1 + 1e-12).collect();
+pub fn step_metrics(
+    t: &[f64],
+    y: &[f64],
+    t0: f64,
+    t1: f64,
+    from: f64,
+    to: f64,
+) -> (Option<f64>, f64, Option<f64>, f64) {
+    let idx: Vec<usize> = (0..t.len())
+        .filter(|&i| t[i] >= t0 - 1e-12 && t[i] <= t1 + 1e-12)
+        .collect();
     let ts: Vec<f64> = idx.iter().map(|&i| t[i]).collect();
     let amp = to - from;
     let yn: Vec<f64> = idx.iter().map(|&i| (y[i] - from) / amp).collect();
@@ -78,21 +89,40 @@ pub fn scenario_metrics(trace: &Trace, scenario: &Scenario) -> Result<Vec<StepMe
     for (name, sig) in &scenario.signals {
         let steps: Vec<(f64, f64, f64)> = match sig {
             Signal::Shape(Shape::Step { t, from, to }) => vec![(*t, *from, *to)],
-            Signal::Shape(Shape::Pulses { start, width, low, high }) => {
-                start.iter().flat_map(|s| [(*s, *low, *high), (s + width, *high, *low)]).collect()
-            }
+            Signal::Shape(Shape::Pulses {
+                start,
+                width,
+                low,
+                high,
+            }) => start
+                .iter()
+                .flat_map(|s| [(*s, *low, *high), (s + width, *high, *low)])
+                .collect(),
             _ => vec![],
         };
-        let Some(ch) = name.strip_prefix("c_ref.") else { continue };
+        let Some(ch) = name.strip_prefix("c_ref.") else {
+            continue;
+        };
         let output = format!("c.{ch}");
-        let y = trace.column(&output).ok_or_else(|| format!("trace has no column {output} to measure {name} against"))?;
+        let y = trace
+            .column(&output)
+            .ok_or_else(|| format!("trace has no column {output} to measure {name} against"))?;
         for (ts, from, to) in steps {
             if from == to || ts >= scenario.stop_time {
                 continue;
             }
-            let t_end = all_events.iter().copied().find(|&e| e > ts + 1e-12).unwrap_or(scenario.stop_time);
+            let t_end = all_events
+                .iter()
+                .copied()
+                .find(|&e| e > ts + 1e-12)
+                .unwrap_or(scenario.stop_time);
             // the last sample before the next change: the hold segment is [ts, t_end)
-            let t_last = t.iter().copied().filter(|&x| x < t_end - 1e-12).last().unwrap_or(t_end);
+            let t_last = t
+                .iter()
+                .copied()
+                .filter(|&x| x < t_end - 1e-12)
+                .last()
+                .unwrap_or(t_end);
             let (rise, os, settle, fe) = step_metrics(&t, &y, ts, t_last, from, to);
             let peak = (!v_cmd.is_empty()).then(|| {
                 let mut m: f64 = 0.0;
@@ -125,7 +155,8 @@ pub fn scenario_metrics(trace: &Trace, scenario: &Scenario) -> Result<Vec<StepMe
 }
 
 fn opt(x: Option<f64>, prec: usize) -> String {
-    x.map(|v| format!("{v:.prec$}")).unwrap_or_else(|| "-".into())
+    x.map(|v| format!("{v:.prec$}"))
+        .unwrap_or_else(|| "-".into())
 }
 
 /// One-screen table: one row per controller and step event.
@@ -133,12 +164,30 @@ pub fn format_table(runs: &[(String, Vec<StepMetrics>)]) -> String {
     let mut s = String::new();
     s.push_str(&format!(
         "{:<8} {:<14} {:>6} {:>15} {:>9} {:>10} {:>10} {:>11} {:>11}\n",
-        "ctrl", "step", "t (s)", "from -> to", "rise (s)", "overshoot", "settle (s)", "end error", "peak |v_cmd|"
+        "ctrl",
+        "step",
+        "t (s)",
+        "from -> to",
+        "rise (s)",
+        "overshoot",
+        "settle (s)",
+        "end error",
+        "peak |v_cmd|"
     ));
     for (name, ms) in runs {
         for m in ms {
-            let deg = m.signal.ends_with("theta_c") || m.signal.ends_with("phi1") || m.signal.ends_with("phi2");
-            let (f, t, e) = if deg { (m.from.to_degrees(), m.to.to_degrees(), m.final_error.to_degrees()) } else { (m.from, m.to, m.final_error) };
+            let deg = m.signal.ends_with("theta_c")
+                || m.signal.ends_with("phi1")
+                || m.signal.ends_with("phi2");
+            let (f, t, e) = if deg {
+                (
+                    m.from.to_degrees(),
+                    m.to.to_degrees(),
+                    m.final_error.to_degrees(),
+                )
+            } else {
+                (m.from, m.to, m.final_error)
+            };
             let unit = if deg { "deg" } else { "m" };
             s.push_str(&format!(
                 "{:<8} {:<14} {:>6.2} {:>11} {unit:<3} {:>9} {:>9.1}% {:>10} {:>7.3} {unit:<3} {:>11}\n",

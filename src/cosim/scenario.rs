@@ -65,9 +65,19 @@ pub enum Shape {
     /// `from` before `t`, `to` from `t` on.
     Step { t: f64, from: f64, to: f64 },
     /// `high` on `[s, s + width)` for each `s` in `start`, `low` elsewhere.
-    Pulses { start: Vec<f64>, width: f64, low: f64, high: f64 },
+    Pulses {
+        start: Vec<f64>,
+        width: f64,
+        low: f64,
+        high: f64,
+    },
     /// `from` before `t0`, linear to `to` at `t1`, `to` after.
-    Ramp { t0: f64, t1: f64, from: f64, to: f64 },
+    Ramp {
+        t0: f64,
+        t1: f64,
+        from: f64,
+        to: f64,
+    },
 }
 
 impl Signal {
@@ -81,7 +91,12 @@ impl Signal {
                     *from
                 }
             }
-            Signal::Shape(Shape::Pulses { start, width, low, high }) => {
+            Signal::Shape(Shape::Pulses {
+                start,
+                width,
+                low,
+                high,
+            }) => {
                 if start.iter().any(|&s| t >= s && t < s + width) {
                     *high
                 } else {
@@ -105,7 +120,9 @@ impl Signal {
         match self {
             Signal::Constant(_) => vec![],
             Signal::Shape(Shape::Step { t, .. }) => vec![*t],
-            Signal::Shape(Shape::Pulses { start, width, .. }) => start.iter().flat_map(|s| [*s, s + width]).collect(),
+            Signal::Shape(Shape::Pulses { start, width, .. }) => {
+                start.iter().flat_map(|s| [*s, s + width]).collect()
+            }
             Signal::Shape(Shape::Ramp { t0, t1, .. }) => vec![*t0, *t1],
         }
     }
@@ -125,14 +142,21 @@ impl Signal {
                 fin("from", *from)?;
                 fin("to", *to)
             }
-            Signal::Shape(Shape::Pulses { start, width, low, high }) => {
+            Signal::Shape(Shape::Pulses {
+                start,
+                width,
+                low,
+                high,
+            }) => {
                 for s in start {
                     fin("start", *s)?;
                 }
                 fin("low", *low)?;
                 fin("high", *high)?;
                 if !(width.is_finite() && *width > 0.0) {
-                    return Err(format!("signals.\"{name}\".width = {width} must be positive"));
+                    return Err(format!(
+                        "signals.\"{name}\".width = {width} must be positive"
+                    ));
                 }
                 Ok(())
             }
@@ -141,7 +165,9 @@ impl Signal {
                 fin("from", *from)?;
                 fin("to", *to)?;
                 if !(t1.is_finite() && t1 > t0) {
-                    return Err(format!("signals.\"{name}\": t1 = {t1} must be after t0 = {t0}"));
+                    return Err(format!(
+                        "signals.\"{name}\": t1 = {t1} must be after t0 = {t0}"
+                    ));
                 }
                 Ok(())
             }
@@ -176,7 +202,10 @@ impl Scenario {
             return Err(format!("start_time = {} must be finite", self.start_time));
         }
         if !(self.stop_time.is_finite() && self.stop_time > self.start_time) {
-            return Err(format!("stop_time = {} must be after start_time = {}", self.stop_time, self.start_time));
+            return Err(format!(
+                "stop_time = {} must be after start_time = {}",
+                self.stop_time, self.start_time
+            ));
         }
         if !(self.step.is_finite() && self.step > 0.0) {
             return Err(format!("step = {} must be positive", self.step));
@@ -199,7 +228,9 @@ impl Scenario {
         for c in &self.connections {
             for end in c {
                 if !end.contains('.') {
-                    return Err(format!("connection end '{end}' must be '<model identifier>.<variable>'"));
+                    return Err(format!(
+                        "connection end '{end}' must be '<model identifier>.<variable>'"
+                    ));
                 }
             }
         }

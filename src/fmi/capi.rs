@@ -44,7 +44,11 @@ extern "C" fn on_unload() {
 const MAX_ARRAY: usize = 1 << 20;
 
 fn is_live(c: fmi2Component) -> bool {
-    !c.is_null() && LIVE.read().map(|s| s.contains(&(c as usize))).unwrap_or(false)
+    !c.is_null()
+        && LIVE
+            .read()
+            .map(|s| s.contains(&(c as usize)))
+            .unwrap_or(false)
 }
 
 fn panic_message(p: Box<dyn std::any::Any + Send>) -> String {
@@ -70,7 +74,10 @@ unsafe fn with_instance(
     match catch_unwind(AssertUnwindSafe(|| f(&mut *inst))) {
         Ok(s) => s as fmi2Status,
         Err(p) => {
-            let msg = format!("{fn_name}: internal error (Rust panic): {}", panic_message(p));
+            let msg = format!(
+                "{fn_name}: internal error (Rust panic): {}",
+                panic_message(p)
+            );
             let _ = catch_unwind(AssertUnwindSafe(|| (*inst).fatal(&msg)));
             Status::Fatal as fmi2Status
         }
@@ -78,12 +85,20 @@ unsafe fn with_instance(
 }
 
 /// A C array argument as a slice; `n == 0` allows a null pointer (FMI 2.0 section 2.1.7).
-unsafe fn slice_arg<'a, T>(inst: &mut Instance, fn_name: &str, what: &str, p: *const T, n: usize) -> Result<&'a [T], Status> {
+unsafe fn slice_arg<'a, T>(
+    inst: &mut Instance,
+    fn_name: &str,
+    what: &str,
+    p: *const T,
+    n: usize,
+) -> Result<&'a [T], Status> {
     if n == 0 {
         return Ok(&[]);
     }
     if n > MAX_ARRAY {
-        return Err(inst.fail(&format!("{fn_name}: {what} count {n} is not plausible (limit {MAX_ARRAY})")));
+        return Err(inst.fail(&format!(
+            "{fn_name}: {what} count {n} is not plausible (limit {MAX_ARRAY})"
+        )));
     }
     if p.is_null() {
         return Err(inst.fail(&format!("{fn_name}: {what} is NULL but its count is {n}")));
@@ -91,12 +106,20 @@ unsafe fn slice_arg<'a, T>(inst: &mut Instance, fn_name: &str, what: &str, p: *c
     Ok(std::slice::from_raw_parts(p, n))
 }
 
-unsafe fn slice_arg_mut<'a, T>(inst: &mut Instance, fn_name: &str, what: &str, p: *mut T, n: usize) -> Result<&'a mut [T], Status> {
+unsafe fn slice_arg_mut<'a, T>(
+    inst: &mut Instance,
+    fn_name: &str,
+    what: &str,
+    p: *mut T,
+    n: usize,
+) -> Result<&'a mut [T], Status> {
     if n == 0 {
         return Ok(&mut []);
     }
     if n > MAX_ARRAY {
-        return Err(inst.fail(&format!("{fn_name}: {what} count {n} is not plausible (limit {MAX_ARRAY})")));
+        return Err(inst.fail(&format!(
+            "{fn_name}: {what} count {n} is not plausible (limit {MAX_ARRAY})"
+        )));
     }
     if p.is_null() {
         return Err(inst.fail(&format!("{fn_name}: {what} is NULL but its count is {n}")));
@@ -133,7 +156,13 @@ pub unsafe extern "C" fn fmi2SetDebugLogging(
     categories: *const fmi2String,
 ) -> fmi2Status {
     with_instance(c, "fmi2SetDebugLogging", |inst| {
-        let cats = match slice_arg(inst, "fmi2SetDebugLogging", "categories", categories, nCategories) {
+        let cats = match slice_arg(
+            inst,
+            "fmi2SetDebugLogging",
+            "categories",
+            categories,
+            nCategories,
+        ) {
             Ok(s) => s,
             Err(s) => return s,
         };
@@ -164,7 +193,12 @@ pub unsafe extern "C" fn fmi2Instantiate(
         }
         let cb = *functions;
         let name = c_str_opt(instanceName).unwrap_or_default();
-        let logger = Logger::new(cb.logger, cb.componentEnvironment, &name, loggingOn != FMI2_FALSE);
+        let logger = Logger::new(
+            cb.logger,
+            cb.componentEnvironment,
+            &name,
+            loggingOn != FMI2_FALSE,
+        );
         if instanceName.is_null() || name.is_empty() {
             logger.error("fmi2Instantiate: instanceName must be a non-empty string");
             return std::ptr::null_mut();
@@ -196,10 +230,12 @@ pub unsafe extern "C" fn fmi2Instantiate(
                 return std::ptr::null_mut();
             }
         };
-        logger.call(|| format!(
-            "fmi2Instantiate: instance '{name}' of {} created",
-            model.info().model_identifier
-        ));
+        logger.call(|| {
+            format!(
+                "fmi2Instantiate: instance '{name}' of {} created",
+                model.info().model_identifier
+            )
+        });
         let inst = Box::into_raw(Box::new(Instance::new(model, logger)));
         if let Ok(mut live) = LIVE.write() {
             live.insert(inst as usize);
@@ -211,7 +247,11 @@ pub unsafe extern "C" fn fmi2Instantiate(
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
-    let removed = !c.is_null() && LIVE.write().map(|mut s| s.remove(&(c as usize))).unwrap_or(false);
+    let removed = !c.is_null()
+        && LIVE
+            .write()
+            .map(|mut s| s.remove(&(c as usize)))
+            .unwrap_or(false);
     if removed {
         let _ = catch_unwind(AssertUnwindSafe(|| {
             let inst = Box::from_raw(c as *mut Instance);
@@ -247,12 +287,16 @@ pub unsafe extern "C" fn fmi2SetupExperiment(
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2Status {
-    with_instance(c, "fmi2EnterInitializationMode", |inst| inst.enter_initialization_mode())
+    with_instance(c, "fmi2EnterInitializationMode", |inst| {
+        inst.enter_initialization_mode()
+    })
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Status {
-    with_instance(c, "fmi2ExitInitializationMode", |inst| inst.exit_initialization_mode())
+    with_instance(c, "fmi2ExitInitializationMode", |inst| {
+        inst.exit_initialization_mode()
+    })
 }
 
 #[no_mangle]
@@ -310,32 +354,62 @@ unsafe fn set_values<T>(
 
 // Written out (not by a macro) so that cbindgen sees every exported function.
 #[no_mangle]
-pub unsafe extern "C" fn fmi2GetReal(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut fmi2Real) -> fmi2Status {
+pub unsafe extern "C" fn fmi2GetReal(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut fmi2Real,
+) -> fmi2Status {
     get_values(c, "fmi2GetReal", vr, nvr, value, Instance::get_real)
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2GetInteger(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut fmi2Integer) -> fmi2Status {
+pub unsafe extern "C" fn fmi2GetInteger(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut fmi2Integer,
+) -> fmi2Status {
     get_values(c, "fmi2GetInteger", vr, nvr, value, Instance::get_integer)
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2GetBoolean(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut fmi2Boolean) -> fmi2Status {
+pub unsafe extern "C" fn fmi2GetBoolean(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut fmi2Boolean,
+) -> fmi2Status {
     get_values(c, "fmi2GetBoolean", vr, nvr, value, Instance::get_boolean)
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2SetReal(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2Real) -> fmi2Status {
+pub unsafe extern "C" fn fmi2SetReal(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const fmi2Real,
+) -> fmi2Status {
     set_values(c, "fmi2SetReal", vr, nvr, value, Instance::set_real)
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2SetInteger(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2Integer) -> fmi2Status {
+pub unsafe extern "C" fn fmi2SetInteger(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const fmi2Integer,
+) -> fmi2Status {
     set_values(c, "fmi2SetInteger", vr, nvr, value, Instance::set_integer)
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2SetBoolean(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2Boolean) -> fmi2Status {
+pub unsafe extern "C" fn fmi2SetBoolean(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const fmi2Boolean,
+) -> fmi2Status {
     set_values(c, "fmi2SetBoolean", vr, nvr, value, Instance::set_boolean)
 }
 
@@ -396,15 +470,24 @@ pub unsafe extern "C" fn fmi2SetString(
 // FMU state: get, set, free, serialise
 
 /// Checks that `s` is an FMU state this instance created.
-fn own_state(inst: &mut Instance, fn_name: &str, s: fmi2FMUstate) -> Result<*mut SavedState, Status> {
+fn own_state(
+    inst: &mut Instance,
+    fn_name: &str,
+    s: fmi2FMUstate,
+) -> Result<*mut SavedState, Status> {
     if s.is_null() || !inst.saved_states.contains(&(s as usize)) {
-        return Err(inst.fail(&format!("{fn_name}: the FMU state {s:p} was not created by this instance (or was freed)")));
+        return Err(inst.fail(&format!(
+            "{fn_name}: the FMU state {s:p} was not created by this instance (or was freed)"
+        )));
     }
     Ok(s as *mut SavedState)
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2GetFMUstate(c: fmi2Component, FMUstate: *mut fmi2FMUstate) -> fmi2Status {
+pub unsafe extern "C" fn fmi2GetFMUstate(
+    c: fmi2Component,
+    FMUstate: *mut fmi2FMUstate,
+) -> fmi2Status {
     with_instance(c, "fmi2GetFMUstate", |inst| {
         if let Err(s) = inst.check_state(super::instance::Call::FmuState, "fmi2GetFMUstate") {
             return s;
@@ -446,7 +529,10 @@ pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, FMUstate: fmi2FMUstat
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2FreeFMUstate(c: fmi2Component, FMUstate: *mut fmi2FMUstate) -> fmi2Status {
+pub unsafe extern "C" fn fmi2FreeFMUstate(
+    c: fmi2Component,
+    FMUstate: *mut fmi2FMUstate,
+) -> fmi2Status {
     with_instance(c, "fmi2FreeFMUstate", |inst| {
         if let Err(s) = inst.check_state(super::instance::Call::FmuState, "fmi2FreeFMUstate") {
             return s;
@@ -470,9 +556,16 @@ pub unsafe extern "C" fn fmi2FreeFMUstate(c: fmi2Component, FMUstate: *mut fmi2F
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2SerializedFMUstateSize(c: fmi2Component, FMUstate: fmi2FMUstate, size: *mut usize) -> fmi2Status {
+pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
+    c: fmi2Component,
+    FMUstate: fmi2FMUstate,
+    size: *mut usize,
+) -> fmi2Status {
     with_instance(c, "fmi2SerializedFMUstateSize", |inst| {
-        if let Err(s) = inst.check_state(super::instance::Call::FmuState, "fmi2SerializedFMUstateSize") {
+        if let Err(s) = inst.check_state(
+            super::instance::Call::FmuState,
+            "fmi2SerializedFMUstateSize",
+        ) {
             return s;
         }
         if size.is_null() {
@@ -510,7 +603,13 @@ pub unsafe extern "C" fn fmi2SerializeFMUstate(
                 blob.len()
             ));
         }
-        match slice_arg_mut(inst, "fmi2SerializeFMUstate", "serializedState", serializedState as *mut u8, size) {
+        match slice_arg_mut(
+            inst,
+            "fmi2SerializeFMUstate",
+            "serializedState",
+            serializedState as *mut u8,
+            size,
+        ) {
             Ok(out) => {
                 out.copy_from_slice(&blob);
                 Status::Ok
@@ -528,13 +627,20 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
     FMUstate: *mut fmi2FMUstate,
 ) -> fmi2Status {
     with_instance(c, "fmi2DeSerializeFMUstate", |inst| {
-        if let Err(s) = inst.check_state(super::instance::Call::FmuState, "fmi2DeSerializeFMUstate") {
+        if let Err(s) = inst.check_state(super::instance::Call::FmuState, "fmi2DeSerializeFMUstate")
+        {
             return s;
         }
         if FMUstate.is_null() {
             return inst.fail("fmi2DeSerializeFMUstate: FMUstate is NULL");
         }
-        let bytes = match slice_arg(inst, "fmi2DeSerializeFMUstate", "serializedState", serializedState as *const u8, size) {
+        let bytes = match slice_arg(
+            inst,
+            "fmi2DeSerializeFMUstate",
+            "serializedState",
+            serializedState as *const u8,
+            size,
+        ) {
             Ok(b) => b,
             Err(s) => return s,
         };
@@ -571,10 +677,15 @@ pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
     _dvUnknown: *mut fmi2Real,
 ) -> fmi2Status {
     with_instance(c, "fmi2GetDirectionalDerivative", |inst| {
-        if let Err(s) = inst.check_state(super::instance::Call::DirectionalDerivative, "fmi2GetDirectionalDerivative") {
+        if let Err(s) = inst.check_state(
+            super::instance::Call::DirectionalDerivative,
+            "fmi2GetDirectionalDerivative",
+        ) {
             return s;
         }
-        inst.fail("fmi2GetDirectionalDerivative: not provided (providesDirectionalDerivative = false)")
+        inst.fail(
+            "fmi2GetDirectionalDerivative: not provided (providesDirectionalDerivative = false)",
+        )
     })
 }
 
@@ -587,7 +698,10 @@ pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
     _value: *const fmi2Real,
 ) -> fmi2Status {
     with_instance(c, "fmi2SetRealInputDerivatives", |inst| {
-        if let Err(s) = inst.check_state(super::instance::Call::SetRealInputDerivatives, "fmi2SetRealInputDerivatives") {
+        if let Err(s) = inst.check_state(
+            super::instance::Call::SetRealInputDerivatives,
+            "fmi2SetRealInputDerivatives",
+        ) {
             return s;
         }
         inst.fail("fmi2SetRealInputDerivatives: not supported (canInterpolateInputs = false); inputs are held over each step")
@@ -603,7 +717,10 @@ pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
     _value: *mut fmi2Real,
 ) -> fmi2Status {
     with_instance(c, "fmi2GetRealOutputDerivatives", |inst| {
-        if let Err(s) = inst.check_state(super::instance::Call::GetRealOutputDerivatives, "fmi2GetRealOutputDerivatives") {
+        if let Err(s) = inst.check_state(
+            super::instance::Call::GetRealOutputDerivatives,
+            "fmi2GetRealOutputDerivatives",
+        ) {
             return s;
         }
         inst.fail("fmi2GetRealOutputDerivatives: not supported (maxOutputDerivativeOrder = 0)")
@@ -621,7 +738,11 @@ pub unsafe extern "C" fn fmi2DoStep(
     noSetFMUStatePriorToCurrentPoint: fmi2Boolean,
 ) -> fmi2Status {
     with_instance(c, "fmi2DoStep", |inst| {
-        inst.do_step(currentCommunicationPoint, communicationStepSize, noSetFMUStatePriorToCurrentPoint != FMI2_FALSE)
+        inst.do_step(
+            currentCommunicationPoint,
+            communicationStepSize,
+            noSetFMUStatePriorToCurrentPoint != FMI2_FALSE,
+        )
     })
 }
 
@@ -636,7 +757,11 @@ pub unsafe extern "C" fn fmi2CancelStep(c: fmi2Component) -> fmi2Status {
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2GetStatus(c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2Status) -> fmi2Status {
+pub unsafe extern "C" fn fmi2GetStatus(
+    c: fmi2Component,
+    s: fmi2StatusKind,
+    value: *mut fmi2Status,
+) -> fmi2Status {
     with_instance(c, "fmi2GetStatus", |inst| {
         if value.is_null() {
             return inst.fail("fmi2GetStatus: value is NULL");
@@ -652,7 +777,11 @@ pub unsafe extern "C" fn fmi2GetStatus(c: fmi2Component, s: fmi2StatusKind, valu
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2GetRealStatus(c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2Real) -> fmi2Status {
+pub unsafe extern "C" fn fmi2GetRealStatus(
+    c: fmi2Component,
+    s: fmi2StatusKind,
+    value: *mut fmi2Real,
+) -> fmi2Status {
     with_instance(c, "fmi2GetRealStatus", |inst| {
         if value.is_null() {
             return inst.fail("fmi2GetRealStatus: value is NULL");
@@ -668,17 +797,27 @@ pub unsafe extern "C" fn fmi2GetRealStatus(c: fmi2Component, s: fmi2StatusKind, 
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2GetIntegerStatus(c: fmi2Component, s: fmi2StatusKind, _value: *mut fmi2Integer) -> fmi2Status {
+pub unsafe extern "C" fn fmi2GetIntegerStatus(
+    c: fmi2Component,
+    s: fmi2StatusKind,
+    _value: *mut fmi2Integer,
+) -> fmi2Status {
     with_instance(c, "fmi2GetIntegerStatus", |inst| {
         if let Err(e) = inst.check_state(super::instance::Call::GetStatus, "fmi2GetIntegerStatus") {
             return e;
         }
-        inst.fail(&format!("fmi2GetIntegerStatus: status kind {s} has no Integer value in FMI 2.0"))
+        inst.fail(&format!(
+            "fmi2GetIntegerStatus: status kind {s} has no Integer value in FMI 2.0"
+        ))
     })
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2GetBooleanStatus(c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2Boolean) -> fmi2Status {
+pub unsafe extern "C" fn fmi2GetBooleanStatus(
+    c: fmi2Component,
+    s: fmi2StatusKind,
+    value: *mut fmi2Boolean,
+) -> fmi2Status {
     with_instance(c, "fmi2GetBooleanStatus", |inst| {
         if value.is_null() {
             return inst.fail("fmi2GetBooleanStatus: value is NULL");
@@ -694,7 +833,11 @@ pub unsafe extern "C" fn fmi2GetBooleanStatus(c: fmi2Component, s: fmi2StatusKin
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2GetStringStatus(c: fmi2Component, s: fmi2StatusKind, _value: *mut fmi2String) -> fmi2Status {
+pub unsafe extern "C" fn fmi2GetStringStatus(
+    c: fmi2Component,
+    s: fmi2StatusKind,
+    _value: *mut fmi2String,
+) -> fmi2Status {
     with_instance(c, "fmi2GetStringStatus", |inst| {
         if let Err(e) = inst.check_state(super::instance::Call::GetStatus, "fmi2GetStringStatus") {
             return e;

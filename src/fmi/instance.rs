@@ -7,7 +7,7 @@
 //! validated before anything changes, so a refused call leaves the model's values as they were.
 
 use super::logging::Logger;
-use super::model::{ModelInfo, SetPhase, VarType, Values};
+use super::model::{ModelInfo, SetPhase, Values, VarType};
 use super::state;
 use super::types::Status;
 use std::collections::HashSet;
@@ -234,11 +234,15 @@ impl Instance {
             "fmi2SetupExperiment(tolerance={tolerance:?}, startTime={start_time}, stopTime={stop_time:?})"
         ));
         if !start_time.is_finite() {
-            return self.fail(&format!("fmi2SetupExperiment: startTime = {start_time} is not finite"));
+            return self.fail(&format!(
+                "fmi2SetupExperiment: startTime = {start_time} is not finite"
+            ));
         }
         if let Some(tol) = tolerance {
             if !(tol.is_finite() && tol > 0.0) {
-                return self.fail(&format!("fmi2SetupExperiment: tolerance = {tol} must be finite and > 0"));
+                return self.fail(&format!(
+                    "fmi2SetupExperiment: tolerance = {tol} must be finite and > 0"
+                ));
             }
         }
         if let Some(stop) = stop_time {
@@ -255,20 +259,25 @@ impl Instance {
     }
 
     pub fn enter_initialization_mode(&mut self) -> Status {
-        if let Err(s) = self.check_state(Call::EnterInitializationMode, "fmi2EnterInitializationMode") {
+        if let Err(s) =
+            self.check_state(Call::EnterInitializationMode, "fmi2EnterInitializationMode")
+        {
             return s;
         }
-        self.logger.call(|| "fmi2EnterInitializationMode()".to_string());
+        self.logger
+            .call(|| "fmi2EnterInitializationMode()".to_string());
         self.state = FmiState::InitializationMode;
         self.outputs_dirty = true;
         Status::Ok
     }
 
     pub fn exit_initialization_mode(&mut self) -> Status {
-        if let Err(s) = self.check_state(Call::ExitInitializationMode, "fmi2ExitInitializationMode") {
+        if let Err(s) = self.check_state(Call::ExitInitializationMode, "fmi2ExitInitializationMode")
+        {
             return s;
         }
-        self.logger.call(|| "fmi2ExitInitializationMode()".to_string());
+        self.logger
+            .call(|| "fmi2ExitInitializationMode()".to_string());
         let backup = self.model.clone_box();
         match self.model.initialize(self.start_time, &self.logger) {
             Ok(()) => {
@@ -294,7 +303,9 @@ impl Instance {
             let backup = self.model.clone_box();
             if let Err(e) = self.model.initialize(self.start_time, &self.logger) {
                 self.model = backup;
-                return Err(self.fail(&format!("fmi2Get*: cannot evaluate the model during initialisation: {e}")));
+                return Err(self.fail(&format!(
+                    "fmi2Get*: cannot evaluate the model during initialisation: {e}"
+                )));
             }
             // initialize() may be called again at exit; it recomputes from the same parameters.
         } else if let Err(e) = self.model.update_outputs(&self.logger) {
@@ -320,7 +331,10 @@ impl Instance {
     pub fn prepare_get(&mut self, fn_name: &str, t: VarType, vrs: &[u32]) -> Result<(), Status> {
         self.check_state(Call::Get, fn_name)?;
         self.check_vrs(fn_name, t, vrs)?;
-        if matches!(self.state, FmiState::InitializationMode | FmiState::StepComplete) {
+        if matches!(
+            self.state,
+            FmiState::InitializationMode | FmiState::StepComplete
+        ) {
             self.refresh_outputs()?;
         }
         Ok(())
@@ -336,7 +350,12 @@ impl Instance {
             _ => SetPhase::Step,
         };
         for &vr in vrs {
-            let v = self.model.info().variables.get(t, vr).expect("checked above");
+            let v = self
+                .model
+                .info()
+                .variables
+                .get(t, vr)
+                .expect("checked above");
             if !v.settable(phase) {
                 let msg = format!(
                     "{fn_name}: variable '{}' (causality {:?}, variability {:?}) cannot be set in state {}",
@@ -367,7 +386,12 @@ impl Instance {
             return s;
         }
         if let Some((k, x)) = values.iter().enumerate().find(|(_, x)| !x.is_finite()) {
-            let name = self.model.info().variables.get(VarType::Real, vrs[k]).map(|v| v.name.clone());
+            let name = self
+                .model
+                .info()
+                .variables
+                .get(VarType::Real, vrs[k])
+                .map(|v| v.name.clone());
             return self.fail(&format!(
                 "fmi2SetReal: value {x} for '{}' is not finite; nothing was set",
                 name.unwrap_or_default()
@@ -494,7 +518,8 @@ impl Instance {
                 status
             }
             Err(e) => {
-                self.logger.error(&format!("fmi2DoStep at t = {}: {e}", self.time));
+                self.logger
+                    .error(&format!("fmi2DoStep at t = {}: {e}", self.time));
                 self.state = FmiState::StepFailed;
                 self.last_step_status = Status::Error;
                 Status::Error
@@ -569,7 +594,9 @@ impl Instance {
         if kind == super::types::FMI2_DO_STEP_STATUS {
             Ok(self.last_step_status)
         } else {
-            Err(self.fail(&format!("fmi2GetStatus: status kind {kind} has no fmi2Status value (only fmi2DoStepStatus)")))
+            Err(self.fail(&format!(
+                "fmi2GetStatus: status kind {kind} has no fmi2Status value (only fmi2DoStepStatus)"
+            )))
         }
     }
 

@@ -50,7 +50,11 @@ impl Logger {
 
     /// `fmi2SetDebugLogging`: with no categories, `logging_on` applies to all of them
     /// (FMI 2.0 section 2.1.5). Unknown category names are an error naming the category.
-    pub fn set_debug_logging(&mut self, logging_on: bool, categories: &[String]) -> Result<(), String> {
+    pub fn set_debug_logging(
+        &mut self,
+        logging_on: bool,
+        categories: &[String],
+    ) -> Result<(), String> {
         let mut idx = Vec::with_capacity(categories.len());
         for c in categories {
             match category_index(c) {
@@ -76,8 +80,14 @@ impl Logger {
     }
 
     fn enabled(&self, category: &str) -> bool {
-        let all = category_index("logAll").map(|i| self.enabled[i]).unwrap_or(false);
-        self.logging_on && (all || category_index(category).map(|i| self.enabled[i]).unwrap_or(false))
+        let all = category_index("logAll")
+            .map(|i| self.enabled[i])
+            .unwrap_or(false);
+        self.logging_on
+            && (all
+                || category_index(category)
+                    .map(|i| self.enabled[i])
+                    .unwrap_or(false))
     }
 
     /// Sends one message. Warnings, errors and fatal errors are always reported (FMI 2.0

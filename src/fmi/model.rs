@@ -93,7 +93,12 @@ impl Variable {
             start: Some(Start::Real(start)),
             unit,
             description: desc.to_string(),
-            ..Self::base(name, VarType::Real, Causality::Parameter, Variability::Fixed)
+            ..Self::base(
+                name,
+                VarType::Real,
+                Causality::Parameter,
+                Variability::Fixed,
+            )
         }
     }
 
@@ -103,7 +108,12 @@ impl Variable {
             initial: Some(Initial::Exact),
             start: Some(Start::Boolean(start)),
             description: desc.to_string(),
-            ..Self::base(name, VarType::Boolean, Causality::Parameter, Variability::Fixed)
+            ..Self::base(
+                name,
+                VarType::Boolean,
+                Causality::Parameter,
+                Variability::Fixed,
+            )
         }
     }
 
@@ -113,7 +123,12 @@ impl Variable {
             start: Some(Start::Real(start)),
             unit,
             description: desc.to_string(),
-            ..Self::base(name, VarType::Real, Causality::Input, Variability::Continuous)
+            ..Self::base(
+                name,
+                VarType::Real,
+                Causality::Input,
+                Variability::Continuous,
+            )
         }
     }
 
@@ -123,7 +138,12 @@ impl Variable {
             initial: Some(Initial::Calculated),
             unit,
             description: desc.to_string(),
-            ..Self::base(name, VarType::Real, Causality::Output, Variability::Continuous)
+            ..Self::base(
+                name,
+                VarType::Real,
+                Causality::Output,
+                Variability::Continuous,
+            )
         }
     }
 
@@ -132,7 +152,12 @@ impl Variable {
         Variable {
             initial: Some(Initial::Calculated),
             description: desc.to_string(),
-            ..Self::base(name, VarType::Boolean, Causality::Output, Variability::Discrete)
+            ..Self::base(
+                name,
+                VarType::Boolean,
+                Causality::Output,
+                Variability::Discrete,
+            )
         }
     }
 
@@ -175,15 +200,69 @@ pub struct UnitDef {
 
 /// The units our models use.
 pub const UNITS: &[UnitDef] = &[
-    UnitDef { name: "m", kg: 0, m: 1, s: 0, rad: 0 },
-    UnitDef { name: "rad", kg: 0, m: 0, s: 0, rad: 1 },
-    UnitDef { name: "m/s", kg: 0, m: 1, s: -1, rad: 0 },
-    UnitDef { name: "rad/s", kg: 0, m: 0, s: -1, rad: 1 },
-    UnitDef { name: "kg", kg: 1, m: 0, s: 0, rad: 0 },
-    UnitDef { name: "kg.m2", kg: 1, m: 2, s: 0, rad: 0 },
-    UnitDef { name: "1/s", kg: 0, m: 0, s: -1, rad: 0 },
-    UnitDef { name: "N.s/m", kg: 1, m: 0, s: -1, rad: 0 },
-    UnitDef { name: "N.m.s/rad", kg: 1, m: 2, s: -1, rad: -1 },
+    UnitDef {
+        name: "m",
+        kg: 0,
+        m: 1,
+        s: 0,
+        rad: 0,
+    },
+    UnitDef {
+        name: "rad",
+        kg: 0,
+        m: 0,
+        s: 0,
+        rad: 1,
+    },
+    UnitDef {
+        name: "m/s",
+        kg: 0,
+        m: 1,
+        s: -1,
+        rad: 0,
+    },
+    UnitDef {
+        name: "rad/s",
+        kg: 0,
+        m: 0,
+        s: -1,
+        rad: 1,
+    },
+    UnitDef {
+        name: "kg",
+        kg: 1,
+        m: 0,
+        s: 0,
+        rad: 0,
+    },
+    UnitDef {
+        name: "kg.m2",
+        kg: 1,
+        m: 2,
+        s: 0,
+        rad: 0,
+    },
+    UnitDef {
+        name: "1/s",
+        kg: 0,
+        m: 0,
+        s: -1,
+        rad: 0,
+    },
+    UnitDef {
+        name: "N.s/m",
+        kg: 1,
+        m: 0,
+        s: -1,
+        rad: 0,
+    },
+    UnitDef {
+        name: "N.m.s/rad",
+        kg: 1,
+        m: 2,
+        s: -1,
+        rad: -1,
+    },
 ];
 
 /// A log category of `LogCategories`.
@@ -195,11 +274,27 @@ pub struct LogCategory {
 
 /// The log categories every model of this runtime declares.
 pub const LOG_CATEGORIES: &[LogCategory] = &[
-    LogCategory { name: "logStatusWarning", description: "Warnings: recoverable problems, e.g. a scheduling value outside the design box" },
-    LogCategory { name: "logStatusError", description: "Errors: a call refused, with the reason" },
-    LogCategory { name: "logStatusFatal", description: "Fatal errors: the instance cannot go on" },
-    LogCategory { name: "logCalls", description: "Every FMI call with its arguments" },
-    LogCategory { name: "logAll", description: "All of the above" },
+    LogCategory {
+        name: "logStatusWarning",
+        description:
+            "Warnings: recoverable problems, e.g. a scheduling value outside the design box",
+    },
+    LogCategory {
+        name: "logStatusError",
+        description: "Errors: a call refused, with the reason",
+    },
+    LogCategory {
+        name: "logStatusFatal",
+        description: "Fatal errors: the instance cannot go on",
+    },
+    LogCategory {
+        name: "logCalls",
+        description: "Every FMI call with its arguments",
+    },
+    LogCategory {
+        name: "logAll",
+        description: "All of the above",
+    },
 ];
 
 /// `DefaultExperiment`.
@@ -255,7 +350,11 @@ impl VariableTable {
                 return Err(TableError(format!(
                     "variable '{}': a start value is {} by FMI 2.0 for its causality/initial",
                     v.name,
-                    if needs_start { "required" } else { "not allowed" }
+                    if needs_start {
+                        "required"
+                    } else {
+                        "not allowed"
+                    }
                 )));
             }
             let type_ok = match (&v.start, v.vtype) {
@@ -267,7 +366,10 @@ impl VariableTable {
                 _ => false,
             };
             if !type_ok {
-                return Err(TableError(format!("variable '{}': start of the wrong type", v.name)));
+                return Err(TableError(format!(
+                    "variable '{}': start of the wrong type",
+                    v.name
+                )));
             }
         }
         Ok(VariableTable { vars, by_type })
@@ -284,7 +386,9 @@ impl VariableTable {
 
     /// The variable behind a value reference of a base type.
     pub fn get(&self, t: VarType, vr: u32) -> Option<&Variable> {
-        self.by_type[type_slot(t)].get(vr as usize).map(|&i| &self.vars[i])
+        self.by_type[type_slot(t)]
+            .get(vr as usize)
+            .map(|&i| &self.vars[i])
     }
 
     /// Index (0-based, table order) of a variable by name.

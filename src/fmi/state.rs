@@ -41,7 +41,10 @@ struct Reader<'a> {
 impl<'a> Reader<'a> {
     fn take(&mut self, n: usize) -> Result<&'a [u8], String> {
         if self.buf.len() - self.pos < n {
-            return Err(format!("truncated: needs {n} more bytes at offset {}", self.pos));
+            return Err(format!(
+                "truncated: needs {n} more bytes at offset {}",
+                self.pos
+            ));
         }
         let s = &self.buf[self.pos..self.pos + n];
         self.pos += n;
@@ -66,7 +69,9 @@ impl<'a> Reader<'a> {
     fn count(&mut self, what: &str, expected: usize) -> Result<(), String> {
         let n = self.u32()? as usize;
         if n != expected {
-            return Err(format!("{what}: the blob holds {n}, this model has {expected}"));
+            return Err(format!(
+                "{what}: the blob holds {n}, this model has {expected}"
+            ));
         }
         Ok(())
     }
@@ -108,7 +113,10 @@ pub fn serialize(info: &ModelInfo, s: &SavedState) -> Vec<u8> {
 /// Rebuilds a saved state for `model`'s type from a blob, validating everything first.
 pub fn deserialize(model: &dyn Model, bytes: &[u8]) -> Result<SavedState, String> {
     if bytes.len() < MAGIC.len() + 4 + 8 {
-        return Err(format!("{} bytes is too short to be a serialised FMU state", bytes.len()));
+        return Err(format!(
+            "{} bytes is too short to be a serialised FMU state",
+            bytes.len()
+        ));
     }
     if &bytes[..8] != MAGIC {
         return Err("not a serialised state of a cluster-lpv FMU (bad magic)".into());
@@ -156,7 +164,8 @@ pub fn deserialize(model: &dyn Model, bytes: &[u8]) -> Result<SavedState, String
         }
         r.count("String values", table.count(VarType::String))?;
         for x in vals.string.iter_mut() {
-            *x = String::from_utf8(r.bytes()?.to_vec()).map_err(|_| "a String value is not UTF-8")?;
+            *x = String::from_utf8(r.bytes()?.to_vec())
+                .map_err(|_| "a String value is not UTF-8")?;
         }
     }
     let n = r.u32()? as usize;
@@ -168,7 +177,10 @@ pub fn deserialize(model: &dyn Model, bytes: &[u8]) -> Result<SavedState, String
         internal.push(r.f64()?);
     }
     if r.pos != body.len() {
-        return Err(format!("{} unexpected bytes after the state", body.len() - r.pos));
+        return Err(format!(
+            "{} unexpected bytes after the state",
+            body.len() - r.pos
+        ));
     }
     m.set_internal_state(&internal)?;
     Ok(SavedState {

@@ -24,7 +24,11 @@ static RELEASERS: Mutex<Vec<Releaser>> = Mutex::new(Vec::new());
 
 impl<T: Send + Sync + 'static> UnloadCell<T> {
     pub const fn new(init: fn() -> T) -> Self {
-        UnloadCell { ptr: AtomicPtr::new(std::ptr::null_mut()), init, lock: Mutex::new(()) }
+        UnloadCell {
+            ptr: AtomicPtr::new(std::ptr::null_mut()),
+            init,
+            lock: Mutex::new(()),
+        }
     }
 
     /// The value, built on first use. `release` must be a function freeing this very cell
@@ -41,7 +45,10 @@ impl<T: Send + Sync + 'static> UnloadCell<T> {
         }
         let b = Box::into_raw(Box::new((self.init)()));
         self.ptr.store(b, Ordering::Release);
-        RELEASERS.lock().unwrap_or_else(|e| e.into_inner()).push(release);
+        RELEASERS
+            .lock()
+            .unwrap_or_else(|e| e.into_inner())
+            .push(release);
         unsafe { &*b }
     }
 

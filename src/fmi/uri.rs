@@ -13,7 +13,9 @@ pub fn file_uri_to_path(uri: &str) -> Result<PathBuf, String> {
         let slash = after.find('/').unwrap_or(after.len());
         let host = &after[..slash];
         if !(host.is_empty() || host.eq_ignore_ascii_case("localhost")) {
-            return Err(format!("resource location '{uri}' names host '{host}'; only local files are supported"));
+            return Err(format!(
+                "resource location '{uri}' names host '{host}'; only local files are supported"
+            ));
         }
         &after[slash..]
     } else {
@@ -27,11 +29,17 @@ pub fn file_uri_to_path(uri: &str) -> Result<PathBuf, String> {
     let mut i = 0;
     while i < bytes.len() {
         if bytes[i] == b'%' {
-            let hex = bytes.get(i + 1..i + 3).and_then(|h| std::str::from_utf8(h).ok());
+            let hex = bytes
+                .get(i + 1..i + 3)
+                .and_then(|h| std::str::from_utf8(h).ok());
             let val = hex.and_then(|h| u8::from_str_radix(h, 16).ok());
             match val {
                 Some(v) => out.push(v),
-                None => return Err(format!("resource location '{uri}' has a malformed %-escape at byte {i}")),
+                None => {
+                    return Err(format!(
+                        "resource location '{uri}' has a malformed %-escape at byte {i}"
+                    ))
+                }
             }
             i += 3;
         } else {
@@ -63,10 +71,22 @@ mod tests {
 
     #[test]
     fn forms_of_file_uris() {
-        assert_eq!(file_uri_to_path("file:///tmp/a%20b/res/").unwrap(), PathBuf::from("/tmp/a b/res/"));
-        assert_eq!(file_uri_to_path("file://localhost/x").unwrap(), PathBuf::from("/x"));
-        assert_eq!(file_uri_to_path("file:/x/y").unwrap(), PathBuf::from("/x/y"));
-        assert_eq!(file_uri_to_path("file:///a%25b").unwrap(), PathBuf::from("/a%b"));
+        assert_eq!(
+            file_uri_to_path("file:///tmp/a%20b/res/").unwrap(),
+            PathBuf::from("/tmp/a b/res/")
+        );
+        assert_eq!(
+            file_uri_to_path("file://localhost/x").unwrap(),
+            PathBuf::from("/x")
+        );
+        assert_eq!(
+            file_uri_to_path("file:/x/y").unwrap(),
+            PathBuf::from("/x/y")
+        );
+        assert_eq!(
+            file_uri_to_path("file:///a%25b").unwrap(),
+            PathBuf::from("/a%b")
+        );
         assert!(file_uri_to_path("http://x/y").is_err());
         assert!(file_uri_to_path("file://server/share").is_err());
         assert!(file_uri_to_path("file:///bad%2").is_err());

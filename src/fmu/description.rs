@@ -249,20 +249,41 @@ fn scalar(v: &Variable) -> Sv {
             })
         }
         (VarType::Integer, s) => {
-            sv.integer = Some(StartOnly { start: if let Some(Start::Integer(x)) = s { Some(*x) } else { None } })
+            sv.integer = Some(StartOnly {
+                start: if let Some(Start::Integer(x)) = s {
+                    Some(*x)
+                } else {
+                    None
+                },
+            })
         }
         (VarType::Boolean, s) => {
-            sv.boolean = Some(StartOnly { start: if let Some(Start::Boolean(x)) = s { Some(*x) } else { None } })
+            sv.boolean = Some(StartOnly {
+                start: if let Some(Start::Boolean(x)) = s {
+                    Some(*x)
+                } else {
+                    None
+                },
+            })
         }
         (VarType::String, s) => {
-            sv.string = Some(StartOnly { start: if let Some(Start::String(x)) = s { Some(x.clone()) } else { None } })
+            sv.string = Some(StartOnly {
+                start: if let Some(Start::String(x)) = s {
+                    Some(x.clone())
+                } else {
+                    None
+                },
+            })
         }
     }
     sv
 }
 
 fn deps(list: &[usize]) -> String {
-    list.iter().map(|i| (i + 1).to_string()).collect::<Vec<_>>().join(" ")
+    list.iter()
+        .map(|i| (i + 1).to_string())
+        .collect::<Vec<_>>()
+        .join(" ")
 }
 
 /// The complete `modelDescription.xml` text of a model.
@@ -271,13 +292,19 @@ pub fn model_description_xml(info: &ModelInfo) -> String {
     let used_units: std::collections::BTreeSet<&str> = vars.iter().filter_map(|v| v.unit).collect();
     for u in &used_units {
         // A unit the description does not define would make it invalid; the tables are ours.
-        assert!(UNITS.iter().any(|d| d.name == *u), "unit '{u}' is used but not defined in fmi::model::UNITS");
+        assert!(
+            UNITS.iter().any(|d| d.name == *u),
+            "unit '{u}' is used but not defined in fmi::model::UNITS"
+        );
     }
     let outputs: Vec<Unknown> = vars
         .iter()
         .enumerate()
         .filter(|(_, v)| v.causality == Causality::Output)
-        .map(|(i, v)| Unknown { index: i + 1, dependencies: deps(&v.output_dependencies) })
+        .map(|(i, v)| Unknown {
+            index: i + 1,
+            dependencies: deps(&v.output_dependencies),
+        })
         .collect();
     // FMI 2.0 section 2.2.8: InitialUnknowns lists the outputs with initial approx/calculated
     // and the calculated parameters, in the order of ModelVariables.
@@ -289,7 +316,10 @@ pub fn model_description_xml(info: &ModelInfo) -> String {
                 && matches!(v.initial, Some(Initial::Approx) | Some(Initial::Calculated)))
                 || v.causality == Causality::CalculatedParameter
         })
-        .map(|(i, v)| Unknown { index: i + 1, dependencies: deps(&v.initial_dependencies) })
+        .map(|(i, v)| Unknown {
+            index: i + 1,
+            dependencies: deps(&v.initial_dependencies),
+        })
         .collect();
     let md = Md {
         fmi_version: "2.0",
@@ -316,11 +346,25 @@ pub fn model_description_xml(info: &ModelInfo) -> String {
             unit: UNITS
                 .iter()
                 .filter(|u| used_units.contains(u.name))
-                .map(|u| UnitXml { name: u.name, base: BaseUnit { kg: u.kg, m: u.m, s: u.s, rad: u.rad } })
+                .map(|u| UnitXml {
+                    name: u.name,
+                    base: BaseUnit {
+                        kg: u.kg,
+                        m: u.m,
+                        s: u.s,
+                        rad: u.rad,
+                    },
+                })
                 .collect(),
         }),
         log_categories: LogCats {
-            category: LOG_CATEGORIES.iter().map(|c| Cat { name: c.name, description: c.description }).collect(),
+            category: LOG_CATEGORIES
+                .iter()
+                .map(|c| Cat {
+                    name: c.name,
+                    description: c.description,
+                })
+                .collect(),
         },
         default_experiment: DefExp {
             start_time: info.default_experiment.start_time,
@@ -328,10 +372,14 @@ pub fn model_description_xml(info: &ModelInfo) -> String {
             tolerance: info.default_experiment.tolerance,
             step_size: info.default_experiment.step_size,
         },
-        model_variables: ModelVariables { vars: vars.iter().map(scalar).collect() },
+        model_variables: ModelVariables {
+            vars: vars.iter().map(scalar).collect(),
+        },
         model_structure: ModelStructure {
             outputs: (!outputs.is_empty()).then_some(Unknowns { unknown: outputs }),
-            initial_unknowns: (!initial_unknowns.is_empty()).then_some(Unknowns { unknown: initial_unknowns }),
+            initial_unknowns: (!initial_unknowns.is_empty()).then_some(Unknowns {
+                unknown: initial_unknowns,
+            }),
         },
     };
     let mut body = String::new();

@@ -18,28 +18,51 @@ pub struct FmuContents<'a> {
 /// Writes `<out_dir>/<modelIdentifier>.fmu` and returns its path.
 pub fn write_fmu(contents: &FmuContents, out_dir: &Path) -> Result<PathBuf, String> {
     let info = contents.info;
-    let so = std::fs::read(contents.binary)
-        .map_err(|e| format!("cannot read the FMU runtime binary {}: {e}", contents.binary.display()))?;
+    let so = std::fs::read(contents.binary).map_err(|e| {
+        format!(
+            "cannot read the FMU runtime binary {}: {e}",
+            contents.binary.display()
+        )
+    })?;
     if so.len() < 4 || &so[..4] != b"\x7fELF" {
-        return Err(format!("{} is not an ELF shared library", contents.binary.display()));
+        return Err(format!(
+            "{} is not an ELF shared library",
+            contents.binary.display()
+        ));
     }
-    std::fs::create_dir_all(out_dir).map_err(|e| format!("cannot create {}: {e}", out_dir.display()))?;
+    std::fs::create_dir_all(out_dir)
+        .map_err(|e| format!("cannot create {}: {e}", out_dir.display()))?;
     let path = out_dir.join(format!("{}.fmu", info.model_identifier));
     let mut entries: Vec<(String, Vec<u8>, u32)> = vec![
-        ("modelDescription.xml".into(), super::model_description_xml(info).into_bytes(), 0o644),
-        (format!("binaries/linux64/{}.so", info.model_identifier), so, 0o755),
-        ("documentation/index.html".into(), super::documentation::index_html(info).into_bytes(), 0o644),
+        (
+            "modelDescription.xml".into(),
+            super::model_description_xml(info).into_bytes(),
+            0o644,
+        ),
+        (
+            format!("binaries/linux64/{}.so", info.model_identifier),
+            so,
+            0o755,
+        ),
+        (
+            "documentation/index.html".into(),
+            super::documentation::index_html(info).into_bytes(),
+            0o644,
+        ),
     ];
     let mut res = contents.resources.clone();
     res.sort_by(|a, b| a.0.cmp(&b.0));
     for (name, bytes) in res {
         if name.contains("..") || name.starts_with('/') {
-            return Err(format!("resource name '{name}' must be a relative path inside resources/"));
+            return Err(format!(
+                "resource name '{name}' must be a relative path inside resources/"
+            ));
         }
         entries.push((format!("resources/{name}"), bytes, 0o644));
     }
     let tmp = path.with_extension("fmu.tmp");
-    let file = std::fs::File::create(&tmp).map_err(|e| format!("cannot create {}: {e}", tmp.display()))?;
+    let file =
+        std::fs::File::create(&tmp).map_err(|e| format!("cannot create {}: {e}", tmp.display()))?;
     let mut zip = zip::ZipWriter::new(file);
     for (name, bytes, mode) in entries {
         let opts = zip::write::SimpleFileOptions::default()
@@ -47,7 +70,8 @@ pub fn write_fmu(contents: &FmuContents, out_dir: &Path) -> Result<PathBuf, Stri
             .compression_level(Some(6))
             .last_modified_time(zip::DateTime::default())
             .unix_permissions(mode);
-        zip.start_file(name.as_str(), opts).map_err(|e| format!("zip: {e}"))?;
+        zip.start_file(name.as_str(), opts)
+            .map_err(|e| format!("zip: {e}"))?;
         zip.write_all(&bytes).map_err(|e| format!("zip: {e}"))?;
     }
     zip.finish().map_err(|e| format!("zip: {e}"))?;

@@ -34,6 +34,10 @@ pub fn locate_runtime(explicit: Option<&Path>) -> Result<PathBuf, String> {
         "the FMU runtime library was not found (looked at: {}). Build it without BLAS with \
          `cargo build --release --lib --no-default-features --target-dir target/fmu` \
          (scripts/build-runtime.sh), or pass --runtime / set {RUNTIME_ENV}",
-        candidates.iter().map(|c| c.display().to_string()).collect::<Vec<_>>().join(", ")
+        candidates
+            .iter()
+            .map(|c| c.display().to_string())
+            .collect::<Vec<_>>()
+            .join(", ")
     ))
 }

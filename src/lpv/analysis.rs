@@ -21,15 +21,18 @@ pub fn closed_loop(g: &GenPlant, k: &ControllerMatrices) -> ClosedLoop {
     let nk = k.ak.nrows();
     let (nw, nz) = (g.b1.ncols(), g.c1.nrows());
     let mut a = DMatrix::zeros(n + nk, n + nk);
-    a.view_mut((0, 0), (n, n)).copy_from(&(&g.a + &g.b2 * &k.dk * &g.c2));
+    a.view_mut((0, 0), (n, n))
+        .copy_from(&(&g.a + &g.b2 * &k.dk * &g.c2));
     a.view_mut((0, n), (n, nk)).copy_from(&(&g.b2 * &k.ck));
     a.view_mut((n, 0), (nk, n)).copy_from(&(&k.bk * &g.c2));
     a.view_mut((n, n), (nk, nk)).copy_from(&k.ak);
     let mut b = DMatrix::zeros(n + nk, nw);
-    b.view_mut((0, 0), (n, nw)).copy_from(&(&g.b1 + &g.b2 * &k.dk * &g.d21));
+    b.view_mut((0, 0), (n, nw))
+        .copy_from(&(&g.b1 + &g.b2 * &k.dk * &g.d21));
     b.view_mut((n, 0), (nk, nw)).copy_from(&(&k.bk * &g.d21));
     let mut c = DMatrix::zeros(nz, n + nk);
-    c.view_mut((0, 0), (nz, n)).copy_from(&(&g.c1 + &g.d12 * &k.dk * &g.c2));
+    c.view_mut((0, 0), (nz, n))
+        .copy_from(&(&g.c1 + &g.d12 * &k.dk * &g.c2));
     c.view_mut((0, n), (nz, nk)).copy_from(&(&g.d12 * &k.ck));
     let d = &g.d11 + &g.d12 * &k.dk * &g.d21;
     ClosedLoop { a, b, c, d }
@@ -42,13 +45,16 @@ pub fn eq27_matrix(cl: &ClosedLoop, p: &DMatrix<f64>, gamma: f64) -> DMatrix<f64
     let m = n + nw + nz;
     let mut l = DMatrix::zeros(m, m);
     let pa = p * &cl.a;
-    l.view_mut((0, 0), (n, n)).copy_from(&(pa.transpose() + &pa));
+    l.view_mut((0, 0), (n, n))
+        .copy_from(&(pa.transpose() + &pa));
     let pb = p * &cl.b;
     l.view_mut((0, n), (n, nw)).copy_from(&pb);
     l.view_mut((n, 0), (nw, n)).copy_from(&pb.transpose());
-    l.view_mut((0, n + nw), (n, nz)).copy_from(&cl.c.transpose());
+    l.view_mut((0, n + nw), (n, nz))
+        .copy_from(&cl.c.transpose());
     l.view_mut((n + nw, 0), (nz, n)).copy_from(&cl.c);
-    l.view_mut((n, n + nw), (nw, nz)).copy_from(&cl.d.transpose());
+    l.view_mut((n, n + nw), (nw, nz))
+        .copy_from(&cl.d.transpose());
     l.view_mut((n + nw, n), (nz, nw)).copy_from(&cl.d);
     for i in 0..nw {
         l[(n + i, n + i)] = -gamma;
@@ -63,6 +69,26 @@ pub fn eq27_matrix(cl: &ClosedLoop, p: &DMatrix<f64>, gamma: f64) -> DMatrix<f64
 pub fn max_eig_sym(m: &DMatrix<f64>) -> f64 {
     let sym = (m + m.transpose()) * 0.5;
     sym.symmetric_eigenvalues().max()
+}
+
+/// Largest eigenvalue of `D M D`, `D = diag(|M_ii|^-1/2)` (Jacobi scaling; a zero diagonal
+/// entry is left unscaled). By Sylvester's law of inertia it has the sign of the largest
+/// eigenvalue of `M`, but it is computed on a matrix of norm about 1 instead of `||M||`: eq. (27)
+/// in the paper's coordinates has entries from 1 to 1e10 (the Lyapunov matrix's controller
+/// block is `N' R`), so its raw largest eigenvalue, about -1e-4, carries a rounding error near
+/// `eps ||M||` = 1e-5, while the scaled one is exact to about 1e-15.
+pub fn max_eig_sym_scaled(m: &DMatrix<f64>) -> f64 {
+    let n = m.nrows();
+    let d: Vec<f64> = (0..n)
+        .map(|i| {
+            if m[(i, i)] != 0.0 {
+                1.0 / m[(i, i)].abs().sqrt()
+            } else {
+                1.0
+            }
+        })
+        .collect();
+    max_eig_sym(&DMatrix::from_fn(n, n, |i, j| m[(i, j)] * d[i] * d[j]))
 }
 
 /// Largest eigenvalue of eq. (27): negative means the LMI holds.
@@ -83,15 +109,38 @@ pub fn eigenvalues(a: &DMatrix<f64>) -> Option<Vec<Complex<f64>>> {
         let mut info = 0;
         let (mut vl, mut vr) = ([0.0f64; 1], [0.0f64; 1]);
         unsafe {
-            lapack::dgeev(b'N', b'N', n as i32, &mut m, n as i32, &mut wr, &mut wi, &mut vl, 1, &mut vr, 1, &mut work, (8 * n.max(1)) as i32, &mut info);
+            lapack::dgeev(
+                b'N',
+                b'N',
+                n as i32,
+                &mut m,
+                n as i32,
+                &mut wr,
+                &mut wi,
+                &mut vl,
+                1,
+                &mut vr,
+                1,
+                &mut work,
+                (8 * n.max(1)) as i32,
+                &mut info,
+            );
         }
         if info == 0 {
-            return Some(wr.iter().zip(&wi).map(|(&r, &i)| Complex::new(r, i)).collect());
+            return Some(
+                wr.iter()
+                    .zip(&wi)
+                    .map(|(&r, &i)| Complex::new(r, i))
+                    .collect(),
+            );
         }
     }
     let n = a.nrows();
     let a = &balance(a);
-    for (eps, iters) in [(4.0 * f64::EPSILON, 2000 * n.max(1)), (1e-12, 5000 * n.max(1))] {
+    for (eps, iters) in [
+        (4.0 * f64::EPSILON, 2000 * n.max(1)),
+        (1e-12, 5000 * n.max(1)),
+    ] {
         if let Some(s) = nalgebra::linalg::Schur::try_new(a.clone(), eps, iters) {
             return Some(s.complex_eigenvalues().iter().cloned().collect());
         }
@@ -173,7 +222,9 @@ fn sigma_max_at(cl: &ClosedLoop, w: f64) -> f64 {
         m[(i, i)] += Complex::new(0.0, w);
     }
     let b = cl.b.map(|x| Complex::new(x, 0.0));
-    let Some(x) = m.lu().solve(&b) else { return f64::INFINITY };
+    let Some(x) = m.lu().solve(&b) else {
+        return f64::INFINITY;
+    };
     let g = cl.c.map(|x| Complex::new(x, 0.0)) * x + cl.d.map(|x| Complex::new(x, 0.0));
     g.svd(false, false).singular_values.max()
 }
@@ -184,16 +235,22 @@ fn hamiltonian_crossings(cl: &ClosedLoop, gamma: f64) -> Vec<f64> {
     let n = cl.a.nrows();
     let nw = cl.b.ncols();
     let r = DMatrix::<f64>::identity(nw, nw) * (gamma * gamma) - cl.d.transpose() * &cl.d;
-    let Some(ri) = r.try_inverse() else { return vec![0.0] };
+    let Some(ri) = r.try_inverse() else {
+        return vec![0.0];
+    };
     let a_h = &cl.a + &cl.b * &ri * cl.d.transpose() * &cl.c;
     let g_h = &cl.b * &ri * cl.b.transpose();
-    let q_h = -(cl.c.transpose() * (DMatrix::<f64>::identity(cl.c.nrows(), cl.c.nrows()) + &cl.d * &ri * cl.d.transpose()) * &cl.c);
+    let q_h = -(cl.c.transpose()
+        * (DMatrix::<f64>::identity(cl.c.nrows(), cl.c.nrows()) + &cl.d * &ri * cl.d.transpose())
+        * &cl.c);
     let mut h = DMatrix::zeros(2 * n, 2 * n);
     h.view_mut((0, 0), (n, n)).copy_from(&a_h);
     h.view_mut((0, n), (n, n)).copy_from(&g_h);
     h.view_mut((n, 0), (n, n)).copy_from(&q_h);
     h.view_mut((n, n), (n, n)).copy_from(&(-a_h.transpose()));
-    let Some(eigs) = eigenvalues(&h) else { return vec![f64::NAN] };
+    let Some(eigs) = eigenvalues(&h) else {
+        return vec![f64::NAN];
+    };
     // Candidates near the axis (relative test), each confirmed by evaluating sigma_max there:
     // at a true crossing sigma_max(G(j w)) = gamma. This rejects slow stable modes that a
     // fixed absolute tolerance would take for crossings.
@@ -230,7 +287,11 @@ pub fn hinf_norm(cl: &ClosedLoop, rtol: f64) -> Option<f64> {
         }
         let mut improved = false;
         // midpoints between crossings (a single tangent crossing is its own candidate)
-        let cand: Vec<f64> = if ws.len() >= 2 { ws.windows(2).map(|p| 0.5 * (p[0] + p[1])).collect() } else { ws };
+        let cand: Vec<f64> = if ws.len() >= 2 {
+            ws.windows(2).map(|p| 0.5 * (p[0] + p[1])).collect()
+        } else {
+            ws
+        };
         for w in cand {
             let s = sigma_max_at(cl, w);
             if s > lb {

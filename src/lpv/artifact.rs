@@ -10,7 +10,9 @@ use serde::{Deserialize, Serialize};
 pub const FORMAT: &str = "cluster-lpv-controller";
 pub const VERSION: u32 = 1;
 
-/// The box of scheduling values the guarantee covers.
+/// The box of scheduling values the guarantee covers. For a rotating-frame design
+/// ([`super::plant::Frame::Rotating`]) the second coordinate is the heading RATE `omega` (rad/s),
+/// kept in the `theta_c_*` fields for format stability, and every heading is covered.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct SchedulingBox {
     pub d_min: f64,
@@ -40,6 +42,10 @@ pub struct VerificationSummary {
     pub all_stable: bool,
     pub all_hinf_below_gamma: bool,
     pub hinf_at_worst: Option<f64>,
+    /// Rotating-frame designs: the check in the world frame, at every heading
+    /// ([`super::verify::check_world_frame`]).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub world_frame: Option<super::verify::WorldFrameCheck>,
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -105,28 +111,48 @@ impl Artifact {
     /// Parses and validates: format, version, dimensions, finiteness, and that the LPV
     /// controller can be built from it.
     pub fn from_json(text: &str) -> Result<Self, String> {
-        let v: serde_json::Value = serde_json::from_str(text).map_err(|e| format!("controller artifact is not valid JSON: {e}"))?;
+        let v: serde_json::Value = serde_json::from_str(text)
+            .map_err(|e| format!("controller artifact is not valid JSON: {e}"))?;
         let format = v.get("format").and_then(|f| f.as_str()).unwrap_or("");
         if format != FORMAT {
-            return Err(format!("not a cluster-lpv controller artifact (format '{format}', expected '{FORMAT}')"));
+            return Err(format!(
+                "not a cluster-lpv controller artifact (format '{format}', expected '{FORMAT}')"
+            ));
         }
         let version = v.get("version").and_then(|f| f.as_u64()).unwrap_or(0);
         if version != VERSION as u64 {
-            return Err(format!("controller artifact version {version}; this build reads version {VERSION}"));
+            return Err(format!(
+                "controller artifact version {version}; this build reads version {VERSION}"
+            ));
         }
-        let a: Artifact = serde_json::from_value(v).map_err(|e| format!("controller artifact: {e}"))?;
-        if a.name.is_empty() || !a.name.chars().all(|c| c.is_ascii_alphanumeric() || c == '_' || c == '-') {
-            return Err(format!("controller name '{}' must be non-empty ASCII letters, digits, '_' or '-'", a.name));
+        let a: Artifact =
+            serde_json::from_value(v).map_err(|e| format!("controller artifact: {e}"))?;
+        if a.name.is_empty()
+            || !a
+                .name
+                .chars()
+                .all(|c| c.is_ascii_alphanumeric() || c == '_' || c == '-')
+        {
+            return Err(format!(
+                "controller name '{}' must be non-empty ASCII letters, digits, '_' or '-'",
+                a.name
+            ));
         }
         match &a.controller {
             ControllerData::Lpv(l) => {
                 if l.pairs.len() != 2 {
-                    return Err(format!("LPV artifact has {} Lyapunov pairs, expected 2 (centre, shape)", l.pairs.len()));
+                    return Err(format!(
+                        "LPV artifact has {} Lyapunov pairs, expected 2 (centre, shape)",
+                        l.pairs.len()
+                    ));
                 }
                 for p in &l.pairs {
                     let n = p.subsystem.size() * 4;
                     if p.n != n || p.r.len() != n * n || p.s.len() != n * n {
-                        return Err(format!("{:?} pair: expected {n} x {n} matrices", p.subsystem));
+                        return Err(format!(
+                            "{:?} pair: expected {n} x {n} matrices",
+                            p.subsystem
+                        ));
                     }
                     check_finite("R", &p.r)?;
                     check_finite("S", &p.s)?;
@@ -145,7 +171,9 @@ impl Artifact {
                 if !(b.d_min > 0.0 && b.d_max >= b.d_min && b.theta_c_max >= b.theta_c_min) {
                     return Err("scheduling box is empty or has d_min <= 0".into());
                 }
-                l.controller().map_err(|e| format!("the controller cannot be built from the artifact: {e}"))?;
+                l.controller().map_err(|e| {
+                    format!("the controller cannot be built from the artifact: {e}")
+                })?;
             }
             ControllerData::Pi(p) => {
                 check_finite("kp", &p.kp)?;
@@ -157,10 +185,24 @@ impl Artifact {
 }
 
 impl LpvData {
+    /// The scheduling variables the controller needs at run time.
+    pub fn scheduling_variables(&self) -> [&'static str; 2] {
+        match self.model.frame {
+            super::plant::Frame::World => ["d", "theta_c"],
+            super::plant::Frame::Rotating => ["d", "omega"],
+        }
+    }
+
     pub fn matrices(&self) -> Vec<(Subsystem, DMatrix<f64>, DMatrix<f64>)> {
         self.pairs
             .iter()
-            .map(|p| (p.subsystem, DMatrix::from_row_slice(p.n, p.n, &p.r), DMatrix::from_row_slice(p.n, p.n, &p.s)))
+            .map(|p| {
+                (
+                    p.subsystem,
+                    DMatrix::from_row_slice(p.n, p.n, &p.r),
+                    DMatrix::from_row_slice(p.n, p.n, &p.s),
+                )
+            })
             .collect()
     }
 

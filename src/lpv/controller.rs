@@ -26,7 +26,9 @@
 //! Only `A(rho)` and `C1(rho)` change with `rho`; [`CentralController::evaluate`] works in
 //! preallocated buffers and allocates nothing.
 
-use super::plant::{robot_transform, state_transform, DesignModel, GenPlant, Subsystem, NU, NX, NY};
+use super::plant::{
+    robot_transform, state_transform, DesignModel, GenPlant, Subsystem, NU, NX, NY,
+};
 use nalgebra::DMatrix;
 
 /// Controller state-space matrices `(A_K, B_K, C_K, D_K)`.
@@ -82,17 +84,28 @@ pub struct CentralController {
 impl CentralController {
     /// Builds the constant parts from `(R, S)`, `gamma` and the rho-independent plant data
     /// (`B1, B2, C2, D12, D21`, taken from any frozen plant `g`).
-    pub fn new(r: &DMatrix<f64>, s: &DMatrix<f64>, gamma: f64, g: &GenPlant) -> Result<Self, FormulaError> {
+    pub fn new(
+        r: &DMatrix<f64>,
+        s: &DMatrix<f64>,
+        gamma: f64,
+        g: &GenPlant,
+    ) -> Result<Self, FormulaError> {
         let n = r.nrows();
         let nz = g.c1.nrows();
         let r12 = g.d12.transpose() * &g.d12;
-        let r12_inv = r12.try_inverse().ok_or_else(|| FormulaError("D12'D12 is singular".into()))?;
-        let r21 = &g.d21 * g.d21.transpose();
-        let r21_inv = r21.try_inverse().ok_or_else(|| FormulaError("D21 D21' is singular".into()))?;
-        let nmat = DMatrix::<f64>::identity(n, n) - s * r;
-        let n_inv = nmat
+        let r12_inv = r12
             .try_inverse()
-            .ok_or_else(|| FormulaError("I - S R is singular: the coupling condition [R I; I S] > 0 is tight".into()))?;
+            .ok_or_else(|| FormulaError("D12'D12 is singular".into()))?;
+        let r21 = &g.d21 * g.d21.transpose();
+        let r21_inv = r21
+            .try_inverse()
+            .ok_or_else(|| FormulaError("D21 D21' is singular".into()))?;
+        let nmat = DMatrix::<f64>::identity(n, n) - s * r;
+        let n_inv = nmat.try_inverse().ok_or_else(|| {
+            FormulaError(
+                "I - S R is singular: the coupling condition [R I; I S] > 0 is tight".into(),
+            )
+        })?;
         let b_hat = -((g.c2.transpose() * gamma + s * &g.b1 * g.d21.transpose()) * &r21_inv);
         let t1 = (s * &g.b1 + &b_hat * &g.d21) * g.b1.transpose();
         let c_hat0 = -(&r12_inv * g.b2.transpose() * gamma);
@@ -134,7 +147,12 @@ impl CentralController {
         }
         self.a_hat.gemm_tr(-gi, &g.c1, &self.z, 1.0);
         // tmp = A^ - B^ C2 R - S B2 C^ - S A R
-        for (x, t) in self.a_hat.as_mut_slice().iter_mut().zip(self.bc2r.as_slice()) {
+        for (x, t) in self
+            .a_hat
+            .as_mut_slice()
+            .iter_mut()
+            .zip(self.bc2r.as_slice())
+        {
             *x -= t;
         }
         self.a_hat.gemm(-1.0, &self.sb2, &out.ck, 1.0);
@@ -188,9 +206,15 @@ pub struct LpvController {
 
 impl LpvController {
     /// From the Lyapunov pair of each subsystem and the level `gamma` they were solved for.
-    pub fn new(model: &DesignModel, gamma: f64, pairs: &[(Subsystem, DMatrix<f64>, DMatrix<f64>)]) -> Result<Self, FormulaError> {
+    pub fn new(
+        model: &DesignModel,
+        gamma: f64,
+        pairs: &[(Subsystem, DMatrix<f64>, DMatrix<f64>)],
+    ) -> Result<Self, FormulaError> {
         if pairs.len() != 2 || pairs[0].0 != Subsystem::Centre || pairs[1].0 != Subsystem::Shape {
-            return Err(FormulaError("the controller needs the centre and shape pairs, in that order".into()));
+            return Err(FormulaError(
+                "the controller needs the centre and shape pairs, in that order".into(),
+            ));
         }
         let mut parts = Vec::new();
         let mut plants = Vec::new();
@@ -243,16 +267,27 @@ impl LpvController {
     /// did not change (the centre never depends on the heading, nor on `d` when the weights
     /// are constant) is not recomputed; [`Self::last_changed`] says which were. Allocates
     /// nothing after the first call.
-    pub fn evaluate_parts(&mut self, d: f64, thc: f64) -> Result<&[ControllerMatrices], crate::cluster::KinematicsError> {
+    pub fn evaluate_parts(
+        &mut self,
+        d: f64,
+        thc: f64,
+    ) -> Result<&[ControllerMatrices], crate::cluster::KinematicsError> {
         for (k, (sub, cc)) in self.parts.iter_mut().enumerate() {
-            self.model.fill_subsystem(*sub, d, thc, &mut self.plants[k])?;
+            self.model
+                .fill_subsystem(*sub, d, thc, &mut self.plants[k])?;
             let same = self.evaluated[k].as_ref() == Some(&self.plants[k]);
             self.changed[k] = !same;
             if !same {
                 cc.evaluate(&self.plants[k], &mut self.kmats[k]);
                 match &mut self.evaluated[k] {
                     Some(g) => {
-                        for (dst, src) in [(&mut g.a, &self.plants[k].a), (&mut g.c1, &self.plants[k].c1), (&mut g.b1, &self.plants[k].b1), (&mut g.b2, &self.plants[k].b2), (&mut g.c2, &self.plants[k].c2)] {
+                        for (dst, src) in [
+                            (&mut g.a, &self.plants[k].a),
+                            (&mut g.c1, &self.plants[k].c1),
+                            (&mut g.b1, &self.plants[k].b1),
+                            (&mut g.b2, &self.plants[k].b2),
+                            (&mut g.c2, &self.plants[k].c2),
+                        ] {
                             dst.copy_from(src);
                         }
                     }
@@ -275,14 +310,20 @@ impl LpvController {
 
     /// `K(rho)` at `rho = (d, theta_c)`, into `out` (24 states, from `e` to `v_cmd`).
     /// Allocates nothing.
-    pub fn evaluate(&mut self, d: f64, thc: f64, out: &mut ControllerMatrices) -> Result<(), crate::cluster::KinematicsError> {
+    pub fn evaluate(
+        &mut self,
+        d: f64,
+        thc: f64,
+        out: &mut ControllerMatrices,
+    ) -> Result<(), crate::cluster::KinematicsError> {
         out.ak.fill(0.0);
         out.bk.fill(0.0);
         out.ck.fill(0.0);
         out.dk.fill(0.0);
         let mut off = 0;
         for (k, (sub, cc)) in self.parts.iter_mut().enumerate() {
-            self.model.fill_subsystem(*sub, d, thc, &mut self.plants[k])?;
+            self.model
+                .fill_subsystem(*sub, d, thc, &mut self.plants[k])?;
             cc.evaluate(&self.plants[k], &mut self.kmats[k]);
             self.evaluated[k] = None; // kmats now hold this rho, not evaluate_parts' cache
             let km = &self.kmats[k];
@@ -331,9 +372,12 @@ impl LpvController {
         // subsystem (scaled) states from the paper's: x~ = T^-1 Q x
         let q = super::plant::scaling_inverse() * state_transform();
         let mut p = DMatrix::zeros(2 * n, 2 * n);
-        p.view_mut((0, 0), (n, n)).copy_from(&(q.transpose() * &s_s * &q));
-        p.view_mut((0, n), (n, n)).copy_from(&(q.transpose() * &n_s));
-        p.view_mut((n, 0), (n, n)).copy_from(&(n_s.transpose() * &q));
+        p.view_mut((0, 0), (n, n))
+            .copy_from(&(q.transpose() * &s_s * &q));
+        p.view_mut((0, n), (n, n))
+            .copy_from(&(q.transpose() * &n_s));
+        p.view_mut((n, 0), (n, n))
+            .copy_from(&(n_s.transpose() * &q));
         p.view_mut((n, n), (n, n)).copy_from(&w_s);
         p
     }

@@ -80,8 +80,22 @@ struct DesignToml {
 /// A parsed, validated design.
 #[derive(Debug, Clone)]
 pub enum Design {
-    Lpv { name: String, description: String, model: DesignModel, grid: Grid, options: SynthOptions, hash: String },
-    Pi { name: String, description: String, kp: [f64; 6], ki: [f64; 6], tuning: String, hash: String },
+    Lpv {
+        name: String,
+        description: String,
+        model: DesignModel,
+        grid: Grid,
+        options: SynthOptions,
+        hash: String,
+    },
+    Pi {
+        name: String,
+        description: String,
+        kp: [f64; 6],
+        ki: [f64; 6],
+        tuning: String,
+        hash: String,
+    },
 }
 
 impl Design {
@@ -109,17 +123,33 @@ fn weight(w: &WeightToml) -> FirstOrderWeight {
 pub fn parse(text: &str, source: &str) -> Result<Design, String> {
     let t: DesignToml = toml::from_str(text).map_err(|e| format!("{source}: {e}"))?;
     let hash = format!("{:x}", Sha256::digest(text.as_bytes()));
-    if t.name.is_empty() || !t.name.chars().all(|c| c.is_ascii_alphanumeric() || c == '_' || c == '-') {
-        return Err(format!("{source}: field 'name' = '{}' must be ASCII letters, digits, '_' or '-'", t.name));
+    if t.name.is_empty()
+        || !t
+            .name
+            .chars()
+            .all(|c| c.is_ascii_alphanumeric() || c == '_' || c == '-')
+    {
+        return Err(format!(
+            "{source}: field 'name' = '{}' must be ASCII letters, digits, '_' or '-'",
+            t.name
+        ));
     }
     match t.kind.as_str() {
         "lpv" => {
-            let p = t.plant.ok_or_else(|| format!("{source}: kind = \"lpv\" needs a [plant] table with K"))?;
-            let w = t.weights.ok_or_else(|| format!("{source}: kind = \"lpv\" needs [weights.W1] and [weights.W2]"))?;
-            let g = t.grid.ok_or_else(|| format!("{source}: kind = \"lpv\" needs a [grid] table"))?;
+            let p = t
+                .plant
+                .ok_or_else(|| format!("{source}: kind = \"lpv\" needs a [plant] table with K"))?;
+            let w = t.weights.ok_or_else(|| {
+                format!("{source}: kind = \"lpv\" needs [weights.W1] and [weights.W2]")
+            })?;
+            let g = t
+                .grid
+                .ok_or_else(|| format!("{source}: kind = \"lpv\" needs a [grid] table"))?;
             let (a, b, n) = g.d_logspace;
             if n == 0 || !(a.is_finite() && b.is_finite()) || b < a {
-                return Err(format!("{source}: grid.d_logspace = [{a}, {b}, {n}] must have n >= 1 and a <= b"));
+                return Err(format!(
+                    "{source}: grid.d_logspace = [{a}, {b}, {n}] must have n >= 1 and a <= b"
+                ));
             }
             let (second, frame) = match (g.theta_c_deg, g.omega_max) {
                 (Some((from, step, to)), None) => {
@@ -137,13 +167,25 @@ pub fn parse(text: &str, source: &str) -> Result<Design, String> {
                 }
                 _ => return Err(format!("{source}: [grid] needs exactly one of theta_c_deg (world frame) and omega_max (rotating frame)")),
             };
-            let grid = Grid { d: logspace(a, b, n), theta_c: second };
-            let model = DesignModel { k: p.k, w1: weight(&w.w1), w2: weight(&w.w2), frame };
+            let grid = Grid {
+                d: logspace(a, b, n),
+                theta_c: second,
+            };
+            let model = DesignModel {
+                k: p.k,
+                w1: weight(&w.w1),
+                w2: weight(&w.w2),
+                frame,
+            };
             let (d0, d1) = grid.d_range();
             if d0 <= 0.0 {
-                return Err(format!("{source}: grid.d_logspace gives d = {d0}; d must be > 0"));
+                return Err(format!(
+                    "{source}: grid.d_logspace gives d = {d0}; d must be > 0"
+                ));
             }
-            model.validate(d0, d1).map_err(|e| format!("{source}: {e}"))?;
+            model
+                .validate(d0, d1)
+                .map_err(|e| format!("{source}: {e}"))?;
             let mut options = SynthOptions::default();
             if let Some(x) = t.solver.backoff {
                 if !(x >= 1.0 && x.is_finite()) {
@@ -163,17 +205,37 @@ pub fn parse(text: &str, source: &str) -> Result<Design, String> {
                 }
                 options.beta = x;
             }
-            Ok(Design::Lpv { name: t.name, description: t.description, model, grid, options, hash })
+            Ok(Design::Lpv {
+                name: t.name,
+                description: t.description,
+                model,
+                grid,
+                options,
+                hash,
+            })
         }
         "pi" => {
-            let p = t.pi.ok_or_else(|| format!("{source}: kind = \"pi\" needs a [pi] table with kp, ki, tuning"))?;
+            let p = t.pi.ok_or_else(|| {
+                format!("{source}: kind = \"pi\" needs a [pi] table with kp, ki, tuning")
+            })?;
             for (field, v) in [("pi.kp", &p.kp), ("pi.ki", &p.ki)] {
                 if let Some(x) = v.iter().find(|x| !(x.is_finite() && **x >= 0.0)) {
-                    return Err(format!("{source}: {field} has {x}; gains must be finite and >= 0"));
+                    return Err(format!(
+                        "{source}: {field} has {x}; gains must be finite and >= 0"
+                    ));
                 }
             }
-            Ok(Design::Pi { name: t.name, description: t.description, kp: p.kp, ki: p.ki, tuning: p.tuning, hash })
+            Ok(Design::Pi {
+                name: t.name,
+                description: t.description,
+                kp: p.kp,
+                ki: p.ki,
+                tuning: p.tuning,
+                hash,
+            })
         }
-        other => Err(format!("{source}: field 'kind' = '{other}' must be \"lpv\" or \"pi\"")),
+        other => Err(format!(
+            "{source}: field 'kind' = '{other}' must be \"lpv\" or \"pi\""
+        )),
     }
 }

@@ -16,15 +16,43 @@ use nalgebra::DMatrix;
 // which the [m/m] approximant is accurate to double precision.
 const PADE3: [f64; 4] = [120.0, 60.0, 12.0, 1.0];
 const PADE5: [f64; 6] = [30240.0, 15120.0, 3360.0, 420.0, 30.0, 1.0];
-const PADE7: [f64; 8] = [17297280.0, 8648640.0, 1995840.0, 277200.0, 25200.0, 1512.0, 56.0, 1.0];
+const PADE7: [f64; 8] = [
+    17297280.0, 8648640.0, 1995840.0, 277200.0, 25200.0, 1512.0, 56.0, 1.0,
+];
 const PADE9: [f64; 10] = [
-    17643225600.0, 8821612800.0, 2075673600.0, 302702400.0, 30270240.0, 2162160.0, 110880.0, 3960.0, 90.0, 1.0,
+    17643225600.0,
+    8821612800.0,
+    2075673600.0,
+    302702400.0,
+    30270240.0,
+    2162160.0,
+    110880.0,
+    3960.0,
+    90.0,
+    1.0,
 ];
 const PADE13: [f64; 14] = [
-    64764752532480000.0, 32382376266240000.0, 7771770303897600.0, 1187353796428800.0, 129060195264000.0,
-    10559470521600.0, 670442572800.0, 33522128640.0, 1323241920.0, 40840800.0, 960960.0, 16380.0, 182.0, 1.0,
+    64764752532480000.0,
+    32382376266240000.0,
+    7771770303897600.0,
+    1187353796428800.0,
+    129060195264000.0,
+    10559470521600.0,
+    670442572800.0,
+    33522128640.0,
+    1323241920.0,
+    40840800.0,
+    960960.0,
+    16380.0,
+    182.0,
+    1.0,
 ];
-const THETA: [(usize, f64); 4] = [(3, 1.495585217958292e-2), (5, 2.539398330063230e-1), (7, 9.504178996162932e-1), (9, 2.097847961257068)];
+const THETA: [(usize, f64); 4] = [
+    (3, 1.495585217958292e-2),
+    (5, 2.539398330063230e-1),
+    (7, 9.504178996162932e-1),
+    (9, 2.097847961257068),
+];
 const THETA13: f64 = 5.371920351148152;
 
 /// Buffers for `exp` of `n x n` matrices.
@@ -62,7 +90,14 @@ fn add_scaled(dst: &mut DMatrix<f64>, src: &DMatrix<f64>, c: f64) {
 
 /// `dst = A6 (c0 A6 + c1 A4 + c2 A2) + c3 A6 + c4 A4 + c5 A2 + c6 I` (the two halves of the
 /// degree-13 Pade approximant), with `scratch` for the inner sum.
-fn even_poly13(dst: &mut DMatrix<f64>, scratch: &mut DMatrix<f64>, a6: &DMatrix<f64>, a4: &DMatrix<f64>, a2: &DMatrix<f64>, c: [f64; 7]) {
+fn even_poly13(
+    dst: &mut DMatrix<f64>,
+    scratch: &mut DMatrix<f64>,
+    a6: &DMatrix<f64>,
+    a4: &DMatrix<f64>,
+    a2: &DMatrix<f64>,
+    c: [f64; 7],
+) {
     scratch.fill(0.0);
     add_scaled(scratch, a6, c[0]);
     add_scaled(scratch, a4, c[1]);
@@ -123,14 +158,25 @@ impl Expm {
         if !self.scale.iter().all(|s| s.is_finite() && *s > 0.0) {
             self.scale.fill(1.0);
         }
-        for (j, (dst, src)) in self.a.as_mut_slice().chunks_exact_mut(n).zip(m.as_slice().chunks_exact(n)).enumerate() {
+        for (j, (dst, src)) in self
+            .a
+            .as_mut_slice()
+            .chunks_exact_mut(n)
+            .zip(m.as_slice().chunks_exact(n))
+            .enumerate()
+        {
             let sj = self.scale[j];
             for ((d, s), si) in dst.iter_mut().zip(src).zip(&self.scale) {
                 *d = s * sj / si;
             }
         }
         super::analysis::balance_in_place(n, self.a.as_mut_slice(), &mut self.scale);
-        let norm = self.a.as_slice().chunks_exact(n).map(|c| c.iter().map(|x| x.abs()).sum::<f64>()).fold(0.0, f64::max);
+        let norm = self
+            .a
+            .as_slice()
+            .chunks_exact(n)
+            .map(|c| c.iter().map(|x| x.abs()).sum::<f64>())
+            .fold(0.0, f64::max);
         if !norm.is_finite() {
             return None;
         }
@@ -172,18 +218,41 @@ impl Expm {
             squarings = ((norm / THETA13).log2().ceil()).max(0.0) as u32;
             let sc = 0.5f64.powi(squarings as i32);
             self.a.as_mut_slice().iter_mut().for_each(|x| *x *= sc);
-            self.a2.as_mut_slice().iter_mut().for_each(|x| *x *= sc * sc);
+            self.a2
+                .as_mut_slice()
+                .iter_mut()
+                .for_each(|x| *x *= sc * sc);
             self.a4.gemm(1.0, &self.a2, &self.a2, 0.0);
             self.a6.gemm(1.0, &self.a4, &self.a2, 0.0);
             let b = &PADE13;
             // W = A6 (b13 A6 + b11 A4 + b9 A2) + b7 A6 + b5 A4 + b3 A2 + b1 I, U = A W
-            even_poly13(&mut self.w, &mut self.pow, &self.a6, &self.a4, &self.a2, [b[13], b[11], b[9], b[7], b[5], b[3], b[1]]);
+            even_poly13(
+                &mut self.w,
+                &mut self.pow,
+                &self.a6,
+                &self.a4,
+                &self.a2,
+                [b[13], b[11], b[9], b[7], b[5], b[3], b[1]],
+            );
             self.u.gemm(1.0, &self.a, &self.w, 0.0);
             // V = A6 (b12 A6 + b10 A4 + b8 A2) + b6 A6 + b4 A4 + b2 A2 + b0 I
-            even_poly13(&mut self.v, &mut self.pow, &self.a6, &self.a4, &self.a2, [b[12], b[10], b[8], b[6], b[4], b[2], b[0]]);
+            even_poly13(
+                &mut self.v,
+                &mut self.pow,
+                &self.a6,
+                &self.a4,
+                &self.a2,
+                [b[12], b[10], b[8], b[6], b[4], b[2], b[0]],
+            );
         }
         // (V - U) X = V + U
-        for ((w, x), (v, u)) in self.w.as_mut_slice().iter_mut().zip(self.x.as_mut_slice().iter_mut()).zip(self.v.as_slice().iter().zip(self.u.as_slice())) {
+        for ((w, x), (v, u)) in self
+            .w
+            .as_mut_slice()
+            .iter_mut()
+            .zip(self.x.as_mut_slice().iter_mut())
+            .zip(self.v.as_slice().iter().zip(self.u.as_slice()))
+        {
             *w = v - u;
             *x = v + u;
         }
@@ -252,14 +321,20 @@ impl Expm {
         self.p_pow.copy_from(&self.rhs);
         let mut k = 2;
         loop {
-            for ((v, w), x) in vt.as_mut_slice().iter_mut().zip(wt.as_mut_slice().iter_mut()).zip(self.p_pow.as_slice()) {
+            for ((v, w), x) in vt
+                .as_mut_slice()
+                .iter_mut()
+                .zip(wt.as_mut_slice().iter_mut())
+                .zip(self.p_pow.as_slice())
+            {
                 *v += b[k] * x;
                 *w += b[k + 1] * x;
             }
             if k + 2 > deg {
                 break;
             }
-            self.p_tmp.gemm(1.0, &self.p_pow.columns(0, t), &self.rhs, 0.0);
+            self.p_tmp
+                .gemm(1.0, &self.p_pow.columns(0, t), &self.rhs, 0.0);
             std::mem::swap(&mut self.p_tmp, &mut self.p_pow);
             k += 2;
         }
@@ -376,12 +451,16 @@ mod tests {
     fn matches_nalgebra_on_every_branch() {
         let mut seed = 12345u64;
         let mut rnd = || {
-            seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            seed = seed
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
             ((seed >> 11) as f64 / (1u64 << 53) as f64) - 0.5
         };
         let mut ex = Expm::new(20);
         let mut branches = std::collections::BTreeSet::new();
-        for &scale in &[1e-7, 1e-6, 1e-5, 1e-4, 1e-3, 1e-2, 0.05, 0.1, 0.5, 1.0, 3.0, 10.0] {
+        for &scale in &[
+            1e-7, 1e-6, 1e-5, 1e-4, 1e-3, 1e-2, 0.05, 0.1, 0.5, 1.0, 3.0, 10.0,
+        ] {
             let mut a = DMatrix::zeros(20, 20);
             for j in 0..20 {
                 for i in 0..20 {
@@ -397,8 +476,16 @@ mod tests {
             let mut b = a.clone();
             let mut d = vec![1.0; 20];
             super::super::analysis::balance_in_place(20, b.as_mut_slice(), &mut d);
-            let norm = (0..20).map(|j| b.column(j).iter().map(|x| x.abs()).sum::<f64>()).fold(0.0, f64::max);
-            branches.insert(THETA.iter().find(|(_, t)| norm <= *t).map(|(m, _)| *m).unwrap_or(13));
+            let norm = (0..20)
+                .map(|j| b.column(j).iter().map(|x| x.abs()).sum::<f64>())
+                .fold(0.0, f64::max);
+            branches.insert(
+                THETA
+                    .iter()
+                    .find(|(_, t)| norm <= *t)
+                    .map(|(m, _)| *m)
+                    .unwrap_or(13),
+            );
         }
         assert!(branches.len() >= 4, "branches exercised: {branches:?}");
     }
@@ -410,7 +497,13 @@ mod tests {
         let mut aug = DMatrix::zeros(n + m, n + m);
         for j in 0..n + m {
             for i in 0..n {
-                aug[(i, j)] = (((i * 7 + j * 13) % 17) as f64 - 8.0) * 0.05 * if j < n { 10f64.powi(i as i32 % 3 - 1) } else { 1.0 };
+                aug[(i, j)] = (((i * 7 + j * 13) % 17) as f64 - 8.0)
+                    * 0.05
+                    * if j < n {
+                        10f64.powi(i as i32 % 3 - 1)
+                    } else {
+                        1.0
+                    };
             }
         }
         for &s in &[1e-3, 0.3, 2.0, 30.0] {
@@ -425,12 +518,21 @@ mod tests {
         }
         let mut bad = aug.clone();
         bad[(n + 1, 0)] = 1.0;
-        assert!(Expm::with_zero_rows(n + m, n).compute(&bad).is_none(), "structure is checked");
+        assert!(
+            Expm::with_zero_rows(n + m, n).compute(&bad).is_none(),
+            "structure is checked"
+        );
     }
 
     #[test]
     fn semigroup_and_zero() {
-        let a = DMatrix::from_fn(10, 10, |i, j| if i == j { -3.0 } else { ((i * 3 + j) % 5) as f64 * 0.2 - 0.4 });
+        let a = DMatrix::from_fn(10, 10, |i, j| {
+            if i == j {
+                -3.0
+            } else {
+                ((i * 3 + j) % 5) as f64 * 0.2 - 0.4
+            }
+        });
         let mut ex = Expm::new(10);
         let e1 = ex.compute(&a).unwrap().clone();
         let e_half = ex.compute(&(&a * 0.5)).unwrap().clone();

@@ -22,7 +22,9 @@ pub fn logspace(a: f64, b: f64, n: usize) -> Vec<f64> {
     if n == 1 {
         return vec![10f64.powf(a)];
     }
-    (0..n).map(|k| 10f64.powf(a + (b - a) * k as f64 / (n - 1) as f64)).collect()
+    (0..n)
+        .map(|k| 10f64.powf(a + (b - a) * k as f64 / (n - 1) as f64))
+        .collect()
 }
 
 /// `from:step:to` inclusive (within rounding), like MATLAB's colon operator.
@@ -51,13 +53,19 @@ impl Grid {
     }
 
     pub fn d_range(&self) -> (f64, f64) {
-        (self.d.iter().cloned().fold(f64::INFINITY, f64::min), self.d.iter().cloned().fold(f64::NEG_INFINITY, f64::max))
+        (
+            self.d.iter().cloned().fold(f64::INFINITY, f64::min),
+            self.d.iter().cloned().fold(f64::NEG_INFINITY, f64::max),
+        )
     }
 
     pub fn theta_range(&self) -> (f64, f64) {
         (
             self.theta_c.iter().cloned().fold(f64::INFINITY, f64::min),
-            self.theta_c.iter().cloned().fold(f64::NEG_INFINITY, f64::max),
+            self.theta_c
+                .iter()
+                .cloned()
+                .fold(f64::NEG_INFINITY, f64::max),
         )
     }
 
@@ -72,7 +80,9 @@ impl Grid {
         let theta_c = if nt == 1 || t0 == t1 {
             vec![t0]
         } else {
-            (0..nt).map(|i| t0 + (t1 - t0) * i as f64 / (nt - 1) as f64).collect()
+            (0..nt)
+                .map(|i| t0 + (t1 - t0) * i as f64 / (nt - 1) as f64)
+                .collect()
         };
         Grid { d, theta_c }
     }

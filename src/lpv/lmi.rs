@@ -27,7 +27,9 @@ pub fn kernel_basis(m: &DMatrix<f64>) -> DMatrix<f64> {
     let mtm = m.transpose() * m;
     let scale = mtm.norm().max(1.0);
     let eig = mtm.symmetric_eigen();
-    let idx: Vec<usize> = (0..n).filter(|&i| eig.eigenvalues[i].abs() < 1e-10 * scale).collect();
+    let idx: Vec<usize> = (0..n)
+        .filter(|&i| eig.eigenvalues[i].abs() < 1e-10 * scale)
+        .collect();
     let mut k = DMatrix::zeros(n, idx.len());
     for (c, &i) in idx.iter().enumerate() {
         k.set_column(c, &eig.eigenvectors.column(i));
@@ -82,15 +84,22 @@ pub fn x_lmi(g: &GenPlant) -> ProjectedLmi {
     hm.view_mut((0, 0), (n, n)).fill_with_identity();
     let mut l0 = DMatrix::zeros(m, m);
     l0.view_mut((0, n + nz), (n, nw)).copy_from(&g.b1);
-    l0.view_mut((n + nz, 0), (nw, n)).copy_from(&g.b1.transpose());
+    l0.view_mut((n + nz, 0), (nw, n))
+        .copy_from(&g.b1.transpose());
     l0.view_mut((n, n + nz), (nz, nw)).copy_from(&g.d11);
-    l0.view_mut((n + nz, n), (nw, nz)).copy_from(&g.d11.transpose());
+    l0.view_mut((n + nz, n), (nw, nz))
+        .copy_from(&g.d11.transpose());
     let mut lg = DMatrix::zeros(m, m);
     for i in n..m {
         lg[(i, i)] = -1.0;
     }
     let pt = p.transpose();
-    ProjectedLmi { g: &pt * gm, h: &pt * hm, l0: &pt * l0 * &p, lg: &pt * lg * &p }
+    ProjectedLmi {
+        g: &pt * gm,
+        h: &pt * hm,
+        l0: &pt * l0 * &p,
+        lg: &pt * lg * &p,
+    }
 }
 
 /// The `S` (filtering) LMI at one frozen plant.
@@ -108,16 +117,23 @@ pub fn y_lmi(g: &GenPlant) -> ProjectedLmi {
     let mut hm = DMatrix::zeros(m, n);
     hm.view_mut((0, 0), (n, n)).fill_with_identity();
     let mut l0 = DMatrix::zeros(m, m);
-    l0.view_mut((0, n + nw), (n, nz)).copy_from(&g.c1.transpose());
+    l0.view_mut((0, n + nw), (n, nz))
+        .copy_from(&g.c1.transpose());
     l0.view_mut((n + nw, 0), (nz, n)).copy_from(&g.c1);
-    l0.view_mut((n, n + nw), (nw, nz)).copy_from(&g.d11.transpose());
+    l0.view_mut((n, n + nw), (nw, nz))
+        .copy_from(&g.d11.transpose());
     l0.view_mut((n + nw, n), (nz, nw)).copy_from(&g.d11);
     let mut lg = DMatrix::zeros(m, m);
     for i in n..m {
         lg[(i, i)] = -1.0;
     }
     let pt = p.transpose();
-    ProjectedLmi { g: &pt * gm, h: &pt * hm, l0: &pt * l0 * &p, lg: &pt * lg * &p }
+    ProjectedLmi {
+        g: &pt * gm,
+        h: &pt * hm,
+        l0: &pt * l0 * &p,
+        lg: &pt * lg * &p,
+    }
 }
 
 /// Smallest eigenvalue of `[R I; I S]`.
@@ -143,7 +159,11 @@ pub fn svec(m: &DMatrix<f64>) -> DVector<f64> {
     let mut k = 0;
     for j in 0..n {
         for i in 0..=j {
-            v[k] = if i == j { m[(i, i)] } else { r2 * 0.5 * (m[(i, j)] + m[(j, i)]) };
+            v[k] = if i == j {
+                m[(i, i)]
+            } else {
+                r2 * 0.5 * (m[(i, j)] + m[(j, i)])
+            };
             k += 1;
         }
     }

@@ -11,6 +11,7 @@ pub mod grid;
 pub mod lmi;
 pub mod pi;
 pub mod plant;
+pub mod rotating;
 pub mod sampled;
 pub mod verify;
 pub mod weights;

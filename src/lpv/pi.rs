@@ -7,7 +7,13 @@ use super::analysis::ClosedLoop;
 use nalgebra::DMatrix;
 
 /// Exact zero-order-hold step response `y(t)` of `x' = A x + b u`, `y = c x`, `u = 1`.
-pub fn step_response(a: &DMatrix<f64>, b: &DMatrix<f64>, c: &DMatrix<f64>, t_end: f64, dt: f64) -> Vec<(f64, f64)> {
+pub fn step_response(
+    a: &DMatrix<f64>,
+    b: &DMatrix<f64>,
+    c: &DMatrix<f64>,
+    t_end: f64,
+    dt: f64,
+) -> Vec<(f64, f64)> {
     let n = a.nrows();
     let mut m = DMatrix::zeros(n + 1, n + 1);
     m.view_mut((0, 0), (n, n)).copy_from(&(a * dt));
@@ -29,10 +35,12 @@ pub fn step_response(a: &DMatrix<f64>, b: &DMatrix<f64>, c: &DMatrix<f64>, t_end
 /// 10-90 % rise time of a step response that settles at `y_final` (linear interpolation).
 pub fn rise_time(resp: &[(f64, f64)], y_final: f64) -> Option<f64> {
     let cross = |level: f64| -> Option<f64> {
-        resp.windows(2).find(|w| w[0].1 < level * y_final && w[1].1 >= level * y_final).map(|w| {
-            let f = (level * y_final - w[0].1) / (w[1].1 - w[0].1);
-            w[0].0 + f * (w[1].0 - w[0].0)
-        })
+        resp.windows(2)
+            .find(|w| w[0].1 < level * y_final && w[1].1 >= level * y_final)
+            .map(|w| {
+                let f = (level * y_final - w[0].1) / (w[1].1 - w[0].1);
+                w[0].0 + f * (w[1].0 - w[0].0)
+            })
     };
     Some(cross(0.9)? - cross(0.1)?)
 }
@@ -71,7 +79,11 @@ pub struct PiLaw {
 
 impl PiLaw {
     pub fn new(kp: [f64; 6], ki: [f64; 6]) -> Self {
-        PiLaw { kp, ki, q: [0.0; 6] }
+        PiLaw {
+            kp,
+            ki,
+            q: [0.0; 6],
+        }
     }
 
     /// `v_cluster = Kp e + Ki q`.

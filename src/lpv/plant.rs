@@ -55,7 +55,10 @@ pub fn robot_transform() -> nalgebra::Matrix6<f64> {
 }
 
 /// `J(rho) T_v'`: the Jacobian in the transformed robot coordinates.
-pub fn transformed_jacobian(d: f64, thc: f64) -> Result<nalgebra::Matrix6<f64>, cluster::KinematicsError> {
+pub fn transformed_jacobian(
+    d: f64,
+    thc: f64,
+) -> Result<nalgebra::Matrix6<f64>, cluster::KinematicsError> {
     Ok(cluster::jacobian_at(d, thc)? * robot_transform().transpose())
 }
 
@@ -268,7 +271,12 @@ impl DesignModel {
     }
 
     /// `G(rho)` of one subsystem (see [`Subsystem`]), in the transformed robot coordinates.
-    pub fn subsystem_plant(&self, sub: Subsystem, d: f64, thc: f64) -> Result<GenPlant, cluster::KinematicsError> {
+    pub fn subsystem_plant(
+        &self,
+        sub: Subsystem,
+        d: f64,
+        thc: f64,
+    ) -> Result<GenPlant, cluster::KinematicsError> {
         let mut g = GenPlant::zeros(sub.size());
         self.fill_subsystem(sub, d, thc, &mut g)?;
         Ok(g)
@@ -276,7 +284,13 @@ impl DesignModel {
 
     /// Writes `G(rho)` of a subsystem into `g` (sized by [`GenPlant::zeros`]); no allocation.
     /// The subsystem's states are scaled by [`STATE_SCALING`].
-    pub fn fill_subsystem(&self, sub: Subsystem, d: f64, thc: f64, g: &mut GenPlant) -> Result<(), cluster::KinematicsError> {
+    pub fn fill_subsystem(
+        &self,
+        sub: Subsystem,
+        d: f64,
+        thc: f64,
+        g: &mut GenPlant,
+    ) -> Result<(), cluster::KinematicsError> {
         let rotating = self.frame == Frame::Rotating;
         let jt = transformed_jacobian(d, if rotating { 0.0 } else { thc })?;
         let (rows, cols) = sub.channels();
@@ -326,8 +340,19 @@ impl DesignModel {
         let w1 = self.w1.ss(d);
         let w2 = self.w2.ss(d);
         let (ic, iv, iw1, iw2) = (0, m, 2 * m, 3 * m);
-        let GenPlant { a, b1, b2, c1, c2, d11, d12, d21 } = g;
-        for x in [&mut *a, &mut *b1, &mut *b2, &mut *c1, &mut *c2, &mut *d11, &mut *d12, &mut *d21] {
+        let GenPlant {
+            a,
+            b1,
+            b2,
+            c1,
+            c2,
+            d11,
+            d12,
+            d21,
+        } = g;
+        for x in [
+            &mut *a, &mut *b1, &mut *b2, &mut *c1, &mut *c2, &mut *d11, &mut *d12, &mut *d21,
+        ] {
             x.fill(0.0);
         }
         for r in 0..m {
@@ -369,7 +394,13 @@ impl DesignModel {
         if !(self.w1.p.is_constant() && self.w2.p.is_constant()) {
             dep.push("A (weight poles depend on d)");
         }
-        if !(self.w1.n0.is_constant() && self.w1.n1.is_constant() && self.w2.n0.is_constant() && self.w2.n1.is_constant() && self.w1.p.is_constant() && self.w2.p.is_constant()) {
+        if !(self.w1.n0.is_constant()
+            && self.w1.n1.is_constant()
+            && self.w2.n0.is_constant()
+            && self.w2.n1.is_constant()
+            && self.w1.p.is_constant()
+            && self.w2.p.is_constant())
+        {
             dep.push("C1 (weight gains depend on d)");
         }
         Ok(Regularity {

@@ -24,9 +24,9 @@
 //! two exponentials of 10 x 10 and 20 x 20 instead of one of 30 x 30.
 
 use super::controller::LpvController;
+use super::expm::Expm;
 use super::plant::Subsystem;
 use crate::cluster::KinematicsError;
-use super::expm::Expm;
 use nalgebra::{DMatrix, DVector};
 
 /// Default scheduling tolerance (relative in `d`, radians in `theta_c`).
@@ -34,7 +34,15 @@ pub const DEFAULT_RHO_TOLERANCE: f64 = 1e-4;
 
 /// The exact zero-order-hold pair of `x' = A x + B u` over `h`, into `phi`, `gam`, using the
 /// workspace `ex` (from [`Expm::with_zero_rows`]`(n + m, n)`) and `aug`. `false` if the exponential is not finite.
-pub fn zoh_with(ex: &mut Expm, aug: &mut DMatrix<f64>, a: &DMatrix<f64>, b: &DMatrix<f64>, h: f64, phi: &mut DMatrix<f64>, gam: &mut DMatrix<f64>) -> bool {
+pub fn zoh_with(
+    ex: &mut Expm,
+    aug: &mut DMatrix<f64>,
+    a: &DMatrix<f64>,
+    b: &DMatrix<f64>,
+    h: f64,
+    phi: &mut DMatrix<f64>,
+    gam: &mut DMatrix<f64>,
+) -> bool {
     let (n, m) = (a.nrows(), b.ncols());
     aug.fill(0.0);
     for j in 0..n {
@@ -58,9 +66,23 @@ pub fn zoh_with(ex: &mut Expm, aug: &mut DMatrix<f64>, a: &DMatrix<f64>, b: &DMa
 }
 
 /// [`zoh_with`] with fresh buffers.
-pub fn zoh(a: &DMatrix<f64>, b: &DMatrix<f64>, h: f64, phi: &mut DMatrix<f64>, gam: &mut DMatrix<f64>) -> bool {
+pub fn zoh(
+    a: &DMatrix<f64>,
+    b: &DMatrix<f64>,
+    h: f64,
+    phi: &mut DMatrix<f64>,
+    gam: &mut DMatrix<f64>,
+) -> bool {
     let nm = a.nrows() + b.ncols();
-    zoh_with(&mut Expm::with_zero_rows(nm, a.nrows()), &mut DMatrix::zeros(nm, nm), a, b, h, phi, gam)
+    zoh_with(
+        &mut Expm::with_zero_rows(nm, a.nrows()),
+        &mut DMatrix::zeros(nm, nm),
+        a,
+        b,
+        h,
+        phi,
+        gam,
+    )
 }
 
 #[derive(Debug, Clone)]
@@ -139,7 +161,15 @@ impl SampledLpv {
                 }
             })
             .collect();
-        SampledLpv { ctrl, parts, tolerance, rho_k: None, zoh_h: None, evaluations: 0, discretisations: 0 }
+        SampledLpv {
+            ctrl,
+            parts,
+            tolerance,
+            rho_k: None,
+            zoh_h: None,
+            evaluations: 0,
+            discretisations: 0,
+        }
     }
 
     pub fn controller(&self) -> &LpvController {
@@ -152,12 +182,19 @@ impl SampledLpv {
     }
 
     pub fn state(&self) -> Vec<f64> {
-        self.parts.iter().flat_map(|p| p.x.iter().copied()).collect()
+        self.parts
+            .iter()
+            .flat_map(|p| p.x.iter().copied())
+            .collect()
     }
 
     pub fn set_state(&mut self, x: &[f64]) -> Result<(), String> {
         if x.len() != self.n_states() {
-            return Err(format!("controller state has {} values, got {}", self.n_states(), x.len()));
+            return Err(format!(
+                "controller state has {} values, got {}",
+                self.n_states(),
+                x.len()
+            ));
         }
         if let Some(v) = x.iter().find(|v| !v.is_finite()) {
             return Err(format!("controller state value {v} is not finite"));
@@ -181,16 +218,23 @@ impl SampledLpv {
         (self.evaluations, self.discretisations)
     }
 
-    /// Schedules on `rho = (d, theta_c)` (the caller keeps it inside the design box):
-    /// re-evaluates `K(rho)` if `rho` moved beyond the tolerance. Returns whether it did.
+    /// Schedules on `rho = (d, theta_c)`, or `(d, omega)` for a rotating-frame design (the
+    /// caller keeps it inside the design box): re-evaluates `K(rho)` if `rho` moved beyond the
+    /// tolerance. Returns whether it did.
     pub fn schedule(&mut self, d: f64, thc: f64) -> Result<bool, SampledError> {
         if let Some((dk, tk)) = self.rho_k {
-            let dthc = crate::cluster::wrap_angle(thc - tk).abs();
+            let dthc = if self.ctrl.model().frame == super::plant::Frame::Rotating {
+                (thc - tk).abs() // a rate, not an angle
+            } else {
+                crate::cluster::wrap_angle(thc - tk).abs()
+            };
             if (d - dk).abs() <= self.tolerance * dk && dthc <= self.tolerance {
                 return Ok(false);
             }
         }
-        self.ctrl.evaluate_parts(d, thc).map_err(SampledError::Schedule)?;
+        self.ctrl
+            .evaluate_parts(d, thc)
+            .map_err(SampledError::Schedule)?;
         let changed = self.ctrl.last_changed().to_vec();
         let mats = self.ctrl.evaluate_parts_cached();
         for ((p, k), ch) in self.parts.iter_mut().zip(mats).zip(changed) {
@@ -225,21 +269,37 @@ impl SampledLpv {
     /// [`Self::schedule`] must have been called.
     pub fn step(&mut self, e: &[f64; 6], h: f64) -> Result<(), SampledError> {
         if self.rho_k.is_none() {
-            return Err(SampledError::NotFinite("step before the controller was scheduled".into()));
+            return Err(SampledError::NotFinite(
+                "step before the controller was scheduled".into(),
+            ));
         }
         if !(h.is_finite() && h > 0.0) {
-            return Err(SampledError::NotFinite(format!("step size {h} must be positive and finite")));
+            return Err(SampledError::NotFinite(format!(
+                "step size {h} must be positive and finite"
+            )));
         }
         if let Some(v) = e.iter().find(|v| !v.is_finite()) {
-            return Err(SampledError::NotFinite(format!("tracking error {v} is not finite")));
+            return Err(SampledError::NotFinite(format!(
+                "tracking error {v} is not finite"
+            )));
         }
         if self.zoh_h != Some(h) {
             for p in &mut self.parts {
                 if p.zoh_h != Some(h) {
-                    if !zoh_with(&mut p.expm, &mut p.aug, &p.ak, &p.bk, h, &mut p.phi, &mut p.gam) {
+                    if !zoh_with(
+                        &mut p.expm,
+                        &mut p.aug,
+                        &p.ak,
+                        &p.bk,
+                        h,
+                        &mut p.phi,
+                        &mut p.gam,
+                    ) {
                         p.zoh_h = None;
                         self.zoh_h = None;
-                        return Err(SampledError::NotFinite(format!("the discretisation over h = {h} s is not finite")));
+                        return Err(SampledError::NotFinite(format!(
+                            "the discretisation over h = {h} s is not finite"
+                        )));
                     }
                     p.zoh_h = Some(h);
                     self.discretisations += 1;
@@ -254,8 +314,14 @@ impl SampledLpv {
             p.xn.gemv(1.0, &p.phi, &p.x, 0.0);
             p.xn.gemv(1.0, &p.gam, &p.e, 1.0);
         }
-        if self.parts.iter().any(|p| !p.xn.iter().all(|v| v.is_finite())) {
-            return Err(SampledError::NotFinite("the controller state left the finite range".into()));
+        if self
+            .parts
+            .iter()
+            .any(|p| !p.xn.iter().all(|v| v.is_finite()))
+        {
+            return Err(SampledError::NotFinite(
+                "the controller state left the finite range".into(),
+            ));
         }
         for p in &mut self.parts {
             std::mem::swap(&mut p.x, &mut p.xn);
@@ -270,4 +336,3 @@ impl SampledLpv {
         }
     }
 }
-

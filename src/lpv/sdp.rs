@@ -49,7 +49,11 @@ pub struct SdpOutcome {
 
 /// Calls `f(row, a, b, lmi)` for every upper-triangle entry `(a, b)` of every LMI cone, with the
 /// cone's row offset applied; `scale` is sqrt(2) off the diagonal (Clarabel's svec).
-fn for_each_lmi_entry(lmis: &[(&ProjectedLmi, &ProjectedLmi)], offsets: &[usize], mut f: impl FnMut(usize, f64, usize, usize, &ProjectedLmi)) {
+fn for_each_lmi_entry(
+    lmis: &[(&ProjectedLmi, &ProjectedLmi)],
+    offsets: &[usize],
+    mut f: impl FnMut(usize, f64, usize, usize, &ProjectedLmi),
+) {
     let r2 = std::f64::consts::SQRT_2;
     for (k, (x, y)) in lmis.iter().enumerate() {
         for (w, l) in [x, y].into_iter().enumerate() {
@@ -93,7 +97,9 @@ pub fn settings(tol: f64) -> DefaultSettings<f64> {
         .presolve_enable(false)
         // faer's supernodal LDL factors the dense PSD scaling blocks at BLAS-like speed;
         // the default QDLDL is 30x slower on these problems.
-        .direct_solve_method(std::env::var("CLUSTER_LPV_KKT").unwrap_or_else(|_| "faer".to_string()))
+        .direct_solve_method(
+            std::env::var("CLUSTER_LPV_KKT").unwrap_or_else(|_| "faer".to_string()),
+        )
         .max_threads(1)
         .build()
         .expect("valid Clarabel settings")
@@ -170,7 +176,8 @@ pub fn solve(lmis: &[(&ProjectedLmi, &ProjectedLmi)], n: usize, mode: Mode) -> S
                     let l = if which == 0 { x } else { y };
                     let off = offsets[2 * k + which];
                     let m = l.size();
-                    let (gi, hj, gj, hi) = (l.g.column(i), l.h.column(j), l.g.column(j), l.h.column(i));
+                    let (gi, hj, gj, hi) =
+                        (l.g.column(i), l.h.column(j), l.g.column(j), l.h.column(i));
                     for bb in 0..m {
                         for a in 0..=bb {
                             let mut v = gi[a] * hj[bb] + hj[a] * gi[bb];
@@ -188,7 +195,12 @@ pub fn solve(lmis: &[(&ProjectedLmi, &ProjectedLmi)], n: usize, mode: Mode) -> S
                 push(&mut rowval, &mut nzval, coupling_off + sv(ci, cj), v);
                 // bound cones: +svec(E_ij)
                 let v = if i == j { 1.0 } else { r2 };
-                push(&mut rowval, &mut nzval, bound_off + which * tri(n) + sv(i, j), v);
+                push(
+                    &mut rowval,
+                    &mut nzval,
+                    bound_off + which * tri(n) + sv(i, j),
+                    v,
+                );
                 colptr.push(rowval.len());
             }
         }
@@ -196,7 +208,9 @@ pub fn solve(lmis: &[(&ProjectedLmi, &ProjectedLmi)], n: usize, mode: Mode) -> S
     // last variable: gamma (columns = svec(Lg)) or t (+svec(I) in the coupling cone)
     match mode {
         Mode::MinGamma { .. } => {
-            for_each_lmi_entry(lmis, &offsets, |row, scale, a, bb, l| push(&mut rowval, &mut nzval, row, scale * l.lg[(a, bb)]));
+            for_each_lmi_entry(lmis, &offsets, |row, scale, a, bb, l| {
+                push(&mut rowval, &mut nzval, row, scale * l.lg[(a, bb)])
+            });
         }
         Mode::Backoff { .. } => {
             for (k, (x, y)) in lmis.iter().enumerate() {
@@ -225,7 +239,8 @@ pub fn solve(lmis: &[(&ProjectedLmi, &ProjectedLmi)], n: usize, mode: Mode) -> S
         Mode::MinGamma { .. } => 1e-7,
         Mode::Backoff { .. } => 1e-6,
     };
-    let mut solver = DefaultSolver::new(&p, &q, &a, &b, &cones, settings(tol)).expect("well-formed conic problem");
+    let mut solver = DefaultSolver::new(&p, &q, &a, &b, &cones, settings(tol))
+        .expect("well-formed conic problem");
     solver.solve();
     let sol = &solver.solution;
     let x = &sol.x;

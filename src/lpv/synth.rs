@@ -25,7 +25,13 @@ pub struct SynthOptions {
 
 impl Default for SynthOptions {
     fn default() -> Self {
-        SynthOptions { backoff: 1.2, eps: 1e-7, beta: 1e3, max_rounds: 30, add_per_round: 4 }
+        SynthOptions {
+            backoff: 1.2,
+            eps: 1e-7,
+            beta: 1e3,
+            max_rounds: 30,
+            add_per_round: 4,
+        }
     }
 }
 
@@ -56,7 +62,11 @@ pub enum SynthError {
     /// The LMIs have no solution on the grid.
     Infeasible { reason: String },
     /// The solver did not reach a solution: a failure, never a result.
-    Solver { phase: &'static str, status: String, iterations: u32 },
+    Solver {
+        phase: &'static str,
+        status: String,
+        iterations: u32,
+    },
     /// Bad design data.
     Design(String),
     /// The active-set loop did not converge.
@@ -67,7 +77,11 @@ impl std::fmt::Display for SynthError {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match self {
             SynthError::Infeasible { reason } => write!(f, "infeasible: {reason}"),
-            SynthError::Solver { phase, status, iterations } => {
+            SynthError::Solver {
+                phase,
+                status,
+                iterations,
+            } => {
                 write!(f, "solver failure in the {phase} solve: Clarabel stopped with {status} after {iterations} iterations (no result is reported)")
             }
             SynthError::Design(e) => write!(f, "design: {e}"),
@@ -80,7 +94,12 @@ impl std::fmt::Display for SynthError {
 
 /// Progress events for a progress bar.
 pub enum Progress<'a> {
-    Solving { phase: &'static str, round: usize, active: usize, total: usize },
+    Solving {
+        phase: &'static str,
+        round: usize,
+        active: usize,
+        total: usize,
+    },
     Solved(&'a SolveRecord),
 }
 
@@ -94,7 +113,10 @@ fn status_ok(s: SolverStatus) -> bool {
 }
 
 fn status_infeasible(s: SolverStatus) -> bool {
-    matches!(s, SolverStatus::PrimalInfeasible | SolverStatus::AlmostPrimalInfeasible)
+    matches!(
+        s,
+        SolverStatus::PrimalInfeasible | SolverStatus::AlmostPrimalInfeasible
+    )
 }
 
 /// Why a heading grid containing antipodal pairs is infeasible, in a control engineer's words.
@@ -126,14 +148,20 @@ pub fn antipodal_explanation(grid: &Grid) -> Option<String> {
 /// unit vector of that cluster state lies in the kernel used by the state-feedback LMI, where
 /// the LMI reads `2 (A R)_kk = 2 sum_j A_kj R_jk`: the two points' values sum to zero for
 /// EVERY `R`, so they cannot both be negative.
-pub fn antipodal_certificate(model: &DesignModel, grid: &Grid) -> Option<(GridPoint, GridPoint, &'static str)> {
+pub fn antipodal_certificate(
+    model: &DesignModel,
+    grid: &Grid,
+) -> Option<(GridPoint, GridPoint, &'static str)> {
     let pts = grid.points();
     for (i, p) in pts.iter().enumerate() {
         for q in &pts[i + 1..] {
             if p.d != q.d {
                 continue;
             }
-            let (Ok(gp), Ok(gq)) = (model.subsystem_plant(Subsystem::Shape, p.d, p.theta_c), model.subsystem_plant(Subsystem::Shape, q.d, q.theta_c)) else {
+            let (Ok(gp), Ok(gq)) = (
+                model.subsystem_plant(Subsystem::Shape, p.d, p.theta_c),
+                model.subsystem_plant(Subsystem::Shape, q.d, q.theta_c),
+            ) else {
                 continue;
             };
             // shape states: c = [theta_c, d, phi1, phi2] first
@@ -171,10 +199,21 @@ fn initial_subset(grid: &Grid, pts: &[PointLmis]) -> Vec<usize> {
     let (t0, t1) = grid.theta_range();
     let tm = grid.theta_c[grid.theta_c.len() / 2];
     let dm = grid.d[grid.d.len() / 2];
-    let wanted = [(d0, t0), (d0, t1), (d1, t0), (d1, t1), (d0, tm), (d1, tm), (dm, tm)];
+    let wanted = [
+        (d0, t0),
+        (d0, t1),
+        (d1, t0),
+        (d1, t1),
+        (d0, tm),
+        (d1, tm),
+        (dm, tm),
+    ];
     let mut idx: Vec<usize> = Vec::new();
     for (d, t) in wanted {
-        if let Some(i) = pts.iter().position(|p| p.point.d == d && p.point.theta_c == t) {
+        if let Some(i) = pts
+            .iter()
+            .position(|p| p.point.d == d && p.point.theta_c == t)
+        {
             if !idx.contains(&i) {
                 idx.push(i);
             }
@@ -208,8 +247,14 @@ fn active_set_phase(
     progress: &mut dyn FnMut(Progress),
 ) -> Result<SdpOutcome, SynthError> {
     for round in 0..opts.max_rounds {
-        progress(Progress::Solving { phase, round, active: active.len(), total: pts.len() });
-        let pairs: Vec<(&ProjectedLmi, &ProjectedLmi)> = active.iter().map(|&i| (&pts[i].x, &pts[i].y)).collect();
+        progress(Progress::Solving {
+            phase,
+            round,
+            active: active.len(),
+            total: pts.len(),
+        });
+        let pairs: Vec<(&ProjectedLmi, &ProjectedLmi)> =
+            active.iter().map(|&i| (&pts[i].x, &pts[i].y)).collect();
         let o = sdp::solve(&pairs, n, mode_of());
         if status_infeasible(o.status) {
             solves.push(record(phase, active.len(), &o, f64::NAN));
@@ -223,7 +268,11 @@ fn active_set_phase(
         }
         if !status_ok(o.status) {
             solves.push(record(phase, active.len(), &o, f64::NAN));
-            return Err(SynthError::Solver { phase, status: format!("{:?}", o.status), iterations: o.stats.iterations });
+            return Err(SynthError::Solver {
+                phase,
+                status: format!("{:?}", o.status),
+                iterations: o.stats.iterations,
+            });
         }
         let gamma = gamma_of(&o);
         let mut viol: Vec<(usize, f64)> = pts
@@ -245,7 +294,10 @@ fn active_set_phase(
             active.push(*i);
         }
     }
-    Err(SynthError::NotConverged { rounds: opts.max_rounds, worst: f64::NAN })
+    Err(SynthError::NotConverged {
+        rounds: opts.max_rounds,
+        worst: f64::NAN,
+    })
 }
 
 /// The Lyapunov pair of one subsystem.
@@ -298,7 +350,11 @@ pub fn synthesize(
             let g = model
                 .subsystem_plant(sub, p.d, p.theta_c)
                 .map_err(|e| SynthError::Design(format!("grid point d = {}: {e}", p.d)))?;
-            pts.push(PointLmis { point: p, x: lmi::x_lmi(&g), y: lmi::y_lmi(&g) });
+            pts.push(PointLmis {
+                point: p,
+                x: lmi::x_lmi(&g),
+                y: lmi::y_lmi(&g),
+            });
         }
         let mut active = initial_subset(grid, &pts);
         if active.is_empty() {
@@ -310,11 +366,26 @@ pub fn synthesize(
             Subsystem::Shape => "min-gamma (shape)",
         };
         let n = sub.size() * 4;
-        let min = active_set_phase(phase, n, &|| Mode::MinGamma { eps, beta: opts.beta }, &|o| o.value, &pts, &mut active, opts, &mut solves, progress)
-            .map_err(|e| match (e, antipodal_explanation(grid)) {
-                (SynthError::Infeasible { reason }, Some(why)) => SynthError::Infeasible { reason: format!("{why} ({reason})") },
-                (e, _) => e,
-            })?;
+        let min = active_set_phase(
+            phase,
+            n,
+            &|| Mode::MinGamma {
+                eps,
+                beta: opts.beta,
+            },
+            &|o| o.value,
+            &pts,
+            &mut active,
+            opts,
+            &mut solves,
+            progress,
+        )
+        .map_err(|e| match (e, antipodal_explanation(grid)) {
+            (SynthError::Infeasible { reason }, Some(why)) => SynthError::Infeasible {
+                reason: format!("{why} ({reason})"),
+            },
+            (e, _) => e,
+        })?;
         per_sub.push((sub, pts, active, min.value));
     }
     let gamma_opt = per_sub.iter().map(|p| p.3).fold(0.0, f64::max);
@@ -330,8 +401,22 @@ pub fn synthesize(
             Subsystem::Shape => "back-off (shape)",
         };
         let n = sub.size() * 4;
-        let back = active_set_phase(phase, n, &|| Mode::Backoff { gamma, eps, beta }, &|_| gamma, &pts, &mut active, opts, &mut solves, progress)?;
-        worst = worst.max(pts.iter().map(|p| violation(p, &back.r, &back.s, gamma)).fold(f64::NEG_INFINITY, f64::max));
+        let back = active_set_phase(
+            phase,
+            n,
+            &|| Mode::Backoff { gamma, eps, beta },
+            &|_| gamma,
+            &pts,
+            &mut active,
+            opts,
+            &mut solves,
+            progress,
+        )?;
+        worst = worst.max(
+            pts.iter()
+                .map(|p| violation(p, &back.r, &back.s, gamma))
+                .fold(f64::NEG_INFINITY, f64::max),
+        );
         cmin = cmin.min(lmi::coupling_min_eig(&back.r, &back.s));
         subs.push(SubsystemSolution {
             subsystem: sub,
@@ -342,5 +427,12 @@ pub fn synthesize(
             points: pts.len(),
         });
     }
-    Ok(SynthResult { gamma_opt, gamma, subs, solves, worst_synthesis_eig: worst, coupling_min_eig: cmin })
+    Ok(SynthResult {
+        gamma_opt,
+        gamma,
+        subs,
+        solves,
+        worst_synthesis_eig: worst,
+        coupling_min_eig: cmin,
+    })
 }

@@ -3,9 +3,15 @@
 //! coordinates must satisfy eq. (27) with the constant Lyapunov matrix, be stable, and have an
 //! H-infinity norm below gamma (Hamiltonian test). Nothing here calls the SDP solver.
 
-use super::analysis::{closed_loop, eq27_matrix, hinf_below, hinf_norm, max_eig_sym, spectral_abscissa};
+use super::analysis::{
+    closed_loop, eq27_matrix, hinf_below, hinf_norm, max_eig_sym, max_eig_sym_scaled,
+    spectral_abscissa,
+};
 use super::controller::{ControllerMatrices, LpvController};
 use super::grid::{Grid, GridPoint};
+use super::plant::{rotation_pairs, Frame, NX};
+use super::rotating::{rotation, CLUSTER_PAIRS, ROBOT_PAIRS};
+use nalgebra::DMatrix;
 use serde::{Deserialize, Serialize};
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -33,12 +39,20 @@ pub struct GridCheck {
 
 impl GridCheck {
     pub fn passed(&self) -> bool {
-        self.worst_eq27.eq27_max_eig < 0.0 && self.all_stable && self.all_hinf_below_gamma && self.failures.is_empty()
+        self.worst_eq27.eq27_max_eig < 0.0
+            && self.all_stable
+            && self.all_hinf_below_gamma
+            && self.failures.is_empty()
     }
 }
 
 /// Checks one frozen point.
-pub fn check_point(k: &mut LpvController, p: GridPoint, lyap: &nalgebra::DMatrix<f64>, km: &mut ControllerMatrices) -> Result<PointCheck, String> {
+pub fn check_point(
+    k: &mut LpvController,
+    p: GridPoint,
+    lyap: &nalgebra::DMatrix<f64>,
+    km: &mut ControllerMatrices,
+) -> Result<PointCheck, String> {
     let g = k.model().plant(p.d, p.theta_c).map_err(|e| e.to_string())?;
     k.evaluate(p.d, p.theta_c, km).map_err(|e| e.to_string())?;
     let cl = closed_loop(&g, km);
@@ -55,7 +69,11 @@ pub fn check_point(k: &mut LpvController, p: GridPoint, lyap: &nalgebra::DMatrix
 }
 
 /// Checks every point of `grid`; `progress` is called after each point.
-pub fn check_grid(k: &mut LpvController, grid: &Grid, progress: &mut dyn FnMut(usize, usize)) -> Result<GridCheck, String> {
+pub fn check_grid(
+    k: &mut LpvController,
+    grid: &Grid,
+    progress: &mut dyn FnMut(usize, usize),
+) -> Result<GridCheck, String> {
     let lyap = k.closed_loop_lyapunov();
     let mut km = ControllerMatrices::zeros();
     let pts = grid.points();
@@ -72,14 +90,22 @@ pub fn check_grid(k: &mut LpvController, grid: &Grid, progress: &mut dyn FnMut(u
         if !(c.eq27_max_eig < 0.0 && c.spectral_abscissa < 0.0 && c.hinf_below_gamma) {
             failures.push(*p);
         }
-        if worst.as_ref().map(|w| c.eq27_max_eig > w.eq27_max_eig).unwrap_or(true) {
+        if worst
+            .as_ref()
+            .map(|w| c.eq27_max_eig > w.eq27_max_eig)
+            .unwrap_or(true)
+        {
             worst = Some(c);
         }
         progress(i + 1, pts.len());
     }
     let worst = worst.ok_or("empty grid")?;
-    let g = k.model().plant(worst.point.d, worst.point.theta_c).map_err(|e| e.to_string())?;
-    k.evaluate(worst.point.d, worst.point.theta_c, &mut km).map_err(|e| e.to_string())?;
+    let g = k
+        .model()
+        .plant(worst.point.d, worst.point.theta_c)
+        .map_err(|e| e.to_string())?;
+    k.evaluate(worst.point.d, worst.point.theta_c, &mut km)
+        .map_err(|e| e.to_string())?;
     let hinf = hinf_norm(&closed_loop(&g, &km), 1e-6);
     Ok(GridCheck {
         points: pts.len(),
@@ -90,4 +116,126 @@ pub fn check_grid(k: &mut LpvController, grid: &Grid, progress: &mut dyn FnMut(u
         hinf_at_worst: hinf,
         failures,
     })
+}
+
+/// What the world-frame check of a rotating-frame design found ([`check_world_frame`]).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct WorldFrameCheck {
+    pub headings: usize,
+    pub d_values: usize,
+    pub omega_values: usize,
+    /// Largest eigenvalue of the world-frame eq. (27) (with the heading-dependent Lyapunov
+    /// matrix and its rate term) over all points, and where: `(theta_c, d, omega)`.
+    pub worst_eq27: f64,
+    pub worst_at: (f64, f64, f64),
+    /// The largest eigenvalue after Jacobi scaling ([`max_eig_sym_scaled`]; same sign, far
+    /// better conditioned), worst over all points.
+    pub worst_eq27_scaled: f64,
+    /// Frozen loops (a frozen heading has `omega = 0`): all stable, all `||T_zw|| < gamma`.
+    pub frozen_points: usize,
+    pub max_spectral_abscissa: f64,
+    pub all_hinf_below_gamma: bool,
+}
+
+impl WorldFrameCheck {
+    pub fn passed(&self) -> bool {
+        self.worst_eq27 < 0.0
+            && self.worst_eq27_scaled < 0.0
+            && self.max_spectral_abscissa < 0.0
+            && self.all_hinf_below_gamma
+    }
+}
+
+/// Verifies a rotating-frame design where it is used: in the WORLD frame, with the paper's
+/// world-frame plant `G(theta_c, d)` (no rotation terms) and the controller as the FMU runs it,
+/// `K_w = (A_K, B_K R(-theta_c), R(theta_c) C_K)(d, omega)` (see [`super::rotating`]).
+///
+/// The certificate is `V = z' P_w(theta_c) z`, `P_w = Theta P Theta'`, `Theta = diag(T(theta_c),
+/// I)`: the rotating frame's constant Lyapunov matrix seen from the world. Its rate is
+/// `omega dP_w/dtheta_c`, so the world-frame analysis LMI at `(theta_c, d, omega)` is eq. (27)
+/// with `A' P_w + P_w A + omega dP_w/dtheta_c` in its first block, checked at `headings`
+/// headings spread over the circle, every `d` in `d_values` and every `omega` in `omegas`.
+/// (In exact arithmetic this is a congruence of the rotating-frame eq. (27) at `(d, omega)`;
+/// what it checks is everything the run time adds: which pairs turn, in which direction, and
+/// that the world plant is the one the design assumed. The raw eigenvalues agree with the
+/// rotating-frame ones only to the rounding of a matrix of norm 1e10, see
+/// [`max_eig_sym_scaled`].) Frozen-loop stability and the H-infinity norm are checked at `omega = 0` (a frozen heading
+/// does not turn) at every heading and `d`.
+pub fn check_world_frame(
+    k: &mut LpvController,
+    headings: usize,
+    d_values: &[f64],
+    omegas: &[f64],
+) -> Result<WorldFrameCheck, String> {
+    if k.model().frame != Frame::Rotating {
+        return Err("check_world_frame needs a rotating-frame design".into());
+    }
+    let mut world = k.model().clone();
+    world.frame = Frame::World;
+    let p = k.closed_loop_lyapunov();
+    let nk = p.nrows() - NX;
+    let n = NX + nk;
+    // dTheta/dtheta_c = Theta S~, S~ = diag(S, 0)
+    let mut s_gen = DMatrix::zeros(n, n);
+    for &(i, j) in rotation_pairs(None) {
+        s_gen[(i, j)] = -1.0;
+        s_gen[(j, i)] = 1.0;
+    }
+    let mut km = ControllerMatrices::zeros();
+    let mut out = WorldFrameCheck {
+        headings,
+        d_values: d_values.len(),
+        omega_values: omegas.len(),
+        worst_eq27: f64::NEG_INFINITY,
+        worst_at: (0.0, 0.0, 0.0),
+        worst_eq27_scaled: f64::NEG_INFINITY,
+        frozen_points: 0,
+        max_spectral_abscissa: f64::NEG_INFINITY,
+        all_hinf_below_gamma: true,
+    };
+    for h in 0..headings {
+        let th = -std::f64::consts::PI + (h as f64 + 0.5) * std::f64::consts::TAU / headings as f64;
+        let mut theta = DMatrix::identity(n, n);
+        theta
+            .view_mut((0, 0), (NX, NX))
+            .copy_from(&rotation(NX, rotation_pairs(None), th));
+        let p_w = &theta * &p * theta.transpose();
+        let dp = &theta * (&s_gen * &p - &p * &s_gen) * theta.transpose();
+        let r_in = rotation(6, CLUSTER_PAIRS, -th);
+        let r_out = rotation(6, ROBOT_PAIRS, th);
+        for &d in d_values {
+            let g = world.plant(d, th).map_err(|e| e.to_string())?;
+            for &w in omegas {
+                k.evaluate(d, w, &mut km).map_err(|e| e.to_string())?;
+                let kw = ControllerMatrices {
+                    ak: km.ak.clone(),
+                    bk: &km.bk * &r_in,
+                    ck: &r_out * &km.ck,
+                    dk: &r_out * &km.dk * &r_in,
+                };
+                let cl = closed_loop(&g, &kw);
+                let mut m = eq27_matrix(&cl, &p_w, k.gamma());
+                {
+                    let mut blk = m.view_mut((0, 0), (n, n));
+                    blk += &dp * w;
+                }
+                let e = max_eig_sym(&m);
+                out.worst_eq27_scaled = out.worst_eq27_scaled.max(max_eig_sym_scaled(&m));
+                if e > out.worst_eq27 {
+                    out.worst_eq27 = e;
+                    out.worst_at = (th, d, w);
+                }
+                if w == 0.0 {
+                    let sa = spectral_abscissa(&cl.a);
+                    out.max_spectral_abscissa = out.max_spectral_abscissa.max(sa);
+                    out.all_hinf_below_gamma &= sa < 0.0 && hinf_below(&cl, k.gamma());
+                    out.frozen_points += 1;
+                }
+            }
+        }
+    }
+    if out.frozen_points == 0 {
+        return Err("check_world_frame: omegas must include 0 for the frozen-loop checks".into());
+    }
+    Ok(out)
 }

@@ -49,11 +49,19 @@ pub struct WeightSs {
 impl FirstOrderWeight {
     /// `k/(s + p)`.
     pub fn low_pass(k: Affine, p: Affine) -> Self {
-        FirstOrderWeight { n1: Affine::constant(0.0), n0: k, p }
+        FirstOrderWeight {
+            n1: Affine::constant(0.0),
+            n0: k,
+            p,
+        }
     }
     /// `k s/(s + p)`.
     pub fn high_pass(k: Affine, p: Affine) -> Self {
-        FirstOrderWeight { n1: k, n0: Affine::constant(0.0), p }
+        FirstOrderWeight {
+            n1: k,
+            n0: Affine::constant(0.0),
+            p,
+        }
     }
 
     /// `W = n1 + (n0 - n1 p)/(s + p)`.
@@ -61,12 +69,18 @@ impl FirstOrderWeight {
         let p = self.p.at(d);
         let n1 = self.n1.at(d);
         let n0 = self.n0.at(d);
-        WeightSs { a: -p, c: n0 - n1 * p, d: n1 }
+        WeightSs {
+            a: -p,
+            c: n0 - n1 * p,
+            d: n1,
+        }
     }
 
     /// Checks the weight over a `d` interval: the pole must stay in the open left half plane.
     pub fn validate(&self, name: &str, d_min: f64, d_max: f64) -> Result<(), String> {
-        for x in [self.n1.c0, self.n1.c1, self.n0.c0, self.n0.c1, self.p.c0, self.p.c1] {
+        for x in [
+            self.n1.c0, self.n1.c1, self.n0.c0, self.n0.c1, self.p.c0, self.p.c1,
+        ] {
             if !x.is_finite() {
                 return Err(format!("{name}: coefficient {x} is not finite"));
             }

@@ -7,12 +7,19 @@
 //! robot-space command `v_cmd` (to the plant), the cluster-space command `v_cmd_cluster = J v_cmd`
 //! (the paper's "control action in cluster space"), the wrapped error `e = c_ref - c`, the
 //! scheduling values in use and `out_of_design`.
+//!
+//! A rotating-frame artifact (issue 7, [`crate::lpv::rotating`]) also reads the plant's robot
+//! velocities `v` (the heading rate `omega` is measured through the Jacobian), schedules on
+//! `(d, omega)`, turns the error into the rotating frame and the command back out, and outputs
+//! `rho_omega` instead of `rho_theta_c`: it holds at every heading.
 
 use crate::cluster::{self, CLUSTER_IS_ANGLE};
 use crate::fmi::model::{DefaultExperiment, Values, Variable, VariableTable};
 use crate::fmi::{Logger, Model, ModelFactory, ModelInfo, Status};
 use crate::lpv::artifact::{Artifact, ControllerData, SchedulingBox};
 use crate::lpv::pi::PiLaw;
+use crate::lpv::plant::Frame;
+use crate::lpv::rotating;
 use crate::lpv::sampled::{SampledLpv, DEFAULT_RHO_TOLERANCE};
 use sha2::{Digest, Sha256};
 use std::f64::consts::PI;
@@ -58,8 +65,11 @@ struct Vrs {
     v_cmd: [usize; 6],
     v_cmd_cluster: [usize; 6],
     e: [usize; 6],
+    /// The robot velocities (rotating frame only).
+    v: Option<[usize; 6]>,
     rho_d: usize,
-    rho_theta_c: usize,
+    /// World frame: the heading in use; rotating frame: the heading rate in use.
+    rho_second: usize,
     out_of_design: usize,
 }
 
@@ -70,31 +80,43 @@ pub struct ControllerSpec {
     pub info: ModelInfo,
     /// The box the artifact's guarantee covers (the PI: `d >= PI_D_MIN`, any heading).
     pub scheduling_box: SchedulingBox,
+    /// A rotating-frame design: scheduled on `(d, omega)`, any heading.
+    pub rotating: bool,
     vrs: Vrs,
 }
 
 fn sha256_hex(bytes: &[u8]) -> String {
-    Sha256::digest(bytes).iter().map(|b| format!("{b:02x}")).collect()
+    Sha256::digest(bytes)
+        .iter()
+        .map(|b| format!("{b:02x}"))
+        .collect()
 }
 
 fn esc(s: &str) -> String {
-    s.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;")
+    s.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
 }
 
 impl ControllerSpec {
     /// From the artifact's exact text (its hash enters the GUID).
     pub fn from_artifact_text(text: &str) -> Result<Self, String> {
         let artifact = Artifact::from_json(text)?;
-        if let ControllerData::Lpv(l) = &artifact.controller {
-            if l.model.frame != crate::lpv::plant::Frame::World {
-                return Err("this artifact is a rotating-frame design (scheduled on d and the heading rate): the controller FMU does not support it yet".into());
-            }
-        }
+        let rotating = matches!(&artifact.controller, ControllerData::Lpv(l) if l.model.frame == Frame::Rotating);
         let (n_states, sbox, is_lpv) = match &artifact.controller {
-            ControllerData::Lpv(l) => (l.pairs.iter().map(|p| p.n).sum::<usize>(), l.scheduling_box, true),
+            ControllerData::Lpv(l) => (
+                l.pairs.iter().map(|p| p.n).sum::<usize>(),
+                l.scheduling_box,
+                true,
+            ),
             ControllerData::Pi(_) => (
                 6,
-                SchedulingBox { d_min: PI_D_MIN, d_max: f64::INFINITY, theta_c_min: -PI, theta_c_max: PI },
+                SchedulingBox {
+                    d_min: PI_D_MIN,
+                    d_max: f64::INFINITY,
+                    theta_c_min: -PI,
+                    theta_c_max: PI,
+                },
                 false,
             ),
         };
@@ -128,24 +150,59 @@ impl ControllerSpec {
             let desc = if is_lpv {
                 format!("initial controller state {i} (subsystem coordinates [centre 8; shape 16], see the documentation; 0 = at rest)")
             } else {
-                format!("initial integrator state {i}: int e of cluster channel {} (0 = at rest)", CLUSTER[i - 1].0)
+                format!(
+                    "initial integrator state {i}: int e of cluster channel {} (0 = at rest)",
+                    CLUSTER[i - 1].0
+                )
             };
-            vars.push(Variable::real_parameter(&format!("x0[{i}]"), 0.0, None, &desc));
+            vars.push(Variable::real_parameter(
+                &format!("x0[{i}]"),
+                0.0,
+                None,
+                &desc,
+            ));
         }
         let x0_idx: Vec<usize> = (x0_first..x0_first + n_states).collect();
         let c_ref_first = vars.len();
         for (n, u, _) in CLUSTER {
             let start = if n == "d" { 1.0 } else { 0.0 };
-            vars.push(Variable::real_input(&format!("c_ref.{n}"), start, Some(u), &format!("reference of cluster variable {n}")));
+            vars.push(Variable::real_input(
+                &format!("c_ref.{n}"),
+                start,
+                Some(u),
+                &format!("reference of cluster variable {n}"),
+            ));
         }
         let c_first = vars.len();
         for (n, u, _) in CLUSTER {
             let start = if n == "d" { 1.0 } else { 0.0 };
-            vars.push(Variable::real_input(&format!("c.{n}"), start, Some(u), &format!("measured cluster variable {n} (the plant's c.{n})")));
+            vars.push(Variable::real_input(
+                &format!("c.{n}"),
+                start,
+                Some(u),
+                &format!("measured cluster variable {n} (the plant's c.{n})"),
+            ));
         }
+        let v_first = vars.len();
+        if rotating {
+            for (n, u) in ROBOT {
+                vars.push(Variable::real_input(&format!("v.{n}"), 0.0, Some(u), &format!("measured robot velocity {n} (the plant's v.{n}): gives the heading rate omega")));
+            }
+        }
+        let v_idx: Vec<usize> = if rotating {
+            (v_first..v_first + 6).collect()
+        } else {
+            vec![]
+        };
         let c_ref_idx: Vec<usize> = (c_ref_first..c_ref_first + 6).collect();
         let c_idx: Vec<usize> = (c_first..c_first + 6).collect();
+        // The command depends on the heading (world frame: scheduling; rotating frame: the
+        // rotation out) and on d; omega enters A_K only, so the state, not the output.
         let rho_idx = vec![c_first + cluster::idx::THETA_C, c_first + cluster::idx::D];
+        // what the scheduling values and out_of_design depend on
+        let mut sched_idx = rho_idx.clone();
+        sched_idx.extend_from_slice(&v_idx);
+        sched_idx.sort();
         // The LPV command depends on the inputs only through the scheduling (C_K(rho), D_K = 0);
         // the PI's has direct feedthrough of the error.
         let v_cmd_deps: Vec<usize> = if is_lpv {
@@ -155,12 +212,20 @@ impl ControllerSpec {
         };
         let mut outs = Vec::new();
         for (n, u) in ROBOT {
-            let mut v = Variable::real_output(&format!("v_cmd.{n}"), Some(u), &format!("robot-space velocity command {n} (to the plant's v_cmd.{n})"));
+            let mut v = Variable::real_output(
+                &format!("v_cmd.{n}"),
+                Some(u),
+                &format!("robot-space velocity command {n} (to the plant's v_cmd.{n})"),
+            );
             v.output_dependencies = v_cmd_deps.clone();
             outs.push(v);
         }
         for (n, _, u) in CLUSTER {
-            let mut v = Variable::real_output(&format!("v_cmd_cluster.{n}"), Some(u), &format!("cluster-space control action J v_cmd, channel {n}"));
+            let mut v = Variable::real_output(
+                &format!("v_cmd_cluster.{n}"),
+                Some(u),
+                &format!("cluster-space control action J v_cmd, channel {n}"),
+            );
             let mut deps = v_cmd_deps.clone();
             for r in &rho_idx {
                 if !deps.contains(r) {
@@ -172,19 +237,37 @@ impl ControllerSpec {
             outs.push(v);
         }
         for (k, (n, u, _)) in CLUSTER.iter().enumerate() {
-            let wrap = if CLUSTER_IS_ANGLE[k] { ", wrapped to (-pi, pi]" } else { "" };
-            let mut v = Variable::real_output(&format!("e.{n}"), Some(u), &format!("tracking error c_ref.{n} - c.{n}{wrap}"));
+            let wrap = if CLUSTER_IS_ANGLE[k] {
+                ", wrapped to (-pi, pi]"
+            } else {
+                ""
+            };
+            let mut v = Variable::real_output(
+                &format!("e.{n}"),
+                Some(u),
+                &format!("tracking error c_ref.{n} - c.{n}{wrap}"),
+            );
             v.output_dependencies = vec![c_ref_idx[k], c_idx[k]];
             outs.push(v);
         }
-        let mut v = Variable::real_output("rho_d", Some("m"), "scheduling value d in use (the measured c.d clamped to the design box)");
+        let mut v = Variable::real_output(
+            "rho_d",
+            Some("m"),
+            "scheduling value d in use (the measured c.d clamped to the design box)",
+        );
         v.output_dependencies = vec![c_first + cluster::idx::D];
         outs.push(v);
-        let mut v = Variable::real_output("rho_theta_c", Some("rad"), "scheduling value theta_c in use (the measured c.theta_c clamped to the design box)");
-        v.output_dependencies = vec![c_first + cluster::idx::THETA_C];
-        outs.push(v);
+        if rotating {
+            let mut v = Variable::real_output("rho_omega", Some("rad/s"), "scheduling value omega in use: the measured heading rate (theta_c row of J times v) clamped to the design box");
+            v.output_dependencies = sched_idx.clone();
+            outs.push(v);
+        } else {
+            let mut v = Variable::real_output("rho_theta_c", Some("rad"), "scheduling value theta_c in use (the measured c.theta_c clamped to the design box)");
+            v.output_dependencies = vec![c_first + cluster::idx::THETA_C];
+            outs.push(v);
+        }
         let mut v = Variable::boolean_output("out_of_design", "true while the measured scheduling values are outside the box the design's guarantee covers");
-        v.output_dependencies = rho_idx.clone();
+        v.output_dependencies = sched_idx.clone();
         outs.push(v);
         for v in outs.iter_mut() {
             // At initialisation the outputs follow from the inputs they depend on, and the
@@ -197,7 +280,8 @@ impl ControllerSpec {
             v.initial_dependencies = deps;
         }
         vars.extend(outs);
-        let table = VariableTable::new(vars).map_err(|e| format!("controller variable table: {e}"))?;
+        let table =
+            VariableTable::new(vars).map_err(|e| format!("controller variable table: {e}"))?;
         let vr = |n: &str| table.vr_of(n).unwrap_or_else(|| panic!("no variable {n}")) as usize;
         let six = |prefix: &str, names: &[&str]| -> [usize; 6] {
             let mut a = [0; 6];
@@ -218,13 +302,16 @@ impl ControllerSpec {
             v_cmd: six("v_cmd", &rn),
             v_cmd_cluster: six("v_cmd_cluster", &cn),
             e: six("e", &cn),
+            v: rotating.then(|| six("v", &rn)),
             rho_d: vr("rho_d"),
-            rho_theta_c: vr("rho_theta_c"),
+            rho_second: vr(if rotating { "rho_omega" } else { "rho_theta_c" }),
             out_of_design: vr("out_of_design"),
         };
         let id = model_identifier(&artifact.name);
         let description = match &artifact.controller {
-            ControllerData::Lpv(l) => format!("{} (LPV, gamma = {:.4})", artifact.description, l.gamma),
+            ControllerData::Lpv(l) => {
+                format!("{} (LPV, gamma = {:.4})", artifact.description, l.gamma)
+            }
             ControllerData::Pi(_) => format!("{} (cluster-space PI)", artifact.description),
         };
         let info = ModelInfo {
@@ -232,12 +319,23 @@ impl ControllerSpec {
             model_name: id,
             description,
             variables: table,
-            default_experiment: DefaultExperiment { start_time: 0.0, stop_time: 25.0, tolerance: None, step_size: 1e-3 },
+            default_experiment: DefaultExperiment {
+                start_time: 0.0,
+                stop_time: 25.0,
+                tolerance: None,
+                step_size: 1e-3,
+            },
             documentation_html: documentation(&artifact, &sbox),
             guid_salt: sha256_hex(text.as_bytes()),
             variable_step: true,
         };
-        Ok(ControllerSpec { artifact, info, scheduling_box: sbox, vrs })
+        Ok(ControllerSpec {
+            artifact,
+            info,
+            scheduling_box: sbox,
+            rotating,
+            vrs,
+        })
     }
 }
 
@@ -261,25 +359,38 @@ fn documentation(a: &Artifact, b: &SchedulingBox) -> String {
                     f.n1.c0, f.n1.c1, f.n0.c0, f.n0.c1, f.p.c0, f.p.c1
                 )
             };
+            let rotating = l.model.frame == Frame::Rotating;
+            let (model_line, grid_line, guarantee) = if rotating {
+                (
+                    "in coordinates turning with the cluster (rotating frame, issue 7): c' = J(d, 0) v - omega S c, v' = K (v_cmd - v) - omega S v (S rotates each planar pair), rho = (d, omega), omega = theta_c'".to_string(),
+                    format!("d = {:?} m; omega at the vertices {:?} rad/s", l.grid.d, l.grid.theta_c),
+                    format!(
+                        "for every trajectory of (d, omega) inside the box d in [{}, {}] m, omega in [{:.4}, {:.4}] rad/s, at EVERY heading theta_c",
+                        b.d_min, b.d_max, b.theta_c_min, b.theta_c_max
+                    ),
+                )
+            } else {
+                (
+                    "c' = J(rho) v, v' = K (v_cmd - v), rho = (d, theta_c)".to_string(),
+                    format!("d = {:?} m; theta_c = {:?} rad", l.grid.d, l.grid.theta_c),
+                    format!(
+                        "for every trajectory of rho inside the box d in [{}, {}] m, theta_c in [{:.4}, {:.4}] rad, of any rate",
+                        b.d_min, b.d_max, b.theta_c_min, b.theta_c_max
+                    ),
+                )
+            };
             s.push_str(&format!(
-                "<h3>Design (paper section II)</h3>\n<ul>\n<li>Design model (eq. 18): c' = J(rho) v, v' = K (v_cmd - v), K = {} 1/s, rho = (d, theta_c).</li>\n\
+                "<h3>Design (paper section II)</h3>\n<ul>\n<li>Design model (eq. 18): {model_line}, K = {} 1/s.</li>\n\
                  <li>W1 (on e, every channel): {}</li>\n<li>W2 (on v_cmd, every channel): {}</li>\n\
-                 <li>Grid: d = {:?} m; theta_c = {:?} rad.</li>\n\
+                 <li>Grid: {grid_line}.</li>\n\
                  <li>gamma_opt = {:.6}; the controller is computed at gamma = {:.6} (back-off {}).</li>\n\
-                 <li>Guarantee (eq. 27, one constant Lyapunov matrix): for every trajectory of rho inside the box \
-                 d in [{}, {}] m, theta_c in [{:.4}, {:.4}] rad, of any rate.</li>\n</ul>\n",
+                 <li>Guarantee (eq. 27, one constant Lyapunov matrix): {guarantee}.</li>\n</ul>\n",
                 l.model.k,
                 w(&l.model.w1),
                 w(&l.model.w2),
-                l.grid.d,
-                l.grid.theta_c,
                 l.gamma_opt,
                 l.gamma,
                 l.backoff,
-                b.d_min,
-                b.d_max,
-                b.theta_c_min,
-                b.theta_c_max
             ));
             if let Some(v) = &l.verification {
                 s.push_str(&format!(
@@ -288,7 +399,17 @@ fn documentation(a: &Artifact, b: &SchedulingBox) -> String {
                     v.design_worst_eq27, v.design_grid_points, v.check_worst_eq27, v.check_grid_points, v.all_stable, v.all_hinf_below_gamma
                 ));
             }
-            s.push_str(
+            if rotating {
+                s.push_str(
+                    "<h3>Run time</h3>\n<p>e = c_ref - c (angles wrapped to (-pi, pi]); omega = J_theta_c(c.d, c.theta_c) v (the theta_c row \
+                     of the Jacobian times the measured robot velocities); rho = (c.d, omega) clamped to the box. e_r = e with (xc, yc) \
+                     turned by -theta_c; x_K' = A_K(rho) x_K + B_K(rho) e_r, u_r = C_K(rho) x_K, v_cmd = u_r with each rover's (x, y) \
+                     turned by +theta_c (theta_c = the measured c.theta_c, not clamped: every heading is covered). \
+                     Over a communication step rho, theta_c and e are held and the state is advanced by the exact zero-order-hold \
+                     discretisation of the rotating-frame controller, recomputed when h changes or rho moves more than rho_tolerance.</p>\n",
+                );
+            } else {
+                s.push_str(
                 "<h3>Run time</h3>\n<p>e = c_ref - c (angles wrapped to (-pi, pi]); rho = (c.d, c.theta_c) clamped to the box. \
                  x_K' = A_K(rho) x_K + B_K(rho) e, v_cmd = C_K(rho) x_K (D_K = 0), v_cmd_cluster = J(rho) v_cmd. \
                  Over a communication step rho and e are held and the state is advanced by the exact zero-order-hold \
@@ -296,6 +417,7 @@ fn documentation(a: &Artifact, b: &SchedulingBox) -> String {
                  rho_tolerance; exact for any step size. The 24 controller states are [centre (8); shape (16)] in the \
                  scaled coordinates of the decoupled subsystems.</p>\n",
             );
+            }
         }
         ControllerData::Pi(p) => {
             s.push_str(&format!(
@@ -346,7 +468,8 @@ pub const DEFAULT_BOX_TOLERANCE: f64 = 1e-3;
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Schedule {
     pub d: f64,
-    pub theta_c: f64,
+    /// The second scheduling value: `theta_c` (world frame) or `omega` (rotating frame).
+    pub rho2: f64,
     pub outside: bool,
 }
 
@@ -355,10 +478,36 @@ pub struct Schedule {
 pub fn schedule(b: &SchedulingBox, d: f64, theta_c: f64, tol: f64) -> Schedule {
     let dd = d.clamp(b.d_min, b.d_max);
     let (t, t_out) = clamp_heading(theta_c, b.theta_c_min, b.theta_c_max);
-    let d_side = if b.d_max.is_finite() { b.d_max - b.d_min } else { b.d_min };
+    let d_side = if b.d_max.is_finite() {
+        b.d_max - b.d_min
+    } else {
+        b.d_min
+    };
     let t_side = (b.theta_c_max - b.theta_c_min).max(0.0);
     let outside = (dd - d).abs() > tol * d_side || t_out > tol * t_side;
-    Schedule { d: dd, theta_c: t, outside }
+    Schedule {
+        d: dd,
+        rho2: t,
+        outside,
+    }
+}
+
+/// [`schedule`] for a rotating-frame design: `(d, omega)`, both clamped into their intervals.
+pub fn schedule_rate(b: &SchedulingBox, d: f64, omega: f64, tol: f64) -> Schedule {
+    let dd = d.clamp(b.d_min, b.d_max);
+    let w = omega.clamp(b.theta_c_min, b.theta_c_max);
+    let d_side = if b.d_max.is_finite() {
+        b.d_max - b.d_min
+    } else {
+        b.d_min
+    };
+    let w_side = (b.theta_c_max - b.theta_c_min).max(0.0);
+    let outside = (dd - d).abs() > tol * d_side || (w - omega).abs() > tol * w_side;
+    Schedule {
+        d: dd,
+        rho2: w,
+        outside,
+    }
 }
 
 #[derive(Debug, Clone)]
@@ -379,10 +528,31 @@ pub struct ControllerModel {
 impl ControllerModel {
     pub fn new(spec: Arc<ControllerSpec>) -> Result<Self, String> {
         let core = match &spec.artifact.controller {
-            ControllerData::Lpv(l) => Core::Lpv(SampledLpv::new(l.controller()?, DEFAULT_RHO_TOLERANCE)),
+            ControllerData::Lpv(l) => {
+                Core::Lpv(SampledLpv::new(l.controller()?, DEFAULT_RHO_TOLERANCE))
+            }
             ControllerData::Pi(p) => Core::Pi(PiLaw::new(p.kp, p.ki)),
         };
-        Ok(ControllerModel { values: spec.info.variables.start_values(), spec, core, outside: false })
+        Ok(ControllerModel {
+            values: spec.info.variables.start_values(),
+            spec,
+            core,
+            outside: false,
+        })
+    }
+
+    /// The measured robot velocities (rotating frame; zeros otherwise).
+    fn velocities(&self) -> Result<[f64; 6], String> {
+        let mut v = [0.0; 6];
+        if let Some(idx) = &self.spec.vrs.v {
+            for k in 0..6 {
+                v[k] = self.values.real[idx[k]];
+                if !v[k].is_finite() {
+                    return Err(format!("input v.{} = {} is not finite", ROBOT[k].0, v[k]));
+                }
+            }
+        }
+        Ok(v)
     }
 
     fn inputs(&self) -> Result<([f64; 6], [f64; 6]), String> {
@@ -404,26 +574,54 @@ impl ControllerModel {
         Ok((r, c))
     }
 
-    /// Computes every output from the current inputs and state; returns the schedule and error.
+    /// The measured scheduling values: `(d, theta_c)`, or `(d, omega)` for a rotating design.
+    fn measured_rho(&self, c: &[f64; 6]) -> Result<(f64, f64), String> {
+        let (d, thc) = (c[cluster::idx::D], c[cluster::idx::THETA_C]);
+        if self.spec.rotating {
+            // d floored as for the PI's J^-1: a collapsed formation (far outside the box, and
+            // reported as such) must not make the measurement fail
+            let w = rotating::heading_rate(d.max(PI_D_MIN), thc, &self.velocities()?)
+                .map_err(|e| format!("the heading rate cannot be measured: {e}"))?;
+            Ok((d, w))
+        } else {
+            Ok((d, thc))
+        }
+    }
+
+    /// Computes every output from the current inputs and state; returns the schedule and the
+    /// error the controller's state equation takes (rotating frame: turned by `-theta_c`).
     fn evaluate(&mut self) -> Result<(Schedule, [f64; 6]), String> {
         let (r, c) = self.inputs()?;
         let tol = self.values.real[self.spec.vrs.box_tolerance];
-        let s = schedule(&self.spec.scheduling_box, c[cluster::idx::D], c[cluster::idx::THETA_C], tol);
+        let (d_meas, rho2) = self.measured_rho(&c)?;
+        let thc = c[cluster::idx::THETA_C];
+        let s = if self.spec.rotating {
+            schedule_rate(&self.spec.scheduling_box, d_meas, rho2, tol)
+        } else {
+            schedule(&self.spec.scheduling_box, d_meas, rho2, tol)
+        };
+        // the heading for the Jacobian: the scheduled one (world) or the measured one (rotating)
+        let j_thc = if self.spec.rotating { thc } else { s.rho2 };
         let e = cluster::cluster_error(&r, &c);
+        let mut e_core = e;
         let mut v_cmd = [0.0; 6];
         match &mut self.core {
             Core::Lpv(k) => {
-                k.schedule(s.d, s.theta_c).map_err(|e| e.to_string())?;
+                k.schedule(s.d, s.rho2).map_err(|e| e.to_string())?;
                 k.output(&mut v_cmd);
+                if self.spec.rotating {
+                    e_core = rotating::error_to_rotating(&e, thc);
+                    v_cmd = rotating::command_to_world(&v_cmd, thc);
+                }
             }
             Core::Pi(p) => {
                 let vc = p.v_cluster(&e);
-                let jinv = cluster::jacobian_inverse_at(s.d, s.theta_c).map_err(|e| e.to_string())?;
+                let jinv = cluster::jacobian_inverse_at(s.d, j_thc).map_err(|e| e.to_string())?;
                 let v = jinv * nalgebra::Vector6::from_row_slice(&vc);
                 v_cmd.copy_from_slice(v.as_slice());
             }
         }
-        let j = cluster::jacobian_at(s.d, s.theta_c).map_err(|e| e.to_string())?;
+        let j = cluster::jacobian_at(s.d, j_thc).map_err(|e| e.to_string())?;
         let vcl = j * nalgebra::Vector6::from_row_slice(&v_cmd);
         if !(v_cmd.iter().all(|x| x.is_finite()) && vcl.iter().all(|x| x.is_finite())) {
             return Err("the controller output is not finite".into());
@@ -436,21 +634,41 @@ impl ControllerModel {
             x[vrs.e[k]] = e[k];
         }
         x[vrs.rho_d] = s.d;
-        x[vrs.rho_theta_c] = s.theta_c;
+        x[vrs.rho_second] = s.rho2;
         self.values.boolean[vrs.out_of_design] = s.outside;
-        Ok((s, e))
+        Ok((s, e_core))
     }
 
     fn strict(&self) -> bool {
         self.values.boolean[self.spec.vrs.strict]
     }
 
-    fn outside_message(&self, c_d: f64, c_thc: f64) -> String {
+    fn outside_message(&self, c_d: f64, rho2: f64) -> String {
         let b = &self.spec.scheduling_box;
+        let (name, unit) = if self.spec.rotating {
+            ("omega", "rad/s")
+        } else {
+            ("theta_c", "rad")
+        };
         format!(
-            "measured rho = (d = {c_d:.6} m, theta_c = {c_thc:.6} rad) is outside the box the design's guarantee covers (d in [{}, {}] m, theta_c in [{:.4}, {:.4}] rad)",
+            "measured rho = (d = {c_d:.6} m, {name} = {rho2:.6} {unit}) is outside the box the design's guarantee covers (d in [{}, {}] m, {name} in [{:.4}, {:.4}] {unit})",
             b.d_min, b.d_max, b.theta_c_min, b.theta_c_max
         )
+    }
+
+    /// The message for the current (outside) measurement.
+    fn outside_now(&self) -> Result<String, String> {
+        let (_, c) = self.inputs()?;
+        let (d, rho2) = self.measured_rho(&c)?;
+        Ok(self.outside_message(d, rho2))
+    }
+
+    fn rho2_name(&self) -> &'static str {
+        if self.spec.rotating {
+            "omega"
+        } else {
+            "theta_c"
+        }
     }
 }
 
@@ -473,10 +691,14 @@ impl Model for ControllerModel {
             Core::Lpv(k) => {
                 let tol = self.values.real[vrs.tolerance.expect("LPV has rho_tolerance")];
                 if !(0.0..=0.1).contains(&tol) {
-                    return Err(format!("parameter rho_tolerance = {tol} must be in [0, 0.1]"));
+                    return Err(format!(
+                        "parameter rho_tolerance = {tol} must be in [0, 0.1]"
+                    ));
                 }
                 let mut fresh = SampledLpv::new(spec.artifact_lpv_controller()?, tol);
-                fresh.set_state(&x0).map_err(|e| format!("parameters x0: {e}"))?;
+                fresh
+                    .set_state(&x0)
+                    .map_err(|e| format!("parameters x0: {e}"))?;
                 *k = fresh;
             }
             Core::Pi(p) => {
@@ -493,12 +715,16 @@ impl Model for ControllerModel {
         self.outside = false;
         let (s, _) = self.evaluate()?;
         if s.outside {
-            let (_, c) = self.inputs()?;
-            let msg = self.outside_message(c[cluster::idx::D], c[cluster::idx::THETA_C]);
+            let msg = self.outside_now()?;
             if self.strict() {
                 return Err(format!("{msg} (strict_scheduling)"));
             }
-            log.warning(&format!("at initialisation: {msg}; clamped to (d = {}, theta_c = {})", s.d, s.theta_c));
+            log.warning(&format!(
+                "at initialisation: {msg}; clamped to (d = {}, {} = {})",
+                s.d,
+                self.rho2_name(),
+                s.rho2
+            ));
             self.outside = true;
         }
         Ok(())
@@ -514,13 +740,12 @@ impl Model for ControllerModel {
         let (s, e) = self.evaluate()?;
         let mut status = Status::Ok;
         if s.outside {
-            let (_, c) = self.inputs()?;
-            let msg = self.outside_message(c[cluster::idx::D], c[cluster::idx::THETA_C]);
+            let msg = self.outside_now()?;
             if self.strict() {
                 return Err(format!("{msg} (strict_scheduling)"));
             }
             if !self.outside {
-                log.warning(&format!("t = {t:.6}: {msg}; scheduling clamped to (d = {:.6}, theta_c = {:.6}) until it returns", s.d, s.theta_c));
+                log.warning(&format!("t = {t:.6}: {msg}; scheduling clamped to (d = {:.6}, {} = {:.6}) until it returns", s.d, self.rho2_name(), s.rho2));
                 status = Status::Warning;
             }
         }
@@ -573,7 +798,10 @@ impl Model for ControllerModel {
         match &mut self.core {
             Core::Lpv(k) => {
                 // A fresh core re-evaluates K at the next call, deterministically.
-                let mut fresh = SampledLpv::new(self.spec.artifact_lpv_controller()?, tol.unwrap_or(DEFAULT_RHO_TOLERANCE));
+                let mut fresh = SampledLpv::new(
+                    self.spec.artifact_lpv_controller()?,
+                    tol.unwrap_or(DEFAULT_RHO_TOLERANCE),
+                );
                 fresh.set_state(x)?;
                 *k = fresh;
             }
@@ -610,16 +838,28 @@ impl ModelFactory for ControllerFactory {
         "ClusterLpv_<name> (controller, from resources/controller.json)"
     }
 
-    fn try_instantiate(&self, guid: &str, resources: Option<&Path>, _log: &Logger) -> Option<Result<Box<dyn Model>, String>> {
+    fn try_instantiate(
+        &self,
+        guid: &str,
+        resources: Option<&Path>,
+        _log: &Logger,
+    ) -> Option<Result<Box<dyn Model>, String>> {
         let path = resources?.join(ARTIFACT_RESOURCE);
         let text = match std::fs::read(&path) {
             Ok(b) => b,
             Err(e) if e.kind() == std::io::ErrorKind::NotFound => return None,
-            Err(e) => return Some(Err(format!("cannot read the controller artifact {}: {e}", path.display()))),
+            Err(e) => {
+                return Some(Err(format!(
+                    "cannot read the controller artifact {}: {e}",
+                    path.display()
+                )))
+            }
         };
         Some((|| {
-            let text = String::from_utf8(text).map_err(|_| format!("{}: not UTF-8 text", path.display()))?;
-            let spec = ControllerSpec::from_artifact_text(&text).map_err(|e| format!("{}: {e}", path.display()))?;
+            let text = String::from_utf8(text)
+                .map_err(|_| format!("{}: not UTF-8 text", path.display()))?;
+            let spec = ControllerSpec::from_artifact_text(&text)
+                .map_err(|e| format!("{}: {e}", path.display()))?;
             let own = spec.info.guid();
             if own != guid {
                 return Err(format!(
@@ -633,21 +873,33 @@ impl ModelFactory for ControllerFactory {
 
     fn hint(&self, resources: Option<&Path>) -> Option<String> {
         Some(match resources {
-            None => "no resource location was given, so no controller artifact could be read".into(),
-            Some(p) => format!("no controller artifact at {}", p.join(ARTIFACT_RESOURCE).display()),
+            None => {
+                "no resource location was given, so no controller artifact could be read".into()
+            }
+            Some(p) => format!(
+                "no controller artifact at {}",
+                p.join(ARTIFACT_RESOURCE).display()
+            ),
         })
     }
 }
 
 /// Packages the controller FMU of an artifact (its exact text goes into `resources/`) into
 /// `out_dir/ClusterLpv_<name>.fmu`, with the FMU runtime `runtime`.
-pub fn export(artifact_text: &str, runtime: &Path, out_dir: &Path) -> Result<(std::path::PathBuf, ControllerSpec), String> {
+pub fn export(
+    artifact_text: &str,
+    runtime: &Path,
+    out_dir: &Path,
+) -> Result<(std::path::PathBuf, ControllerSpec), String> {
     let spec = ControllerSpec::from_artifact_text(artifact_text)?;
     let path = crate::fmu::write_fmu(
         &crate::fmu::FmuContents {
             info: &spec.info,
             binary: runtime,
-            resources: vec![(ARTIFACT_RESOURCE.to_string(), artifact_text.as_bytes().to_vec())],
+            resources: vec![(
+                ARTIFACT_RESOURCE.to_string(),
+                artifact_text.as_bytes().to_vec(),
+            )],
         },
         out_dir,
     )?;

@@ -3,9 +3,9 @@
 //! work that could hide it).
 
 use crate::fmi::model::{DefaultExperiment, Variable, VariableTable};
+use crate::fmi::unload::UnloadCell;
 use crate::fmi::{Logger, Model, ModelFactory, ModelInfo, Status};
 use std::path::Path;
-use crate::fmi::unload::UnloadCell;
 
 pub const MODEL_IDENTIFIER: &str = "Feedthrough";
 
@@ -19,7 +19,12 @@ fn build_info() -> ModelInfo {
         model_name: MODEL_IDENTIFIER.into(),
         description: "y = u (diagnostic model for measuring a master's overhead)".into(),
         variables: VariableTable::new(vars).expect("feedthrough table"),
-        default_experiment: DefaultExperiment { start_time: 0.0, stop_time: 1.0, tolerance: None, step_size: 1e-3 },
+        default_experiment: DefaultExperiment {
+            start_time: 0.0,
+            stop_time: 1.0,
+            tolerance: None,
+            step_size: 1e-3,
+        },
         documentation_html: "<p>y = u, no state.</p>".into(),
         guid_salt: String::new(),
         variable_step: true,
@@ -66,7 +71,10 @@ impl Model for Feedthrough {
         if s.is_empty() {
             Ok(())
         } else {
-            Err(format!("Feedthrough has no internal state, got {} values", s.len()))
+            Err(format!(
+                "Feedthrough has no internal state, got {} values",
+                s.len()
+            ))
         }
     }
     fn clone_box(&self) -> Box<dyn Model> {
@@ -80,7 +88,16 @@ impl ModelFactory for FeedthroughFactory {
     fn name(&self) -> &str {
         MODEL_IDENTIFIER
     }
-    fn try_instantiate(&self, guid: &str, _r: Option<&Path>, _log: &Logger) -> Option<Result<Box<dyn Model>, String>> {
-        (guid == info().guid()).then(|| Ok(Box::new(Feedthrough { values: info().variables.start_values() }) as Box<dyn Model>))
+    fn try_instantiate(
+        &self,
+        guid: &str,
+        _r: Option<&Path>,
+        _log: &Logger,
+    ) -> Option<Result<Box<dyn Model>, String>> {
+        (guid == info().guid()).then(|| {
+            Ok(Box::new(Feedthrough {
+                values: info().variables.start_values(),
+            }) as Box<dyn Model>)
+        })
     }
 }

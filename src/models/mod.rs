@@ -9,5 +9,9 @@ use crate::fmi::ModelFactory;
 
 /// Every model this binary can instantiate.
 pub fn factories() -> &'static [&'static dyn ModelFactory] {
-    &[&plant::PlantFactory, &controller::ControllerFactory, &feedthrough::FeedthroughFactory]
+    &[
+        &plant::PlantFactory,
+        &controller::ControllerFactory,
+        &feedthrough::FeedthroughFactory,
+    ]
 }

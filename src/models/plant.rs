@@ -6,10 +6,10 @@
 
 use crate::cluster::{self, KinematicsError};
 use crate::fmi::model::{DefaultExperiment, Variable, VariableTable};
+use crate::fmi::unload::UnloadCell;
 use crate::fmi::{Logger, Model, ModelFactory, ModelInfo, Status};
 use crate::plant::{step_with, PlantParams, PlantState, StepCoefficients};
 use std::path::Path;
-use crate::fmi::unload::UnloadCell;
 
 pub const MODEL_IDENTIFIER: &str = "TwoRoverPlant";
 
@@ -26,10 +26,22 @@ const ROBOT: [(&str, &str, &str, &str); 6] = [
 pub const CLUSTER: [(&str, &str, &str); 6] = [
     ("xc", "m", "cluster centre x = (x1 + x2)/2"),
     ("yc", "m", "cluster centre y = (y1 + y2)/2"),
-    ("theta_c", "rad", "cluster heading atan2(y1 - y2, x1 - x2), in (-pi, pi]"),
+    (
+        "theta_c",
+        "rad",
+        "cluster heading atan2(y1 - y2, x1 - x2), in (-pi, pi]",
+    ),
     ("d", "m", "HALF the rover-to-rover distance"),
-    ("phi1", "rad", "rover 1 heading relative to the cluster, theta1 - theta_c, in (-pi, pi]"),
-    ("phi2", "rad", "rover 2 heading relative to the cluster, theta2 - theta_c, in (-pi, pi]"),
+    (
+        "phi1",
+        "rad",
+        "rover 1 heading relative to the cluster, theta1 - theta_c, in (-pi, pi]",
+    ),
+    (
+        "phi2",
+        "rad",
+        "rover 2 heading relative to the cluster, theta2 - theta_c, in (-pi, pi]",
+    ),
 ];
 
 /// Value references, resolved once from the table by name.
@@ -69,20 +81,34 @@ fn build_info() -> PlantInfo {
     ];
     let c0_start = [0.0, 0.0, 0.0, 1.0, 0.0, 0.0];
     for (k, (n, u, d)) in CLUSTER.iter().enumerate() {
-        let mut p = Variable::real_parameter(&format!("c0.{n}"), c0_start[k], Some(u), &format!("initial {d}"));
+        let mut p = Variable::real_parameter(
+            &format!("c0.{n}"),
+            c0_start[k],
+            Some(u),
+            &format!("initial {d}"),
+        );
         if *n == "d" {
             p.min = Some(cluster::D_MIN);
         }
         vars.push(p);
     }
     for (n, _, vu, d) in ROBOT {
-        vars.push(Variable::real_input(&format!("v_cmd.{n}"), 0.0, Some(vu), &format!("commanded velocity: {d} rate")));
+        vars.push(Variable::real_input(
+            &format!("v_cmd.{n}"),
+            0.0,
+            Some(vu),
+            &format!("commanded velocity: {d} rate"),
+        ));
     }
     for (n, u, _, d) in ROBOT {
         vars.push(Variable::real_output(&format!("r.{n}"), Some(u), d));
     }
     for (n, _, vu, d) in ROBOT {
-        vars.push(Variable::real_output(&format!("v.{n}"), Some(vu), &format!("{d} rate")));
+        vars.push(Variable::real_output(
+            &format!("v.{n}"),
+            Some(vu),
+            &format!("{d} rate"),
+        ));
     }
     for (n, u, d) in CLUSTER {
         vars.push(Variable::real_output(&format!("c.{n}"), Some(u), d));
@@ -184,7 +210,10 @@ impl TwoRoverPlant {
         TwoRoverPlant {
             values: info().variables.start_values(),
             params: PlantParams::default(),
-            state: PlantState { r: [0.0; 6], v: [0.0; 6] },
+            state: PlantState {
+                r: [0.0; 6],
+                v: [0.0; 6],
+            },
             coeffs: None,
             last_theta_c: 0.0,
         }
@@ -228,7 +257,10 @@ impl TwoRoverPlant {
                 ];
                 (c, Some(format!("singular formation: the rovers coincide (d = {d:e} m); theta_c held at {thc} rad")))
             }
-            Err(e) => (self.values_c(), Some(format!("cluster variables not updated: {e}"))),
+            Err(e) => (
+                self.values_c(),
+                Some(format!("cluster variables not updated: {e}")),
+            ),
         };
         for k in 0..6 {
             self.values.real[vrs.c[k]] = c[k];
@@ -302,7 +334,9 @@ impl Model for TwoRoverPlant {
         }
         let next = step_with(&self.params, &coeffs, &self.state, &u);
         if !next.r.iter().chain(next.v.iter()).all(|x| x.is_finite()) {
-            return Err(format!("the state left the finite range over a step of {h} s (inputs too large?)"));
+            return Err(format!(
+                "the state left the finite range over a step of {h} s (inputs too large?)"
+            ));
         }
         self.state = next;
         Ok(match self.write_outputs() {
@@ -324,7 +358,10 @@ impl Model for TwoRoverPlant {
 
     fn set_internal_state(&mut self, s: &[f64]) -> Result<(), String> {
         if s.len() != 13 {
-            return Err(format!("plant internal state has 13 values, got {}", s.len()));
+            return Err(format!(
+                "plant internal state has 13 values, got {}",
+                s.len()
+            ));
         }
         self.state.r.copy_from_slice(&s[0..6]);
         self.state.v.copy_from_slice(&s[6..12]);

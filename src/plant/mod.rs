@@ -116,7 +116,12 @@ pub struct StepCoefficients {
 impl StepCoefficients {
     pub fn new(params: &PlantParams, h: f64) -> Self {
         let a = params.channel_poles();
-        let mut s = StepCoefficients { h, e: [0.0; 6], g1: [0.0; 6], g2: [0.0; 6] };
+        let mut s = StepCoefficients {
+            h,
+            e: [0.0; 6],
+            g1: [0.0; 6],
+            g2: [0.0; 6],
+        };
         for k in 0..6 {
             let x = -a[k] * h;
             let (p1, p2) = phi12(x);
@@ -165,9 +170,15 @@ mod tests {
 
     #[test]
     fn validation_names_the_parameter() {
-        let p = PlantParams { k: -1.0, ..PlantParams::default() };
+        let p = PlantParams {
+            k: -1.0,
+            ..PlantParams::default()
+        };
         assert!(p.validate().unwrap_err().contains("K"));
-        let p = PlantParams { b: f64::NAN, ..PlantParams::default() };
+        let p = PlantParams {
+            b: f64::NAN,
+            ..PlantParams::default()
+        };
         assert!(p.validate().unwrap_err().contains("b ="));
     }
 }

@@ -12,15 +12,22 @@ pub fn fmu_dir() -> &'static PathBuf {
         let runtime = fmu::runtime::locate_runtime(None).unwrap_or_else(|e| {
             panic!("{e}\n(the README's test command, scripts/test.sh, builds it first)")
         });
-        let dir = std::env::temp_dir().join(format!("cluster-lpv-test-fmus-{}", std::process::id()));
+        let dir =
+            std::env::temp_dir().join(format!("cluster-lpv-test-fmus-{}", std::process::id()));
         fmu::write_fmu(
-            &fmu::FmuContents { info: cluster_lpv::models::plant::info(), binary: &runtime, resources: vec![] },
+            &fmu::FmuContents {
+                info: cluster_lpv::models::plant::info(),
+                binary: &runtime,
+                resources: vec![],
+            },
             &dir,
         )
         .expect("package TwoRoverPlant.fmu");
         for name in PRESETS {
-            let text = std::fs::read_to_string(artifact_path(name)).expect("preset artifact is committed");
-            cluster_lpv::models::controller::export(&text, &runtime, &dir).expect("export the controller FMU");
+            let text =
+                std::fs::read_to_string(artifact_path(name)).expect("preset artifact is committed");
+            cluster_lpv::models::controller::export(&text, &runtime, &dir)
+                .expect("export the controller FMU");
         }
         dir
     })
@@ -37,20 +44,38 @@ pub fn names(prefix: &str, parts: &[&str]) -> Vec<String> {
     parts.iter().map(|p| format!("{prefix}.{p}")).collect()
 }
 
-/// The preset controllers committed under controllers/.
-pub const PRESETS: [&str; 3] = ["lpv1", "lpv2", "pi"];
+/// The preset controllers committed under controllers/: the paper-window designs, the PI and
+/// the any-heading (rotating-frame) designs.
+pub const PRESETS: [&str; 5] = ["lpv1", "lpv2", "pi", "lpv1-any-heading", "lpv2-any-heading"];
+
+/// The paper-window and PI presets (scheduled on the heading, no velocity inputs).
+pub const WORLD_PRESETS: [&str; 3] = ["lpv1", "lpv2", "pi"];
+
+/// The any-heading presets.
+pub const ANY_HEADING: [&str; 2] = ["lpv1-any-heading", "lpv2-any-heading"];
 
 pub fn artifact_path(name: &str) -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("controllers").join(format!("{name}.controller.json"))
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("controllers")
+        .join(format!("{name}.controller.json"))
 }
 
-/// `ClusterLpv_<NAME>.fmu` of a preset (`lpv1`, `lpv2`, `pi`).
+/// The model identifier of a preset's FMU, `ClusterLpv_<artifact name>`.
+pub fn model_id(name: &str) -> String {
+    let text = std::fs::read_to_string(artifact_path(name)).expect("preset artifact is committed");
+    let a = cluster_lpv::lpv::artifact::Artifact::from_json(&text).expect("preset artifact parses");
+    cluster_lpv::models::controller::model_identifier(&a.name)
+}
+
+/// `ClusterLpv_<NAME>.fmu` of a preset (`lpv1`, `lpv2`, `pi`, `lpv1-any-heading`, ...).
 pub fn controller_fmu(name: &str) -> PathBuf {
-    fmu_dir().join(format!("ClusterLpv_{}.fmu", name.to_uppercase()))
+    fmu_dir().join(format!("{}.fmu", model_id(name)))
 }
 
 pub fn scenario(name: &str) -> cluster_lpv::cosim::Scenario {
-    let p = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("scenarios").join(format!("{name}.toml"));
+    let p = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("scenarios")
+        .join(format!("{name}.toml"));
     cluster_lpv::cosim::Scenario::load(&p).expect("scenario loads")
 }
 
@@ -68,8 +93,15 @@ pub struct HandLoop {
 
 impl HandLoop {
     /// Initialises both instances (from `ctrl_fmu` and `plant_fmu`).
-    pub fn new(ctrl_fmu: &cluster_lpv::cosim::Fmu, plant_fmu: &cluster_lpv::cosim::Fmu, mut ctrl: cluster_lpv::cosim::Slave, mut plant: cluster_lpv::cosim::Slave) -> Self {
-        let vr = |f: &cluster_lpv::cosim::Fmu, pre: &str, parts: &[&str]| -> Vec<u32> { names(pre, parts).iter().map(|x| f.vr(x).unwrap()).collect() };
+    pub fn new(
+        ctrl_fmu: &cluster_lpv::cosim::Fmu,
+        plant_fmu: &cluster_lpv::cosim::Fmu,
+        mut ctrl: cluster_lpv::cosim::Slave,
+        mut plant: cluster_lpv::cosim::Slave,
+    ) -> Self {
+        let vr = |f: &cluster_lpv::cosim::Fmu, pre: &str, parts: &[&str]| -> Vec<u32> {
+            names(pre, parts).iter().map(|x| f.vr(x).unwrap()).collect()
+        };
         ctrl.initialize(0.0, None).unwrap();
         plant.initialize(0.0, None).unwrap();
         HandLoop {

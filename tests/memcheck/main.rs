@@ -13,7 +13,11 @@ use common::*;
 
 fn rss_kib() -> u64 {
     let s = std::fs::read_to_string("/proc/self/statm").unwrap_or_default();
-    let pages: u64 = s.split_whitespace().nth(1).and_then(|x| x.parse().ok()).unwrap_or(0);
+    let pages: u64 = s
+        .split_whitespace()
+        .nth(1)
+        .and_then(|x| x.parse().ok())
+        .unwrap_or(0);
     pages * 4
 }
 
@@ -21,7 +25,8 @@ fn rss_kib() -> u64 {
 fn cosim() {
     let sc = scenario("paper");
     for name in PRESETS {
-        let r = master::simulate(&[controller_fmu(name), plant_fmu()], &sc, None).expect("co-simulation");
+        let r = master::simulate(&[controller_fmu(name), plant_fmu()], &sc, None)
+            .expect("co-simulation");
         assert_eq!(r.trace.rows(), sc.n_steps() + 1);
     }
     println!("cosim: 3 paper co-simulations done");
@@ -38,7 +43,9 @@ fn cycles() {
         }
         // refused instantiations (wrong GUID) must not leak either
         for _ in 0..100 {
-            assert!(fmu.instantiate_with("bad", "{00000000-0000-0000-0000-000000000000}", None, false).is_err());
+            assert!(fmu
+                .instantiate_with("bad", "{00000000-0000-0000-0000-000000000000}", None, false)
+                .is_err());
         }
     }
     println!("cycles: 3 x 1000 instantiate/free");
@@ -73,11 +80,26 @@ fn states() {
 fn growth() {
     let ctrl = Fmu::load(&controller_fmu("lpv2")).unwrap();
     let plant = Fmu::load(&plant_fmu()).unwrap();
-    let mut l = HandLoop::new(&ctrl, &plant, ctrl.instantiate("c", false).unwrap(), plant.instantiate("p", false).unwrap());
+    let mut l = HandLoop::new(
+        &ctrl,
+        &plant,
+        ctrl.instantiate("c", false).unwrap(),
+        plant.instantiate("p", false).unwrap(),
+    );
     let mut samples = Vec::new();
     for k in 0..1_000_000u64 {
         let on = (k / 5000) % 2 == 1;
-        l.step(k as f64 * 1e-3, &[0.0, 0.0, if on { 1.2 } else { 0.1 }, if on { 4.0 } else { 2.0 }, 0.0, 0.0]);
+        l.step(
+            k as f64 * 1e-3,
+            &[
+                0.0,
+                0.0,
+                if on { 1.2 } else { 0.1 },
+                if on { 4.0 } else { 2.0 },
+                0.0,
+                0.0,
+            ],
+        );
         let _ = l.ctrl.take_log();
         if (k + 1) % 100_000 == 0 {
             samples.push(rss_kib());
@@ -86,12 +108,18 @@ fn growth() {
     println!("growth: RSS every 100,000 steps (KiB): {samples:?}");
     let growth = samples.last().unwrap().saturating_sub(samples[0]);
     // a leak of even 8 bytes per step would show as 7 MB here
-    assert!(growth < 512, "resident memory grew by {growth} KiB from 10^5 to 10^6 steps");
+    assert!(
+        growth < 512,
+        "resident memory grew by {growth} KiB from 10^5 to 10^6 steps"
+    );
 }
 
 fn main() {
     // `cargo test` passes harness flags; take the first argument that is a workload name.
-    let what = std::env::args().skip(1).find(|a| ["all", "cosim", "cycles", "states", "growth"].contains(&a.as_str())).unwrap_or_else(|| "growth".into());
+    let what = std::env::args()
+        .skip(1)
+        .find(|a| ["all", "cosim", "cycles", "states", "growth"].contains(&a.as_str()))
+        .unwrap_or_else(|| "growth".into());
     match what.as_str() {
         "cosim" => cosim(),
         "cycles" => cycles(),

@@ -21,7 +21,12 @@ fn bar(label: &str, quiet: bool) -> ProgressBar {
 }
 
 /// Runs one co-simulation; returns the result and the wall time (s).
-pub fn run_one(fmus: &[PathBuf], scenario: &Scenario, label: &str, quiet: bool) -> Result<(master::RunResult, f64), String> {
+pub fn run_one(
+    fmus: &[PathBuf],
+    scenario: &Scenario,
+    label: &str,
+    quiet: bool,
+) -> Result<(master::RunResult, f64), String> {
     let pb = bar(label, quiet);
     let start = Instant::now();
     let mut cb = |k: usize, n: usize| {
@@ -38,7 +43,10 @@ pub fn run_one(fmus: &[PathBuf], scenario: &Scenario, label: &str, quiet: bool) 
 fn print_messages(label: &str, r: &master::RunResult) {
     let n = r.messages.len();
     for m in r.messages.iter().take(5) {
-        eprintln!("  [{label}] t = {:.3} {} (status {}): {}", m.time, m.fmu, m.status, m.message);
+        eprintln!(
+            "  [{label}] t = {:.3} {} (status {}): {}",
+            m.time, m.fmu, m.status, m.message
+        );
     }
     if n > 5 {
         eprintln!("  [{label}] ... {} more messages", n - 5);
@@ -73,7 +81,13 @@ pub fn cosim(fmus: &[PathBuf], scenario: &Path, out: &Path, quiet: bool) -> Resu
 
 /// The paper's comparison: each controller FMU of `dist` with the plant, one trace each, and
 /// the summary table (printed and written to `out/summary.txt`).
-pub fn paper(dist: &Path, controllers: &[String], scenario: &Path, out: &Path, quiet: bool) -> Result<(), String> {
+pub fn paper(
+    dist: &Path,
+    controllers: &[String],
+    scenario: &Path,
+    out: &Path,
+    quiet: bool,
+) -> Result<(), String> {
     let sc = Scenario::load(scenario)?;
     std::fs::create_dir_all(out).map_err(|e| format!("{}: {e}", out.display()))?;
     let plant = dist.join("TwoRoverPlant.fmu");
@@ -82,12 +96,19 @@ pub fn paper(dist: &Path, controllers: &[String], scenario: &Path, out: &Path, q
     for c in controllers {
         let fmu = dist.join(format!("ClusterLpv_{c}.fmu"));
         if !fmu.is_file() {
-            return Err(format!("{} not found (build it with `cluster-lpv build-fmus --controller ...`)", fmu.display()));
+            return Err(format!(
+                "{} not found (build it with `cluster-lpv build-fmus --controller ...`)",
+                fmu.display()
+            ));
         }
         let (r, wall) = run_one(&[fmu, plant.clone()], &sc, c, quiet)?;
         let csv = out.join(format!("{}_{}.csv", sc.name, c.to_lowercase()));
         r.trace.write_csv(&csv)?;
-        println!("{c:>5}: {} steps in {wall:.3} s wall -> {}", sc.n_steps(), csv.display());
+        println!(
+            "{c:>5}: {} steps in {wall:.3} s wall -> {}",
+            sc.n_steps(),
+            csv.display()
+        );
         print_messages(c, &r);
         runs.push((c.clone(), metrics::scenario_metrics(&r.trace, &sc)?));
         walls.push(wall);
@@ -99,7 +120,11 @@ pub fn paper(dist: &Path, controllers: &[String], scenario: &Path, out: &Path, q
         metrics::SETTLING_BAND * 100.0
     );
     let summary = out.join(format!("{}_summary.txt", sc.name));
-    std::fs::write(&summary, format!("{}: {}\n{table}", sc.name, sc.description)).map_err(|e| format!("{}: {e}", summary.display()))?;
+    std::fs::write(
+        &summary,
+        format!("{}: {}\n{table}", sc.name, sc.description),
+    )
+    .map_err(|e| format!("{}: {e}", summary.display()))?;
     println!("wrote {}", summary.display());
     Ok(())
 }

@@ -11,7 +11,11 @@ mod cosim;
 mod synth;
 
 #[derive(Parser)]
-#[command(name = "cluster-lpv", version, about = "Cluster-space LPV formation control as FMI 2.0 co-simulation FMUs")]
+#[command(
+    name = "cluster-lpv",
+    version,
+    about = "Cluster-space LPV formation control as FMI 2.0 co-simulation FMUs"
+)]
 struct Cli {
     #[command(subcommand)]
     command: Command,
@@ -124,12 +128,17 @@ fn read_text(p: &Path) -> Result<String, String> {
 
 fn report(path: &Path, guid: &str) {
     let size = std::fs::metadata(path).map(|m| m.len()).unwrap_or(0);
-    println!("wrote {} ({:.1} KiB, GUID {guid})", path.display(), size as f64 / 1024.0);
+    println!(
+        "wrote {} ({:.1} KiB, GUID {guid})",
+        path.display(),
+        size as f64 / 1024.0
+    );
 }
 
 fn export(artifact: &Path, runtime: &Path, out: &Path) -> Result<(), String> {
     let text = read_text(artifact)?;
-    let (path, spec) = models::controller::export(&text, runtime, out).map_err(|e| format!("{}: {e}", artifact.display()))?;
+    let (path, spec) = models::controller::export(&text, runtime, out)
+        .map_err(|e| format!("{}: {e}", artifact.display()))?;
     report(&path, &spec.info.guid());
     Ok(())
 }
@@ -152,17 +161,27 @@ fn cross_check(out: &Path, dist: &Path, refs: &Path) -> Result<(), String> {
     let base = out.join("fmus/2.0/cs/linux64/cluster-lpv").join(version);
     let io = |p: &Path, e: std::io::Error| format!("{}: {e}", p.display());
     let mut n = 0;
-    for model in ["TwoRoverPlant", "ClusterLpv_LPV1", "ClusterLpv_LPV2", "ClusterLpv_PI"] {
+    for model in [
+        "TwoRoverPlant",
+        "ClusterLpv_LPV1",
+        "ClusterLpv_LPV2",
+        "ClusterLpv_PI",
+    ] {
         let dir = base.join(model);
         std::fs::create_dir_all(&dir).map_err(|e| io(&dir, e))?;
         let fmu = dist.join(format!("{model}.fmu"));
-        std::fs::copy(&fmu, dir.join(format!("{model}.fmu"))).map_err(|e| format!("{} (build the FMUs first): {e}", fmu.display()))?;
+        std::fs::copy(&fmu, dir.join(format!("{model}.fmu")))
+            .map_err(|e| format!("{} (build the FMUs first): {e}", fmu.display()))?;
         for suffix in ["_in.csv", "_ref.csv"] {
             let src = refs.join(format!("{model}{suffix}"));
             std::fs::copy(&src, dir.join(format!("{model}{suffix}"))).map_err(|e| io(&src, e))?;
         }
         let opt = dir.join(format!("{model}_ref.opt"));
-        std::fs::write(&opt, "StepSize,0.001\nStartTime,0\nStopTime,10\nRelTol,0.0001\n").map_err(|e| io(&opt, e))?;
+        std::fs::write(
+            &opt,
+            "StepSize,0.001\nStartTime,0\nStopTime,10\nRelTol,0.0001\n",
+        )
+        .map_err(|e| io(&opt, e))?;
         let readme = dir.join("ReadMe.md");
         std::fs::write(
             &readme,
@@ -187,14 +206,33 @@ fn cross_check(out: &Path, dist: &Path, refs: &Path) -> Result<(), String> {
 
 fn run(cli: Cli) -> Result<(), String> {
     match cli.command {
-        Command::BuildFmus { out, controller, feedthrough, runtime } => {
+        Command::BuildFmus {
+            out,
+            controller,
+            feedthrough,
+            runtime,
+        } => {
             let runtime = fmu::runtime::locate_runtime(runtime.as_deref())?;
             let info = models::plant::info();
-            let path = fmu::write_fmu(&fmu::FmuContents { info, binary: &runtime, resources: vec![] }, &out)?;
+            let path = fmu::write_fmu(
+                &fmu::FmuContents {
+                    info,
+                    binary: &runtime,
+                    resources: vec![],
+                },
+                &out,
+            )?;
             report(&path, &info.guid());
             if feedthrough {
                 let info = models::feedthrough::info();
-                let path = fmu::write_fmu(&fmu::FmuContents { info, binary: &runtime, resources: vec![] }, &out)?;
+                let path = fmu::write_fmu(
+                    &fmu::FmuContents {
+                        info,
+                        binary: &runtime,
+                        resources: vec![],
+                    },
+                    &out,
+                )?;
                 report(&path, &info.guid());
             }
             for c in &controller {
@@ -202,18 +240,38 @@ fn run(cli: Cli) -> Result<(), String> {
             }
             Ok(())
         }
-        Command::Export { controller, out, runtime } => {
+        Command::Export {
+            controller,
+            out,
+            runtime,
+        } => {
             let runtime = fmu::runtime::locate_runtime(runtime.as_deref())?;
             export(&controller, &runtime, &out)
         }
-        Command::Synth { design, out, reuse, quick } => synth::run(&design, &out, reuse, quick),
-        Command::Cosim { fmus, scenario, out, quiet } => {
+        Command::Synth {
+            design,
+            out,
+            reuse,
+            quick,
+        } => synth::run(&design, &out, reuse, quick),
+        Command::Cosim {
+            fmus,
+            scenario,
+            out,
+            quiet,
+        } => {
             if let Some(dir) = out.parent().filter(|d| !d.as_os_str().is_empty()) {
                 std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
             }
             cosim::cosim(&fmus, &scenario, &out, quiet)
         }
-        Command::Paper { dist, controllers, scenario, out, quiet } => cosim::paper(&dist, &controllers, &scenario, &out, quiet),
+        Command::Paper {
+            dist,
+            controllers,
+            scenario,
+            out,
+            quiet,
+        } => cosim::paper(&dist, &controllers, &scenario, &out, quiet),
         Command::CrossCheck { out, dist, refs } => cross_check(&out, &dist, &refs),
         Command::ModelDescriptions { out, controllers } => {
             std::fs::create_dir_all(&out).map_err(|e| format!("{}: {e}", out.display()))?;
@@ -225,7 +283,8 @@ fn run(cli: Cli) -> Result<(), String> {
             }
             for info in &infos {
                 let p = out.join(format!("{}.xml", info.model_identifier));
-                std::fs::write(&p, fmu::model_description_xml(info)).map_err(|e| format!("{}: {e}", p.display()))?;
+                std::fs::write(&p, fmu::model_description_xml(info))
+                    .map_err(|e| format!("{}: {e}", p.display()))?;
                 println!("wrote {}", p.display());
             }
             Ok(())

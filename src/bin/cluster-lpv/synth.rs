@@ -1,6 +1,8 @@
 //! `cluster-lpv synth`: design file -> verified controller artifact, with progress and summary.
 
-use cluster_lpv::lpv::artifact::{self, Artifact, ControllerData, LpvData, PairData, PiData, SchedulingBox, VerificationSummary};
+use cluster_lpv::lpv::artifact::{
+    self, Artifact, ControllerData, LpvData, PairData, PiData, SchedulingBox, VerificationSummary,
+};
 use cluster_lpv::lpv::design::{self, Design};
 use cluster_lpv::lpv::synth::{self, Progress, SynthOptions};
 use cluster_lpv::lpv::verify;
@@ -16,20 +18,33 @@ fn peak_rss_mib() -> Option<f64> {
 }
 
 pub fn run(design_path: &Path, out: &Path, reuse: bool, quick: bool) -> Result<(), String> {
-    let text = std::fs::read_to_string(design_path).map_err(|e| format!("cannot read {}: {e}", design_path.display()))?;
+    let text = std::fs::read_to_string(design_path)
+        .map_err(|e| format!("cannot read {}: {e}", design_path.display()))?;
     let design = design::parse(&text, &design_path.display().to_string())?;
     if reuse {
         if let Ok(old) = std::fs::read_to_string(out) {
             if let Ok(a) = Artifact::from_json(&old) {
                 if a.design_hash == design.hash() {
-                    println!("{}: up to date with {} (design hash {}), reused", out.display(), design_path.display(), &a.design_hash[..12]);
+                    println!(
+                        "{}: up to date with {} (design hash {}), reused",
+                        out.display(),
+                        design_path.display(),
+                        &a.design_hash[..12]
+                    );
                     return Ok(());
                 }
             }
         }
     }
     let artifact = match design {
-        Design::Pi { name, description, kp, ki, tuning, hash } => Artifact {
+        Design::Pi {
+            name,
+            description,
+            kp,
+            ki,
+            tuning,
+            hash,
+        } => Artifact {
             format: artifact::FORMAT.into(),
             version: artifact::VERSION,
             name,
@@ -37,16 +52,22 @@ pub fn run(design_path: &Path, out: &Path, reuse: bool, quick: bool) -> Result<(
             design_hash: hash,
             controller: ControllerData::Pi(PiData { kp, ki, tuning }),
         },
-        Design::Lpv { name, description, model, grid, options, hash } => {
-            synth_lpv(&name, &description, &model, &grid, &options, &hash, quick)?
-        }
+        Design::Lpv {
+            name,
+            description,
+            model,
+            grid,
+            options,
+            hash,
+        } => synth_lpv(&name, &description, &model, &grid, &options, &hash, quick)?,
     };
     if let Some(dir) = out.parent() {
         if !dir.as_os_str().is_empty() {
             std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
         }
     }
-    std::fs::write(out, artifact.to_json()).map_err(|e| format!("cannot write {}: {e}", out.display()))?;
+    std::fs::write(out, artifact.to_json())
+        .map_err(|e| format!("cannot write {}: {e}", out.display()))?;
     println!("wrote {}", out.display());
     Ok(())
 }
@@ -61,7 +82,9 @@ fn synth_lpv(
     hash: &str,
     quick: bool,
 ) -> Result<Artifact, String> {
-    let reg = model.regularity(grid.d[0], grid.theta_c[0]).map_err(|e| e.to_string())?;
+    let reg = model
+        .regularity(grid.d[0], grid.theta_c[0])
+        .map_err(|e| e.to_string())?;
     println!("== {name}: {description}");
     println!(
         "   regularity: D12 full column rank {}, D21 full row rank {}, D11 = 0 {}, integrators stabilisable {} / detectable {} (PBH at s = 0); rho enters {}",
@@ -75,8 +98,15 @@ fn synth_lpv(
     bar.set_style(ProgressStyle::with_template("   {spinner} [{elapsed_precise}] {msg}").unwrap());
     bar.enable_steady_tick(std::time::Duration::from_millis(120));
     let res = synth::synthesize(model, grid, options, &mut |p| match p {
-        Progress::Solving { phase, round, active, total } => {
-            bar.set_message(format!("{phase}: round {round}, LMIs of {active} of {total} grid points"));
+        Progress::Solving {
+            phase,
+            round,
+            active,
+            total,
+        } => {
+            bar.set_message(format!(
+                "{phase}: round {round}, LMIs of {active} of {total} grid points"
+            ));
         }
         Progress::Solved(r) => {
             bar.println(format!(
@@ -99,29 +129,51 @@ fn synth_lpv(
         pairs: res
             .subs
             .iter()
-            .map(|s| PairData { subsystem: s.subsystem, n: s.r.nrows(), r: artifact::row_major(&s.r), s: artifact::row_major(&s.s), gamma_opt: s.gamma_opt })
+            .map(|s| PairData {
+                subsystem: s.subsystem,
+                n: s.r.nrows(),
+                r: artifact::row_major(&s.r),
+                s: artifact::row_major(&s.s),
+                gamma_opt: s.gamma_opt,
+            })
             .collect(),
         grid: grid.clone(),
         state_scaling: cluster_lpv::lpv::plant::STATE_SCALING,
         scheduling_box: {
             let (d0, d1) = grid.d_range();
             let (t0, t1) = grid.theta_range();
-            SchedulingBox { d_min: d0, d_max: d1, theta_c_min: t0, theta_c_max: t1 }
+            SchedulingBox {
+                d_min: d0,
+                d_max: d1,
+                theta_c_min: t0,
+                theta_c_max: t1,
+            }
         },
         verification: None,
     };
     let mut k = lpv.controller()?;
     // Verification: the design grid and a grid 3x denser in each parameter.
-    let check = |k: &mut cluster_lpv::lpv::controller::LpvController, g: &cluster_lpv::lpv::grid::Grid, what: &str| {
+    let check = |k: &mut cluster_lpv::lpv::controller::LpvController,
+                 g: &cluster_lpv::lpv::grid::Grid,
+                 what: &str| {
         let pb = ProgressBar::new(g.len() as u64);
-        pb.set_style(ProgressStyle::with_template(&format!("   verify {what} {{bar:30}} {{pos}}/{{len}} points")).unwrap());
+        pb.set_style(
+            ProgressStyle::with_template(&format!(
+                "   verify {what} {{bar:30}} {{pos}}/{{len}} points"
+            ))
+            .unwrap(),
+        );
         let r = verify::check_grid(k, g, &mut |i, _| pb.set_position(i as u64));
         pb.finish_and_clear();
         r
     };
     let on_grid = check(&mut k, grid, "design grid")?;
     let dense = grid.denser(3);
-    let off_grid = if quick { None } else { Some(check(&mut k, &dense, "check grid")?) };
+    let off_grid = if quick {
+        None
+    } else {
+        Some(check(&mut k, &dense, "check grid")?)
+    };
     let worst = off_grid.as_ref().unwrap_or(&on_grid);
     let summary = VerificationSummary {
         design_grid_points: on_grid.points,
@@ -130,20 +182,52 @@ fn synth_lpv(
         check_worst_eq27: worst.worst_eq27.eq27_max_eig,
         check_worst_at: (worst.worst_eq27.point.d, worst.worst_eq27.point.theta_c),
         all_stable: on_grid.all_stable && off_grid.as_ref().map(|g| g.all_stable).unwrap_or(true),
-        all_hinf_below_gamma: on_grid.all_hinf_below_gamma && off_grid.as_ref().map(|g| g.all_hinf_below_gamma).unwrap_or(true),
+        all_hinf_below_gamma: on_grid.all_hinf_below_gamma
+            && off_grid
+                .as_ref()
+                .map(|g| g.all_hinf_below_gamma)
+                .unwrap_or(true),
         hinf_at_worst: worst.hinf_at_worst,
+        world_frame: None,
     };
+    let mut summary = summary;
+    if model.frame == cluster_lpv::lpv::plant::Frame::Rotating && !quick {
+        let (w0, w1) = grid.theta_range();
+        let omegas: Vec<f64> = (0..5).map(|i| w0 + (w1 - w0) * i as f64 / 4.0).collect();
+        let bar = ProgressBar::new_spinner();
+        bar.set_message(format!(
+            "verify in the world frame: {WORLD_HEADINGS} headings x {} d x {} omega",
+            dense.d.len(),
+            omegas.len()
+        ));
+        bar.enable_steady_tick(std::time::Duration::from_millis(120));
+        let w = verify::check_world_frame(&mut k, WORLD_HEADINGS, &dense.d, &omegas)?;
+        bar.finish_and_clear();
+        summary.world_frame = Some(w);
+    }
     let total = t0.elapsed().as_secs_f64();
     println!("   -------------------------------------------------------------------------------");
     println!("   gamma_opt              {:.6}   (minimum over constant Lyapunov pairs with R, S <= {} I)", res.gamma_opt, options.beta);
     for s in &res.subs {
-        println!("     {:<8} subsystem   {:.6}   ({} grid points, {} posed in the final solve)", format!("{:?}", s.subsystem), s.gamma_opt, s.points, s.active.len());
+        println!(
+            "     {:<8} subsystem   {:.6}   ({} grid points, {} posed in the final solve)",
+            format!("{:?}", s.subsystem),
+            s.gamma_opt,
+            s.points,
+            s.active.len()
+        );
     }
-    println!("   gamma (controller)     {:.6}   (back-off {} x gamma_opt)", res.gamma, options.backoff);
+    println!(
+        "   gamma (controller)     {:.6}   (back-off {} x gamma_opt)",
+        res.gamma, options.backoff
+    );
     println!("   synthesis LMIs         worst eigenvalue over all {} grid points {:+.3e}; coupling min eig {:.3e}", grid.len(), res.worst_synthesis_eig, res.coupling_min_eig);
     println!(
         "   eq. (27), design grid  worst eigenvalue {:+.3e} at d = {:.3} m, {} ({} points)",
-        on_grid.worst_eq27.eq27_max_eig, on_grid.worst_eq27.point.d, second(model, on_grid.worst_eq27.point.theta_c), on_grid.points
+        on_grid.worst_eq27.eq27_max_eig,
+        on_grid.worst_eq27.point.d,
+        second(model, on_grid.worst_eq27.point.theta_c),
+        on_grid.points
     );
     if let Some(g) = &off_grid {
         println!(
@@ -158,11 +242,36 @@ fn synth_lpv(
         summary.all_hinf_below_gamma,
         summary.hinf_at_worst.map(|h| format!("{h:.6}")).unwrap_or("n/a".into())
     );
+    if let Some(w) = &summary.world_frame {
+        println!(
+            "   world frame            {} headings x {} d x {} omega: eq. (27) with P(theta_c) worst {:+.3e} at theta_c = {:.1} deg, d = {:.3} m, omega = {:+.2} rad/s (Jacobi-scaled {:+.3e}); frozen loops (omega = 0) max Re lambda {:+.3e}, ||T_zw|| < gamma: {}",
+            w.headings, w.d_values, w.omega_values, w.worst_eq27, w.worst_at.0.to_degrees(), w.worst_at.1, w.worst_at.2, w.worst_eq27_scaled, w.max_spectral_abscissa, w.all_hinf_below_gamma
+        );
+    }
     println!("   time                   synthesis {synth_time:.2} s, total {total:.2} s, peak memory {:.0} MiB", peak_rss_mib().unwrap_or(f64::NAN));
     println!("   -------------------------------------------------------------------------------");
-    if !(on_grid.passed() && off_grid.as_ref().map(|g| g.passed()).unwrap_or(true)) {
-        let fails: Vec<String> = on_grid.failures.iter().chain(off_grid.iter().flat_map(|g| g.failures.iter())).take(5).map(|p| format!("(d = {:.3}, {})", p.d, second(model, p.theta_c))).collect();
-        return Err(format!("verification FAILED at {}: the controller is not written", fails.join(", ")));
+    if !(on_grid.passed()
+        && off_grid.as_ref().map(|g| g.passed()).unwrap_or(true)
+        && summary
+            .world_frame
+            .as_ref()
+            .map(|w| w.passed())
+            .unwrap_or(true))
+    {
+        if on_grid.passed() && off_grid.as_ref().map(|g| g.passed()).unwrap_or(true) {
+            return Err("verification FAILED in the world frame (see the line above): the controller is not written".into());
+        }
+        let fails: Vec<String> = on_grid
+            .failures
+            .iter()
+            .chain(off_grid.iter().flat_map(|g| g.failures.iter()))
+            .take(5)
+            .map(|p| format!("(d = {:.3}, {})", p.d, second(model, p.theta_c)))
+            .collect();
+        return Err(format!(
+            "verification FAILED at {}: the controller is not written",
+            fails.join(", ")
+        ));
     }
     Ok(Artifact {
         format: artifact::FORMAT.into(),
@@ -170,9 +279,15 @@ fn synth_lpv(
         name: name.to_string(),
         description: description.to_string(),
         design_hash: hash.to_string(),
-        controller: ControllerData::Lpv(LpvData { verification: Some(summary), ..lpv }),
+        controller: ControllerData::Lpv(LpvData {
+            verification: Some(summary),
+            ..lpv
+        }),
     })
 }
+
+/// Headings of the world-frame check of a rotating-frame design (5 degrees apart).
+const WORLD_HEADINGS: usize = 72;
 
 /// The grid's second scheduling coordinate, in words: the heading (world frame) or the heading
 /// rate (rotating frame).
