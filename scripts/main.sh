@@ -1,16 +1,18 @@
 #!/usr/bin/env bash
-# The README's main command: installs what it needs; synthesises the paper's controllers
-# (reusing the committed artifacts in controllers/ whose design hash matches); shows that the
-# paper's own heading grid is infeasible; exports the four FMUs into dist/; runs LPV1 vs PI and
-# LPV2 vs PI natively over the paper's scenario; writes traces, the summary table and the
-# paper's Figs. 3-8 into out/.
+# The README's main command: installs what it needs; synthesises the controllers (the
+# any-heading designs, the paper's LPV1/LPV2 and PI; reusing the committed artifacts in
+# controllers/ whose design hash matches); shows that the paper's own heading grid is
+# infeasible; exports the six FMUs into dist/; runs every controller with the plant natively
+# over the paper's scenario and the turning scenario; writes traces, the summary tables, the
+# paper's Figs. 3-8 (paper-window and any-heading designs) and the turning figure into out/;
+# then the paper's comparison again through fmpy into out/fmpy/.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
 echo "== cargo build (cluster-lpv tool)"
 cargo build --release --bins
 mkdir -p out
-for d in lpv1 lpv2 pi; do
+for d in lpv1-any-heading lpv2-any-heading lpv1 lpv2 pi; do
   ./target/release/cluster-lpv synth --design "designs/$d.toml" --out "controllers/$d.controller.json" --reuse
 done
 echo "== the paper's literal grid (-180..180 deg) must be reported infeasible:"
@@ -21,9 +23,12 @@ fi
 bash scripts/build.sh
 echo "== validate the FMUs with fmpy"
 CLUSTER_LPV_DIST="$PWD/dist" .venv/bin/cluster-lpv-harness info
-echo "== the paper's scenario, natively: LPV1, LPV2 and the PI, each with the plant"
+echo "== the paper's scenario, natively: each controller with the plant"
 ./target/release/cluster-lpv paper --dist dist --scenario scenarios/paper.toml --out out
-echo "== figures (the paper's Figs. 3-8)"
+echo "== the turning scenario (2.5 turns), natively: the paper-window designs leave their window"
+./target/release/cluster-lpv paper --dist dist --scenario scenarios/turning.toml --out out --quiet
+echo "== figures (the paper's Figs. 3-8, paper-window and any-heading; the turning figure)"
 .venv/bin/cluster-lpv-harness figures --traces out --out out
+.venv/bin/cluster-lpv-harness figures --traces out --scenario turning --out out
 echo "== the same comparison through fmpy (Python master), into out/fmpy/"
 CLUSTER_LPV_DIST="$PWD/dist" .venv/bin/cluster-lpv-harness paper --out out/fmpy --quiet

@@ -4,7 +4,8 @@
 - ``cosim``: co-simulate any FMI 2.0 CS FMUs over a scenario file through fmpy, write the CSV;
 - ``paper``: the paper's comparison through fmpy (LPV1 vs PI, LPV2 vs PI): traces, the
   step-response table and Figs. 3-8;
-- ``figures``: Figs. 3-8 from existing traces (e.g. the native master's).
+- ``figures``: Figs. 3-8 from existing traces (e.g. the native master's), for the paper-window
+  and the any-heading designs; with ``--scenario turning``, the turning figure.
 """
 
 from __future__ import annotations
@@ -62,11 +63,23 @@ def _paper(args) -> int:
     table = format_table(rows)
     print(f"\n{sc.name}: {sc.description}\n{table}")
     (out / f"{sc.name}_summary_fmpy.txt").write_text(f"{sc.name}: {sc.description}\n{table}")
+    _draw(traces, sc.name, out)
+    return 0
+
+
+DEFAULT_CONTROLLERS = "LPV1_any_heading,LPV2_any_heading,LPV1,LPV2,PI"
+
+
+def _draw(traces, scenario_name: str, out) -> None:
+    from .figures import paper_figures, turning_figure
+
+    if scenario_name == "turning":
+        print(f"wrote {turning_figure(traces, out)}")
+        return
     pairs = [(c, "PI") for c in traces if c != "PI" and "PI" in traces]
     if pairs:
         for p in paper_figures(traces, out, pairs=pairs):
             print(f"wrote {p}")
-    return 0
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -80,13 +93,14 @@ def main(argv: list[str] | None = None) -> int:
     co.add_argument("--quiet", action="store_true", help="no progress bar")
     pa = sub.add_parser("paper", help="the paper's comparison through fmpy: traces, table, Figs. 3-8")
     pa.add_argument("--scenario", default=str(REPO / "scenarios/paper.toml"))
-    pa.add_argument("--controllers", default="LPV1,LPV2,PI")
+    pa.add_argument("--controllers", default=DEFAULT_CONTROLLERS)
     pa.add_argument("--out", default="out")
     pa.add_argument("--quiet", action="store_true")
     fig = sub.add_parser("figures", help="draw the paper's Figs. 3-8 from traces <scenario>_<controller>.csv")
     fig.add_argument("--traces", default="out", help="folder with the trace CSVs (default: out)")
     fig.add_argument("--scenario", default="paper", help="scenario name, the traces' file prefix (default: paper)")
     fig.add_argument("--out", default="out", help="folder for the PNGs (default: out)")
+    fig.add_argument("--controllers", default=DEFAULT_CONTROLLERS, help="controllers whose traces to draw, if present")
     args = parser.parse_args(argv)
     try:
         if args.command == "info":
@@ -107,12 +121,13 @@ def main(argv: list[str] | None = None) -> int:
         if args.command == "paper":
             return _paper(args)
         if args.command == "figures":
-            from .figures import paper_figures
             from .traces import read_trace
 
-            traces = {n: read_trace(Path(args.traces) / f"{args.scenario}_{n.lower()}.csv") for n in ["LPV1", "LPV2", "PI"]}
-            for p in paper_figures(traces, args.out):
-                print(f"wrote {p}")
+            files = {n: Path(args.traces) / f"{args.scenario}_{n.lower()}.csv" for n in args.controllers.split(",")}
+            traces = {n: read_trace(f) for n, f in files.items() if f.is_file()}
+            if not traces:
+                raise FileNotFoundError(f"no traces {args.scenario}_<controller>.csv in {args.traces}")
+            _draw(traces, args.scenario, args.out)
             return 0
     except (FileNotFoundError, ValueError, RuntimeError, KeyError) as e:
         print(f"error: {e}", file=sys.stderr)

@@ -90,8 +90,9 @@ def scenario_metrics(trace: np.ndarray, sc: Scenario) -> list[StepMetrics]:
 
 def format_table(runs: list[tuple[str, list[StepMetrics]]]) -> str:
     """The same one-screen table as `cluster-lpv paper`."""
+    w = max([8] + [len(n) for n, _ in runs])
     lines = [
-        f"{'ctrl':<8} {'step':<14} {'t (s)':>6} {'from -> to':>15} {'rise (s)':>9} {'overshoot':>10} {'settle (s)':>10} {'end error':>11} {'peak |v_cmd|':>11}"
+        f"{'ctrl':<{w}} {'step':<14} {'t (s)':>6} {'from -> to':>15} {'rise (s)':>9} {'overshoot':>10} {'settle (s)':>10} {'end error':>11} {'peak |v_cmd|':>11}"
     ]
     opt = lambda x, p: "-" if x is None else f"{x:.{p}f}"
     for name, ms in runs:
@@ -100,7 +101,7 @@ def format_table(runs: list[tuple[str, list[StepMetrics]]]) -> str:
             f, to, e = (np.degrees(m.start), np.degrees(m.target), np.degrees(m.final_error)) if deg else (m.start, m.target, m.final_error)
             unit = "deg" if deg else "m"
             lines.append(
-                f"{name:<8} {m.signal:<14} {m.t_step:>6.2f} {f'{f:.0f} -> {to:.0f}':>11} {unit:<3} {opt(m.rise_time, 3):>9} "
+                f"{name:<{w}} {m.signal:<14} {m.t_step:>6.2f} {f'{f:.0f} -> {to:.0f}':>11} {unit:<3} {opt(m.rise_time, 3):>9} "
                 f"{m.overshoot_pct:>9.1f}% {opt(m.settling_time, 2):>10} {e:>7.3f} {unit:<3} {opt(m.peak_v_cmd, 3):>11}"
             )
     return "\n".join(lines) + "\n"

@@ -8,7 +8,7 @@ from __future__ import annotations
 import numpy as np
 from scipy.integrate import solve_ivp
 
-from .controller import Lpv, Pi
+from .controller import CLUSTER_PAIRS, Lpv, Pi, turn
 from .kinematics import ANGLE, forward, inverse, jacobian, wrap
 
 CLUSTER = ["xc", "yc", "theta_c", "d", "phi1", "phi2"]
@@ -21,23 +21,34 @@ def cluster_error(cref, c):
     return np.where(ANGLE, wrap(e), e)
 
 
-def command(ctrl, c, e, xk):
-    """(v_cmd, v_cmd_cluster, rho) of the controller at the measured c, error e and state xk."""
-    d, th = ctrl.schedule(c[3], c[2])
-    J = jacobian(d, th)
+ROBOT_PAIRS = [(0, 1), (3, 4)]  # each rover's planar command
+
+
+def command(ctrl, c, e, xk, v=None):
+    """(v_cmd, v_cmd_cluster, rho) of the controller at the measured c, error e, state xk and
+    (rotating designs) robot velocities v."""
+    rho = ctrl.schedule(c[3], c[2], v)
+    # the Jacobian at the heading in use: the scheduled one, or the measured one when rotating
+    J = jacobian(rho[0], c[2] if ctrl.rotating else rho[1])
     if isinstance(ctrl, Lpv):
-        _, _, CK = ctrl.matrices(d, th)
-        v = CK @ xk
+        _, _, CK = ctrl.matrices(*rho)
+        u = CK @ xk
+        if ctrl.rotating:
+            u = turn(u, ROBOT_PAIRS, c[2])
     else:
-        v = np.linalg.solve(J, ctrl.kp * e + ctrl.ki * xk)
-    return v, J @ v, (d, th)
+        u = np.linalg.solve(J, ctrl.kp * e + ctrl.ki * xk)
+    return u, J @ u, rho
 
 
-def controller_derivative(ctrl, c, e, xk):
+def controller_input(ctrl, c, e):
+    """The error the controller's state equation takes: turned into the rotating frame."""
+    return turn(e, CLUSTER_PAIRS, -c[2]) if ctrl.rotating else e
+
+
+def controller_derivative(ctrl, c, e, xk, v=None):
     if isinstance(ctrl, Lpv):
-        d, th = ctrl.schedule(c[3], c[2])
-        AK, BK, _ = ctrl.matrices(d, th)
-        return AK @ xk + BK @ e
+        AK, BK, _ = ctrl.matrices(*ctrl.schedule(c[3], c[2], v))
+        return AK @ xk + BK @ controller_input(ctrl, c, e)
     return e
 
 
@@ -53,7 +64,8 @@ def _cref(scenario, t):
 
 def simulate(ctrl: Lpv | Pi, scenario, k_plant: float = 20.0, out_step: float = 0.02):
     """Continuous-time closed loop over the scenario; returns a dict of columns sampled every
-    `out_step` (time, c.*, e.*, v_cmd.*, v_cmd_cluster.*, rho_d, rho_theta_c)."""
+    `out_step` (time, c.*, e.*, v_cmd.*, v_cmd_cluster.*, rho_d, rho_theta_c or rho_omega).
+    References may ramp (the turning scenario): they are evaluated at each t."""
     c0 = np.array([scenario.parameters.get(f"c0.{n}", 1.0 if n == "d" else 0.0) for n in CLUSTER])
     y = np.concatenate([inverse(c0), np.zeros(6), np.zeros(ctrl.n_states)])
     t0, t1 = scenario.start_time, scenario.stop_time
@@ -62,14 +74,14 @@ def simulate(ctrl: Lpv | Pi, scenario, k_plant: float = 20.0, out_step: float = 
     states = np.empty((n_out + 1, y.size))
     filled = np.zeros(n_out + 1, dtype=bool)
     for a, b in _segments(scenario, t0, t1):
-        cref = _cref(scenario, a)  # references are constant on [a, b) (steps and pulses)
-
-        def f(t, y, cref=cref):
+        def f(t, y, a=a):
             r, v, xk = y[:6], y[6:12], y[12:]
             c = forward(r)
-            e = cluster_error(cref, c)
-            vcmd, _, _ = command(ctrl, c, e, xk)
-            return np.concatenate([v, k_plant * (vcmd - v), controller_derivative(ctrl, c, e, xk)])
+            # on [a, b) steps and pulses are constant (their value at a, so that a jump at b is
+            # not seen early), ramps move
+            e = cluster_error(_cref(scenario, a if t < a + 1e-12 else min(t, b - 1e-9)), c)
+            vcmd, _, _ = command(ctrl, c, e, xk, v)
+            return np.concatenate([v, k_plant * (vcmd - v), controller_derivative(ctrl, c, e, xk, v)])
 
         sel = (t_out >= a - 1e-12) & (t_out <= b + 1e-12) & ~filled
         sol = solve_ivp(f, (a, b), y, method="DOP853", rtol=RTOL, atol=ATOL, t_eval=t_out[sel], dense_output=False)
@@ -79,16 +91,17 @@ def simulate(ctrl: Lpv | Pi, scenario, k_plant: float = 20.0, out_step: float = 
         filled |= sel
         y = sol.y[:, -1] if sel.any() and np.isclose(t_out[sel][-1], b) else _advance(f, a, b, y)
     cols = {"time": t_out}
-    out = {k: np.empty(n_out + 1) for k in [f"{p}.{n}" for p in ("c", "e", "v_cmd_cluster") for n in CLUSTER] + [f"v_cmd.{n}" for n in ROBOT] + ["rho_d", "rho_theta_c"]}
+    rho2 = "rho_omega" if ctrl.rotating else "rho_theta_c"
+    out = {k: np.empty(n_out + 1) for k in [f"{p}.{n}" for p in ("c", "e", "v_cmd_cluster") for n in CLUSTER] + [f"v_cmd.{n}" for n in ROBOT] + ["rho_d", rho2]}
     for i, (t, y) in enumerate(zip(t_out, states)):
         c = forward(y[:6])
         e = cluster_error(_cref(scenario, t), c)
-        v, vcl, rho = command(ctrl, c, e, y[12:])
+        v, vcl, rho = command(ctrl, c, e, y[12:], y[6:12])
         for j, n in enumerate(CLUSTER):
             out[f"c.{n}"][i], out[f"e.{n}"][i], out[f"v_cmd_cluster.{n}"][i] = c[j], e[j], vcl[j]
         for j, n in enumerate(ROBOT):
             out[f"v_cmd.{n}"][i] = v[j]
-        out["rho_d"][i], out["rho_theta_c"][i] = rho
+        out["rho_d"][i], out[rho2][i] = rho
     cols.update(out)
     return cols
 
@@ -116,10 +129,11 @@ def simulate_sampled(ctrl: Lpv | Pi, scenario, t_start: float, t_stop: float, h:
         if k == n:
             break
         e = cluster_error(_cref(scenario, t), c)
-        vcmd, _, rho = command(ctrl, c, e, y[12:])
+        vcmd, _, rho = command(ctrl, c, e, y[12:], y[6:12])
         if isinstance(ctrl, Lpv):
             AK, BK, _ = ctrl.matrices(*rho)
-            fk = lambda t, x: AK @ x + BK @ e
+            ek = controller_input(ctrl, c, e)
+            fk = lambda t, x: AK @ x + BK @ ek
         else:
             fk = lambda t, x: e
         def f(t, z):

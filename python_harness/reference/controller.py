@@ -16,6 +16,13 @@ linearising change of variables (Scherer, Gahinet & Chilali 1997; Gahinet & Apka
 Scheduling: rho = (d, theta_c) measured, clamped to the artifact's box (the heading to the
 nearer end of its window around the circle), as the FMU documents.
 
+Rotating-frame artifacts (``model.frame = "rotating"``, issue 7): the plant is written in
+coordinates turning with the cluster, J(d, 0) and ``A - omega S`` with S the generator
+[[0, -1], [1, 0]] of each planar pair (centre position, planar velocities and their weight
+states); rho = (d, omega) with omega = theta_c' = (theta_c row of J(d, theta_c)) v from the
+robot velocities; the error's (xc, yc) is turned by -theta_c before the controller and each
+rover's planar command by +theta_c after it.
+
 PI: v_cluster = Kp e + Ki q, q' = e, v_cmd = J(rho)^-1 v_cluster (J^-1 by a linear solve).
 """
 
@@ -40,6 +47,17 @@ T_V = np.array(
     ]
 )
 CHANNELS = {"Centre": [0, 1], "Shape": [2, 3, 4, 5]}
+CLUSTER_PAIRS = [(0, 1)]             # (xc, yc)
+ROBOT_T_PAIRS = [(0, 1), (2, 3)]     # mean and relative planar velocity in u~ = T_v u
+
+
+def turn(x, pairs, th):
+    """x with each listed pair (i, j) turned by th."""
+    y = np.array(x, dtype=float)
+    cs, sn = np.cos(th), np.sin(th)
+    for i, j in pairs:
+        y[i], y[j] = cs * x[i] - sn * x[j], sn * x[i] + cs * x[j]
+    return y
 PI_D_MIN = 1e-3
 
 
@@ -80,19 +98,27 @@ class Lpv:
         self.gamma = c["gamma"]
         self.scaling = np.array(c["state_scaling"], dtype=float)
         self.box = c["scheduling_box"]
+        self.rotating = c["model"].get("frame", "world") == "rotating"
         self.parts = []
         for p in c["pairs"]:
             n = p["n"]
             self.parts.append((CHANNELS[p["subsystem"]], np.array(p["r"]).reshape(n, n), np.array(p["s"]).reshape(n, n)))
         self.n_states = sum(r.shape[0] for _, r, _ in self.parts)
 
-    def schedule(self, d: float, thc: float) -> tuple[float, float]:
+    def schedule(self, d: float, thc: float, v=None) -> tuple[float, float]:
+        """The scheduling values in use: (d, theta_c), or (d, omega) for a rotating design
+        (then the robot velocities v are needed)."""
         b = self.box
-        return min(max(d, b["d_min"]), b["d_max"]), clamp_heading(thc, b["theta_c_min"], b["theta_c_max"])
+        dd = min(max(d, b["d_min"]), b["d_max"])
+        if self.rotating:
+            omega = float(jacobian(max(d, PI_D_MIN), thc)[2] @ np.asarray(v, dtype=float))
+            return dd, min(max(omega, b["theta_c_min"]), b["theta_c_max"])
+        return dd, clamp_heading(thc, b["theta_c_min"], b["theta_c_max"])
 
     def subsystem_plant(self, ch: list[int], d: float, thc: float):
+        """The subsystem's augmented plant at (d, theta_c), or at (d, omega) if rotating."""
         m = len(ch)
-        jt = jacobian(d, thc) @ T_V.T
+        jt = jacobian(d, 0.0 if self.rotating else thc) @ T_V.T
         a1, c1w, d1 = weight_ss(self.w1, d)
         a2, c2w, d2 = weight_ss(self.w2, d)
         n = 4 * m
@@ -118,6 +144,14 @@ class Lpv:
         A = A * t[None, :] / t[:, None]
         B1, B2 = B1 / t[:, None], B2 / t[:, None]
         C1, C2 = C1 * t[None, :], C2 * t[None, :]
+        if self.rotating:
+            omega = thc
+            for block, pairs in ((0, CLUSTER_PAIRS), (1, ROBOT_T_PAIRS), (2, CLUSTER_PAIRS), (3, ROBOT_T_PAIRS)):
+                for i, j in pairs:
+                    if i in ch and j in ch:  # a pair inside this subsystem; both share a scale
+                        a, b = block * m + ch.index(i), block * m + ch.index(j)
+                        A[a, b] += omega   # A - omega S, S[a, b] = -1, S[b, a] = 1
+                        A[b, a] -= omega
         return A, B1, B2, C1, C2, D12, D21
 
     def matrices(self, d: float, thc: float):
@@ -149,7 +183,9 @@ class Pi:
         self.kp, self.ki = np.array(c["kp"]), np.array(c["ki"])
         self.n_states = 6
 
-    def schedule(self, d: float, thc: float) -> tuple[float, float]:
+    rotating = False
+
+    def schedule(self, d: float, thc: float, v=None) -> tuple[float, float]:
         return max(d, PI_D_MIN), thc
 
 

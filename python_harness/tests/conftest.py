@@ -10,7 +10,7 @@ import pytest
 from cluster_lpv_harness import fmu_path, load_scenario
 from cluster_lpv_harness.fmus import REPO
 
-CONTROLLERS = ["LPV1", "LPV2", "PI"]
+CONTROLLERS = ["LPV1", "LPV2", "PI", "LPV1_any_heading", "LPV2_any_heading"]
 
 
 @pytest.fixture(scope="session")
@@ -46,4 +46,4 @@ def fmpy_runs(plant, controller_fmus, paper):
 
 
 def artifact_path(name: str) -> Path:
-    return REPO / "controllers" / f"{name.lower()}.controller.json"
+    return REPO / "controllers" / f"{name.lower().replace('_', '-')}.controller.json"

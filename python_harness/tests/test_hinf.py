@@ -102,3 +102,50 @@ def test_reference_controller_reproduces_the_synthesis_record():
         ctl = controller.make(art)
         lo, hi = hinf_norm(*closed_loop(ctl, d, thc))
         assert abs(hi - v["hinf_at_worst"]) < 1e-3 * v["hinf_at_worst"], (name, hi, v["hinf_at_worst"])
+
+
+def _turn(n, pairs, th):
+    T = np.eye(n)
+    c, s = np.cos(th), np.sin(th)
+    for i, j in pairs:
+        T[i, i], T[i, j], T[j, i], T[j, j] = c, -s, s, c
+    return T
+
+
+# planar pairs of the 24 plant states [c, v, x_W1, x_W2]: centre, each rover's velocity, their
+# weight states
+PLANT_PAIRS = [(0, 1), (6, 7), (9, 10), (12, 13), (18, 19), (21, 22)]
+
+
+@pytest.mark.parametrize("name", ["LPV1_any_heading", "LPV2_any_heading"])
+def test_any_heading_frozen_loops_meet_gamma_at_every_heading_and_steady_turn(name):
+    """The any-heading designs, with this file's own world-frame plant: at frozen headings all
+    round the circle (omega = 0; the controller with the run time's rotations: error turned by
+    -theta_c in, command by +theta_c out), and in steady turns (omega != 0, the rotating-frame
+    plant A(0) - omega S built here), stable with ||T_zw|| < gamma."""
+    art = controller.load_artifact(artifact_path(name))
+    ctl = controller.make(art)
+    gamma = art["controller"]["gamma"]
+    wmax = art["controller"]["scheduling_box"]["theta_c_max"]
+    norms = []
+    for d in (1.0, 3.3, 10.0):
+        for thc in np.radians([-135.0, -90.0, 0.0, 45.0, 180.0]):
+            A, B1, B2, C1, C2, D11, D12, D21 = generalised_plant(ctl, d, thc)
+            AK, BK, CK = ctl.matrices(d, 0.0)
+            BK = BK @ _turn(6, [(0, 1)], -thc)
+            CK = _turn(6, [(0, 1), (3, 4)], thc) @ CK
+            Acl = np.block([[A, B2 @ CK], [BK @ C2, AK]])
+            M = (Acl, np.vstack([B1, BK @ D21]), np.hstack([C1, D12 @ CK]), D11)
+            assert np.linalg.eigvals(Acl).real.max() < 0, (name, d, thc)
+            norms.append(hinf_norm(*M)[1])
+        for omega in (-wmax, 0.5 * wmax, wmax):
+            A, B1, B2, C1, C2, D11, D12, D21 = generalised_plant(ctl, d, 0.0)
+            for i, j in PLANT_PAIRS:
+                A[i, j] += omega  # A - omega S, S = [[0, -1], [1, 0]] per pair
+                A[j, i] -= omega
+            AK, BK, CK = ctl.matrices(d, omega)
+            Acl = np.block([[A, B2 @ CK], [BK @ C2, AK]])
+            assert np.linalg.eigvals(Acl).real.max() < 0, (name, d, omega)
+            norms.append(hinf_norm(Acl, np.vstack([B1, BK @ D21]), np.hstack([C1, D12 @ CK]), D11)[1])
+    assert max(norms) < gamma, (max(norms), gamma)
+    assert max(norms) > 0.3 * gamma, norms

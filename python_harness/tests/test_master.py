@@ -30,7 +30,7 @@ def test_connects_by_name_in_feedthrough_order(fmpy_runs):
     assert np.isfinite(r.trace.view((float, len(r.trace.dtype.names)))).all()
 
 
-@pytest.mark.parametrize("ctrl", ["LPV2", "PI"])
+@pytest.mark.parametrize("ctrl", ["LPV2", "PI", "LPV1_any_heading"])
 def test_fmpy_master_and_native_master_give_the_same_trace(tmp_path, tool, plant, controller_fmus, fmpy_runs, ctrl):
     out = tmp_path / "native.csv"
     subprocess.run(
@@ -70,7 +70,10 @@ def test_paper_command_writes_figures_and_the_native_table(tmp_path, tool):
 
     assert main(["paper", "--out", str(tmp_path), "--quiet"]) == 0
     pngs = sorted(p.name for p in tmp_path.glob("fig*.png"))
-    assert len(pngs) == 6 and pngs[0].startswith("fig3_lpv1_vs_pi") and pngs[-1].startswith("fig8_lpv2_vs_pi")
+    # Figs. 3-8 for the paper-window designs and again for the any-heading designs
+    assert len(pngs) == 12, pngs
+    for n in ("fig3_lpv1_vs_pi_c.png", "fig8_lpv2_vs_pi_v_cmd.png", "fig3_lpv1_any_heading_vs_pi_c.png", "fig8_lpv2_any_heading_vs_pi_v_cmd.png"):
+        assert n in pngs, n
     assert all((tmp_path / p).stat().st_size > 20_000 for p in pngs)
     native_dir = tmp_path / "native"
     from cluster_lpv_harness import dist_dir
@@ -104,3 +107,30 @@ def test_master_reports_the_fmus_messages(plant, controller_fmus):
     msgs = [m for m in r.messages if m.status == 1]
     assert len(msgs) == 1 and "outside the box" in msgs[0].message, r.messages
     assert r.trace["out_of_design"][-1] == 1.0
+
+
+def test_turning_scenario_through_fmpy(tmp_path, tool, plant, controller_fmus):
+    """Issue 7's turning scenario (2.5 turns) through the fmpy master: the any-heading design
+    tracks within the bound tests/any_heading.rs documents, identically to the native master;
+    the paper-window design reports leaving its window."""
+    from cluster_lpv_harness import load_scenario
+
+    sc = load_scenario(REPO / "scenarios/turning.toml")
+    r = run([controller_fmus["LPV2_any_heading"], plant], sc)
+    tr = r.trace
+    seg = lambda col, a, b: float(np.abs(tr[col][(tr["time"] >= a) & (tr["time"] < b)]).max())
+    assert not r.messages and not tr["out_of_design"].any()
+    assert seg("e.theta_c", 2.0, 21.0) < 0.4 and seg("e.theta_c", 24.0, 25.1) < 0.02
+    assert seg("e.d", 12.0, 25.1) < 0.06
+    assert np.unwrap(tr["c.theta_c"])[-1] > 4.9 * np.pi, "the formation turned 2.5 times"
+    out = tmp_path / "native.csv"
+    subprocess.run(
+        [str(tool), "cosim", "--fmu", str(controller_fmus["LPV2_any_heading"]), "--fmu", str(plant), "--scenario", str(REPO / "scenarios/turning.toml"), "--out", str(out), "--quiet"],
+        check=True,
+        capture_output=True,
+    )
+    native = read_trace(out)
+    assert max(float(np.abs(native[c] - tr[c]).max()) for c in native.dtype.names) <= 1e-9
+    w = run([controller_fmus["LPV1"], plant], sc)
+    assert w.messages and "outside the box" in w.messages[0].message and 3.0 < w.messages[0].time < 4.5
+    assert w.trace["out_of_design"].any()

@@ -17,8 +17,15 @@ from conftest import CONTROLLERS, artifact_path
 # over a step) against the CONTINUOUS-time reference, maximum absolute error at the reference's
 # 20 ms points. Measured: c, e, rho_d 3.0e-3 (LPV1), 3.1e-3 (LPV2), 1.7e-3 (PI); commands
 # 2.7e-2 (LPV1; the controllers' fast modes see the 1 ms hold), 1.9e-2 (LPV2), 2.0e-3 (PI).
-# Halving the step halves them (O(h)). The sampled-data test below is the tight one.
+# Any heading (faster loops, larger commands): c, e, rho_d 5.1e-3 / 6.4e-3 (LPV1 / LPV2),
+# commands 3.9e-2 / 4.7e-2, rho_omega 5.2e-2 / 5.0e-2 (the heading rate changes by up to
+# 30 rad/s^2 in the 90 deg steps); the turning scenario: c 5.5e-3 / 6.7e-3, commands 3.4e-2 /
+# 4.2e-2, rho_omega 5.1e-3 / 4.9e-3. Halving the step halves them (O(h); measured for LPV2 any
+# heading: 6.4e-3 -> 3.2e-3). The sampled-data test below is the tight one.
+ANY = {"c": 1e-2, "e": 1e-2, "rho_d": 1e-2, "rho_omega": 8e-2, "v_cmd": 8e-2, "v_cmd_cluster": 8e-2}
 TOL = {
+    "LPV1_any_heading": ANY,
+    "LPV2_any_heading": ANY,
     "LPV1": {"c": 5e-3, "e": 5e-3, "rho_d": 5e-3, "rho_theta_c": 2e-3, "v_cmd": 5e-2, "v_cmd_cluster": 5e-2},
     "LPV2": {"c": 5e-3, "e": 5e-3, "rho_d": 5e-3, "rho_theta_c": 2e-3, "v_cmd": 5e-2, "v_cmd_cluster": 5e-2},
     "PI": {"c": 3e-3, "e": 3e-3, "rho_d": 3e-3, "rho_theta_c": 1e-3, "v_cmd": 4e-3, "v_cmd_cluster": 3e-3},
@@ -41,7 +48,22 @@ def test_paper_scenario_matches_the_continuous_reference(fmpy_runs, ctrl):
     assert np.abs(ref["c.theta_c"]).max() > 1.4 and np.abs(ref["c.d"]).max() > 4.5
 
 
-@pytest.mark.parametrize("ctrl", ["LPV1", "PI"])
+@pytest.mark.parametrize("ctrl", ["LPV1_any_heading", "LPV2_any_heading"])
+def test_turning_scenario_matches_the_continuous_reference(controller_fmus, plant, ctrl):
+    """Issue 7's turning scenario (2.5 turns, the d step mid-turn) against the reference
+    model's continuous loop, with its own rotating-frame controller code."""
+    from cluster_lpv_harness import load_scenario
+
+    ref = read_trace(REPO / f"tests/reference/turning_{ctrl.lower()}.csv")
+    tr = run([controller_fmus[ctrl], plant], load_scenario(REPO / "scenarios/turning.toml")).trace
+    i = np.searchsorted(tr["time"], ref["time"] - 1e-9)
+    for col in ref.dtype.names[1:]:
+        err = float(np.abs(tr[col][i] - ref[col]).max())
+        assert err <= ANY[col.split(".")[0]], f"{ctrl} {col}: {err:.3e}"
+    assert np.unwrap(ref["c.theta_c"])[-1] > 4.9 * np.pi and np.abs(ref["rho_omega"]).max() > 0.7
+
+
+@pytest.mark.parametrize("ctrl", ["LPV1", "PI", "LPV1_any_heading"])
 def test_sampled_data_reference_matches_to_rounding(fmpy_runs, paper, ctrl):
     """The same loop as the co-simulation (measurement sampled, command and error held over
     each 1 ms step), integrated by solve_ivp step by step from the reference model, over the
@@ -120,11 +142,25 @@ step = 0.001
 """
 
 
+# robot velocities for the any-heading controllers (they measure the heading rate from them):
+# the heading rate moves between about -1 and 2 rad/s
+VELOCITIES = """
+"v.x1" = 0.1
+"v.y1" = { kind = "step", t = 0.5, from = 0.8, to = -0.6 }
+"v.theta1" = 0.3
+"v.x2" = -0.2
+"v.y2" = { kind = "step", t = 1.4, from = -0.8, to = 0.5 }
+"v.theta2" = 0.0
+"""
+
+
 @pytest.mark.parametrize("ctrl", CONTROLLERS)
 def test_controller_alone_matches_the_reference_controller(controller_fmus, ctrl):
-    sc = parse_scenario(CONTROLLER_SCENARIO)
+    rotating = "any_heading" in ctrl
+    sc = parse_scenario(CONTROLLER_SCENARIO + (VELOCITIES if rotating else ""))
     tr = run([controller_fmus[ctrl]], sc).trace
     ctl = controller.make(controller.load_artifact(artifact_path(ctrl)))
+    assert ctl.rotating == rotating
     events = sorted({e for s in sc.signals.values() for e in s.events()} | {0.0, sc.stop_time})
     x = np.zeros(ctl.n_states)
     worst, scale = 0.0, 0.0
@@ -132,13 +168,14 @@ def test_controller_alone_matches_the_reference_controller(controller_fmus, ctrl
         cref = np.array([sc.signals[f"c_ref.{n}"].at(a) for n in closed_loop.CLUSTER])
         c = np.array([sc.signals[f"c.{n}"].at(a) for n in closed_loop.CLUSTER])
         e = closed_loop.cluster_error(cref, c)
-        f = lambda t, z: closed_loop.controller_derivative(ctl, c, e, z)
+        vel = np.array([sc.signals[f"v.{n}"].at(a) for n in closed_loop.ROBOT]) if rotating else None
+        f = lambda t, z: closed_loop.controller_derivative(ctl, c, e, z, vel)
         # rows on [a, b): the row at t_k shows the outputs for the inputs set at t_k, so the
         # row at an event already belongs to the next segment
         ks = [k for k, t in enumerate(tr["time"]) if a - 1e-9 <= t < b - 1e-9 and k % 20 == 0]
         sol = solve_ivp(f, (a, b), x, method="DOP853", rtol=1e-12, atol=1e-14, t_eval=np.clip([tr["time"][k] for k in ks], a, b), dense_output=True)
         for k, z in zip(ks, sol.y.T):
-            v, _, _ = closed_loop.command(ctl, c, e, z)
+            v, _, _ = closed_loop.command(ctl, c, e, z, vel)
             got = np.array([tr[f"v_cmd.{n}"][k] for n in closed_loop.ROBOT])
             worst = max(worst, float(np.abs(got - v).max()))
             scale = max(scale, float(np.abs(v).max()))

@@ -162,8 +162,9 @@ fn opt(x: Option<f64>, prec: usize) -> String {
 /// One-screen table: one row per controller and step event.
 pub fn format_table(runs: &[(String, Vec<StepMetrics>)]) -> String {
     let mut s = String::new();
+    let w = runs.iter().map(|(n, _)| n.len()).max().unwrap_or(0).max(8);
     s.push_str(&format!(
-        "{:<8} {:<14} {:>6} {:>15} {:>9} {:>10} {:>10} {:>11} {:>11}\n",
+        "{:<w$} {:<14} {:>6} {:>15} {:>9} {:>10} {:>10} {:>11} {:>11}\n",
         "ctrl",
         "step",
         "t (s)",
@@ -190,7 +191,7 @@ pub fn format_table(runs: &[(String, Vec<StepMetrics>)]) -> String {
             };
             let unit = if deg { "deg" } else { "m" };
             s.push_str(&format!(
-                "{:<8} {:<14} {:>6.2} {:>11} {unit:<3} {:>9} {:>9.1}% {:>10} {:>7.3} {unit:<3} {:>11}\n",
+                "{:<w$} {:<14} {:>6.2} {:>11} {unit:<3} {:>9} {:>9.1}% {:>10} {:>7.3} {unit:<3} {:>11}\n",
                 name,
                 m.signal,
                 m.t_step,
