@@ -1,6 +1,6 @@
 """Load the two FMUs, connect them, run the paper's scenario, plot theta_c.
 
-    .venv/bin/python python_harness/examples/paper_theta_c.py [dist/ClusterLpv_LPV1.fmu]
+    .venv/bin/python python_harness/examples/paper_theta_c.py [dist/ClusterLpv_LPV1_any_heading.fmu]
 """
 
 import sys
@@ -13,9 +13,9 @@ import numpy as np
 
 from cluster_lpv_harness import load_scenario, run
 
-controller = sys.argv[1] if len(sys.argv) > 1 else "dist/ClusterLpv_LPV1.fmu"
+controller = sys.argv[1] if len(sys.argv) > 1 else "dist/ClusterLpv_LPV1_any_heading.fmu"
 
-# Outputs connect to the inputs of the same name: the plant's c.* to the controller's c.*,
+# Outputs connect to the inputs of the same name: the plant's c.* and v.* to the controller,
 # the controller's v_cmd.* to the plant's v_cmd.*. The scenario drives c_ref.*.
 scenario = load_scenario("scenarios/paper.toml")
 result = run([controller, "dist/TwoRoverPlant.fmu"], scenario)
