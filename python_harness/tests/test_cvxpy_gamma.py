@@ -35,8 +35,12 @@ theta_c_deg = [0.0, 90.0, 90.0]
 
 @pytest.mark.xfail(
     strict=True,
-    reason="known gap (issues 3 and 5): on this 2-point grid cvxpy/SCS gives 2.07083 and cluster-lpv 2.07647, "
-    "2.7e-3 relative (6e-4 on the benchmark's 7 points); cluster-lpv's optimum is slightly conservative",
+    reason="known gap (issues 3 and 5): on this 2-point grid cvxpy/SCS gives 2.07083, cvxpy/Clarabel 2.07114 and "
+    "cluster-lpv 2.07647 (2.7e-3 relative). The bounded LMI optimum is not determined to 1e-3 by any of them: "
+    "cluster-lpv's own answer moves by 3e-3 with solver settings (equilibration off: 2.07007, which then fails "
+    "the independent verification on the any-heading design) and is not monotone in the bound "
+    "(R, S <= 1e3, 3e3, 1e4 I: 2.0765, 2.0686, 2.0708; cvxpy/Clarabel 2.0711, 2.0720, 2.0724), because the "
+    "optimum's Lyapunov pair is unbounded (tests/lti_optimum.rs)",
 )
 def test_cvxpy_gives_the_same_gamma_on_a_small_grid(tmp_path, tool):
     spec = importlib.util.spec_from_file_location("synth_cvxpy", REPO / "python_harness/benchmarks/synth_cvxpy.py")
