@@ -111,11 +111,16 @@ fn dgkf_feasible(g: &GenPlant, gamma: f64) -> bool {
 /// normalisation of D12, D21): `F = -(B2'X + D12'C1)`, `L = -(Y C2' + B1 D21')`,
 /// `Z = (I - Y X / gamma^2)^-1`, `A_K = A + B1 B1' X / gamma^2 + B2 F + Z L (C2 + D21 B1' X / gamma^2)`,
 /// `B_K = -Z L`, `C_K = F`, mapped back through the normalisations.
-fn dgkf_controller(g: &GenPlant, gamma: f64) -> Option<cluster_lpv::lpv::controller::ControllerMatrices> {
+fn dgkf_controller(
+    g: &GenPlant,
+    gamma: f64,
+) -> Option<cluster_lpv::lpv::controller::ControllerMatrices> {
     let (x, y) = riccati_pair(g, gamma)?;
     let inv_sqrt = |m: DMatrix<f64>| {
         let e = m.symmetric_eigen();
-        &e.eigenvectors * DMatrix::from_diagonal(&e.eigenvalues.map(|x| 1.0 / x.sqrt())) * e.eigenvectors.transpose()
+        &e.eigenvectors
+            * DMatrix::from_diagonal(&e.eigenvalues.map(|x| 1.0 / x.sqrt()))
+            * e.eigenvectors.transpose()
     };
     let s12 = inv_sqrt(g.d12.transpose() * &g.d12);
     let (b2, d12) = (&g.b2 * &s12, &g.d12 * &s12);
@@ -126,7 +131,10 @@ fn dgkf_controller(g: &GenPlant, gamma: f64) -> Option<cluster_lpv::lpv::control
     let f = -(b2.transpose() * &x + d12.transpose() * c1);
     let l = -(&y * c2.transpose() + b1 * d21.transpose());
     let z = (DMatrix::<f64>::identity(n, n) - &y * &x * g2).try_inverse()?;
-    let ak = &g.a + b1 * b1.transpose() * &x * g2 + &b2 * &f + &z * &l * (&c2 + &d21 * b1.transpose() * &x * g2);
+    let ak = &g.a
+        + b1 * b1.transpose() * &x * g2
+        + &b2 * &f
+        + &z * &l * (&c2 + &d21 * b1.transpose() * &x * g2);
     let bk = -(&z * &l) * &s21;
     let ck = &s12 * &f;
     let dk = DMatrix::zeros(ck.nrows(), bk.ncols());
@@ -137,7 +145,9 @@ fn dgkf_controller(g: &GenPlant, gamma: f64) -> Option<cluster_lpv::lpv::control
 fn riccati_pair(g: &GenPlant, gamma: f64) -> Option<(DMatrix<f64>, DMatrix<f64>)> {
     let inv_sqrt = |m: DMatrix<f64>| {
         let e = m.symmetric_eigen();
-        &e.eigenvectors * DMatrix::from_diagonal(&e.eigenvalues.map(|x| 1.0 / x.sqrt())) * e.eigenvectors.transpose()
+        &e.eigenvectors
+            * DMatrix::from_diagonal(&e.eigenvalues.map(|x| 1.0 / x.sqrt()))
+            * e.eigenvectors.transpose()
     };
     let s12 = inv_sqrt(g.d12.transpose() * &g.d12);
     let (b2, d12) = (&g.b2 * &s12, &g.d12 * &s12);
@@ -148,10 +158,18 @@ fn riccati_pair(g: &GenPlant, gamma: f64) -> Option<(DMatrix<f64>, DMatrix<f64>)
     let g2 = 1.0 / (gamma * gamma);
     let ax = &g.a - &b2 * d12.transpose() * c1;
     let c1t = (DMatrix::<f64>::identity(nz, nz) - &d12 * d12.transpose()) * c1;
-    let x = are(&hamiltonian(&ax, &(b1 * b1.transpose() * g2 - &b2 * b2.transpose()), &(c1t.transpose() * &c1t)))?;
+    let x = are(&hamiltonian(
+        &ax,
+        &(b1 * b1.transpose() * g2 - &b2 * b2.transpose()),
+        &(c1t.transpose() * &c1t),
+    ))?;
     let ay = &g.a - b1 * d21.transpose() * &c2;
     let b1t = b1 * (DMatrix::<f64>::identity(nw, nw) - d21.transpose() * &d21);
-    let y = are(&hamiltonian(&ay.transpose(), &(c1.transpose() * c1 * g2 - c2.transpose() * &c2), &(&b1t * b1t.transpose())))?;
+    let y = are(&hamiltonian(
+        &ay.transpose(),
+        &(c1.transpose() * c1 * g2 - c2.transpose() * &c2),
+        &(&b1t * b1t.transpose()),
+    ))?;
     Some((x, y))
 }
 
@@ -238,18 +256,31 @@ fn one_point_lpv_gamma_equals_the_riccati_lti_optimum() {
         let k = dgkf_controller(&with_noise(&shape, 1e-4), level).expect("central controller");
         let cl = closed_loop(&shape, &k);
         let norm = hinf_norm(&cl, 1e-7).expect("norm");
-        println!("DGKF central controller at {level:.6}: max Re lambda {:e}, ||T_zw|| = {norm:.6}", spectral_abscissa(&cl.a));
-        assert!(spectral_abscissa(&cl.a) < 0.0 && norm <= level * (1.0 + 1e-6), "{norm} vs {level}");
+        println!(
+            "DGKF central controller at {level:.6}: max Re lambda {:e}, ||T_zw|| = {norm:.6}",
+            spectral_abscissa(&cl.a)
+        );
+        assert!(
+            spectral_abscissa(&cl.a) < 0.0 && norm <= level * (1.0 + 1e-6),
+            "{norm} vs {level}"
+        );
         // Why the LMI cannot reach it: the Lyapunov pair of that optimum, R = gamma X^-1,
         // S = gamma Y^-1, is unbounded. No disturbance reaches the integrators c' = J v and
         // the velocities, so the filter Riccati solution Y is singular on them (measured:
         // eig Y down to 2e-11, eig S up to 4.7e10; eig R up to 2.4e6), while any SDP bound that
         // keeps the solver well conditioned (here 1e5; 1e7 ends in a numerical error) caps them.
         let (x, y) = riccati_pair(&with_noise(&shape, 1e-4), level).unwrap();
-        let s_max = (y.try_inverse().unwrap() * level).symmetric_eigenvalues().max();
-        let r_max = (x.try_inverse().unwrap() * level).symmetric_eigenvalues().max();
+        let s_max = (y.try_inverse().unwrap() * level)
+            .symmetric_eigenvalues()
+            .max();
+        let r_max = (x.try_inverse().unwrap() * level)
+            .symmetric_eigenvalues()
+            .max();
         println!("the optimum's pair: eig R up to {r_max:.2e}, eig S up to {s_max:.2e}");
-        assert!(s_max > 100.0 * opts.beta, "S of the LTI optimum is far beyond the bound");
+        assert!(
+            s_max > 100.0 * opts.beta,
+            "S of the LTI optimum is far beyond the bound"
+        );
     }
     assert!(rel < 2e-2, "Riccati {gamma_ric} vs LMI {lmi}");
     assert!(

@@ -298,6 +298,10 @@ fn bad_design_files_name_the_field() {
         ),
         (base.replace("n1 = { c0 = 0.5 }", ""), "biproper"),
         (
+            base.replace("n1 = { c0 = 0.5 }", "n1 = { c0 = 0.5, c1 = 0.1 }"),
+            "must not depend on d",
+        ),
+        (
             base.replace("d_logspace = [0.0, 1.0, 10]", "d_logspace = [1.0, 0.0, 10]"),
             "grid.d_logspace",
         ),

@@ -24,7 +24,18 @@
 //! The controller follows by inverting the change of variables:
 //! `C_K = C^`, `B_K = N^-1 B^`, `A_K = N^-1 (A^ - B^ C2 R - S B2 C^ - S A R)`, `D_K = 0`.
 //! Only `A(rho)` and `C1(rho)` change with `rho`; [`CentralController::evaluate`] works in
-//! preallocated buffers and allocates nothing.
+//! preallocated buffers and allocates nothing. It evaluates the same formula rearranged around
+//! the plant at the reference point `rho0` it was built with:
+//!
+//! ```text
+//! A_K = Kc - N^-1 dA' - (N^-1 S) dA R - (N^-1 C1' (C1 R + D12 C^)) / gamma - (N^-1 S B2) C^
+//! Kc  = N^-1 (-A0' - t1 / gamma - B^ C2 R) - (N^-1 S) A0 R,        dA = A(rho) - A(rho0)
+//! ```
+//!
+//! `dA` is sparse (the Jacobian block, the weight poles, the rotation terms), so the two
+//! `n x n x n` products of `A R` and `S A R` become a few rank-one updates, and when `C1` does not
+//! change (weights independent of `d`) the last two terms are constant too. `B_K = N^-1 B^` is
+//! constant. [`CentralController::evaluate_dense`] keeps the direct formula for the tests.
 
 use super::plant::{
     robot_transform, state_transform, DesignModel, GenPlant, Subsystem, NU, NX, NY,
@@ -74,11 +85,67 @@ pub struct CentralController {
     bc2r: DMatrix<f64>,
     /// `S B2`, constant.
     sb2: DMatrix<f64>,
+    /// The plant at the reference point: `A0`, `C1_0`.
+    a0: DMatrix<f64>,
+    c10: DMatrix<f64>,
+    /// `N^-1 (-A0' - t1 / gamma - B^ C2 R) - N^-1 S A0 R`.
+    k_const: DMatrix<f64>,
+    /// `A_K` at the reference point (`k_const` plus the `C1_0` terms).
+    k0: DMatrix<f64>,
+    /// `C^` at the reference point.
+    c_hat_0: DMatrix<f64>,
+    /// `N^-1 S`, `N^-1 S B2`, `B_K = N^-1 B^`.
+    nis: DMatrix<f64>,
+    nisb2: DMatrix<f64>,
+    bk0: DMatrix<f64>,
     // scratch
     c1r: DMatrix<f64>,
     z: DMatrix<f64>,
     tmp: DMatrix<f64>,
     a_hat: DMatrix<f64>,
+    nic1t: DMatrix<f64>,
+    /// `C1_0 R` and `N^-1 C1_0'`.
+    c10r: DMatrix<f64>,
+    nic1t0: DMatrix<f64>,
+    /// `(dA R)'`: column `i` holds row `i` of `dA R` (only the rows where `dA` has entries).
+    dar: DMatrix<f64>,
+    dar_rows: Vec<bool>,
+}
+
+/// `c += alpha a b` (column-major, column axpys), allocation-free.
+fn mul_add(c: &mut DMatrix<f64>, alpha: f64, a: &DMatrix<f64>, b: &DMatrix<f64>) {
+    let (m, k) = (a.nrows(), a.ncols());
+    debug_assert_eq!((b.nrows(), c.nrows(), c.ncols()), (k, m, b.ncols()));
+    #[cfg(target_arch = "x86_64")]
+    {
+        if super::expm::has_avx2_fma() {
+            // SAFETY: the CPU supports the features the function is compiled for.
+            return unsafe {
+                mul_add_avx2(c.as_mut_slice(), alpha, a.as_slice(), b.as_slice(), m, k)
+            };
+        }
+    }
+    mul_add_impl(c.as_mut_slice(), alpha, a.as_slice(), b.as_slice(), m, k)
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+unsafe fn mul_add_avx2(c: &mut [f64], alpha: f64, a: &[f64], b: &[f64], m: usize, k: usize) {
+    mul_add_impl(c, alpha, a, b, m, k)
+}
+
+#[inline(always)]
+fn mul_add_impl(c: &mut [f64], alpha: f64, a: &[f64], b: &[f64], m: usize, k: usize) {
+    for (j, cj) in c.chunks_exact_mut(m).enumerate() {
+        for p in 0..k {
+            let f = alpha * b[p + j * k];
+            if f != 0.0 {
+                for (x, y) in cj.iter_mut().zip(&a[p * m..(p + 1) * m]) {
+                    *x += f * y;
+                }
+            }
+        }
+    }
 }
 
 impl CentralController {
@@ -112,7 +179,12 @@ impl CentralController {
         let c_hat_c1 = -(&r12_inv * g.d12.transpose());
         let bc2r = &b_hat * &g.c2 * r;
         let sb2 = s * &g.b2;
-        Ok(CentralController {
+        let nis = &n_inv * s;
+        let k_const = &n_inv * (-g.a.transpose() - &t1 / gamma - &bc2r) - &nis * &g.a * r;
+        let nisb2 = &n_inv * &sb2;
+        let bk0 = &n_inv * &b_hat;
+        let nu = g.b2.ncols();
+        let mut cc = CentralController {
             gamma,
             r: r.clone(),
             s: s.clone(),
@@ -123,15 +195,159 @@ impl CentralController {
             c_hat_c1,
             bc2r,
             sb2,
+            a0: g.a.clone(),
+            c10: g.c1.clone(),
+            k0: k_const.clone(),
+            k_const,
+            c_hat_0: DMatrix::zeros(nu, n),
+            nis,
+            nisb2,
+            bk0,
             c1r: DMatrix::zeros(nz, n),
             z: DMatrix::zeros(nz, n),
             tmp: DMatrix::zeros(n, n),
             a_hat: DMatrix::zeros(n, n),
-        })
+            nic1t: DMatrix::zeros(n, nz),
+            c10r: &g.c1 * r,
+            nic1t0: DMatrix::zeros(n, nz),
+            dar: DMatrix::zeros(n, n),
+            dar_rows: vec![false; n],
+        };
+        cc.nic1t0 = &cc.n_inv * g.c1.transpose();
+        let mut k0 = cc.k_const.clone();
+        let mut ch = DMatrix::zeros(nu, n);
+        cc.c1_terms(&g.c1, &g.d12, &mut k0, &mut ch);
+        cc.k0 = k0;
+        cc.c_hat_0 = ch;
+        Ok(cc)
     }
 
-    /// Writes `K(rho)` for the frozen plant `g` (= `G(rho)`) into `out`. Allocates nothing.
+    /// Adds the `C1`-dependent terms `-(N^-1 C1' (C1 R + D12 C^)) / gamma - (N^-1 S B2) C^` to
+    /// `ak` and writes `C^` into `ck`. `C1 R` and `N^-1 C1'` are updated from their values at
+    /// the reference point entry by entry of `C1 - C1_0` (a few weight gains). Allocates nothing.
+    fn c1_terms(
+        &mut self,
+        c1: &DMatrix<f64>,
+        d12: &DMatrix<f64>,
+        ak: &mut DMatrix<f64>,
+        ck: &mut DMatrix<f64>,
+    ) {
+        let gi = 1.0 / self.gamma;
+        let (n, nz) = (self.n_inv.nrows(), c1.nrows());
+        self.c1r.copy_from(&self.c10r);
+        self.nic1t.copy_from(&self.nic1t0);
+        let (c1s, c10) = (c1.as_slice(), self.c10.as_slice());
+        let (rr, ninv) = (self.r.as_slice(), self.n_inv.as_slice());
+        let (c1r, nic1t) = (self.c1r.as_mut_slice(), self.nic1t.as_mut_slice());
+        for m in 0..n {
+            for l in 0..nz {
+                let delta = c1s[l + m * nz] - c10[l + m * nz];
+                if delta != 0.0 {
+                    // row l of C1 R += delta R[m, :] (= R[:, m], R symmetric)
+                    for (k, y) in rr[m * n..(m + 1) * n].iter().enumerate() {
+                        c1r[l + k * nz] += delta * y;
+                    }
+                    // column l of N^-1 C1' += delta N^-1[:, m]
+                    for (x, y) in nic1t[l * n..(l + 1) * n]
+                        .iter_mut()
+                        .zip(&ninv[m * n..(m + 1) * n])
+                    {
+                        *x += delta * y;
+                    }
+                }
+            }
+        }
+        // small products by our own loops: nalgebra's gemm hands products of this size to
+        // matrixmultiply, which allocates packing buffers on every call
+        ck.copy_from(&self.c_hat0);
+        mul_add(ck, 1.0, &self.c_hat_c1, &self.c1r);
+        self.z.copy_from(&self.c1r);
+        mul_add(&mut self.z, 1.0, d12, ck);
+        mul_add(ak, -gi, &self.nic1t, &self.z);
+        mul_add(ak, -1.0, &self.nisb2, ck);
+    }
+
+    /// Writes `K(rho)` for the frozen plant `g` (= `G(rho)`) into `out`, by the rearranged
+    /// formula of the module documentation. Allocates nothing.
     pub fn evaluate(&mut self, g: &GenPlant, out: &mut ControllerMatrices) {
+        #[cfg(target_arch = "x86_64")]
+        {
+            if super::expm::has_avx2_fma() {
+                // SAFETY: the CPU supports the features the function is compiled for.
+                return unsafe { self.evaluate_avx2(g, out) };
+            }
+        }
+        self.evaluate_impl(g, out)
+    }
+
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2,fma")]
+    unsafe fn evaluate_avx2(&mut self, g: &GenPlant, out: &mut ControllerMatrices) {
+        self.evaluate_impl(g, out)
+    }
+
+    #[inline(always)]
+    fn evaluate_impl(&mut self, g: &GenPlant, out: &mut ControllerMatrices) {
+        let n = self.r.nrows();
+        if g.c1 == self.c10 {
+            out.ak.copy_from(&self.k0);
+            out.ck.copy_from(&self.c_hat_0);
+        } else {
+            out.ak.copy_from(&self.k_const);
+            self.c1_terms(&g.c1, &g.d12, &mut out.ak, &mut out.ck);
+        }
+        // dA = A - A0, entry by entry (column-major slices throughout): -N^-1 dA' is a column
+        // update per entry; the rows of dA R are kept transposed (R is symmetric, so row i of
+        // dA R is sum_j dA_ij R[:, j]), one contiguous column per touched row.
+        self.dar_rows.iter_mut().for_each(|x| *x = false);
+        let (ga, a0) = (g.a.as_slice(), self.a0.as_slice());
+        let ninv = self.n_inv.as_slice();
+        let rr = self.r.as_slice();
+        let ak = out.ak.as_mut_slice();
+        let dar = self.dar.as_mut_slice();
+        for j in 0..n {
+            for i in 0..n {
+                let delta = ga[i + j * n] - a0[i + j * n];
+                if delta != 0.0 {
+                    // (dA')(j, i) = delta: column i of N^-1 dA' is delta N^-1[:, j]
+                    for (x, y) in ak[i * n..(i + 1) * n]
+                        .iter_mut()
+                        .zip(&ninv[j * n..(j + 1) * n])
+                    {
+                        *x -= delta * y;
+                    }
+                    let col = &mut dar[i * n..(i + 1) * n];
+                    if !self.dar_rows[i] {
+                        self.dar_rows[i] = true;
+                        col.fill(0.0);
+                    }
+                    for (x, y) in col.iter_mut().zip(&rr[j * n..(j + 1) * n]) {
+                        *x += delta * y;
+                    }
+                }
+            }
+        }
+        // -(N^-1 S) dA R: for each touched row i, column c of A_K -= (dA R)(i, c) (N^-1 S)[:, i]
+        let nis = self.nis.as_slice();
+        for i in 0..n {
+            if self.dar_rows[i] {
+                let nis_i = &nis[i * n..(i + 1) * n];
+                for c in 0..n {
+                    let x = dar[c + i * n];
+                    if x != 0.0 {
+                        for (y, z) in ak[c * n..(c + 1) * n].iter_mut().zip(nis_i) {
+                            *y -= x * z;
+                        }
+                    }
+                }
+            }
+        }
+        out.bk.copy_from(&self.bk0);
+        out.dk.fill(0.0);
+    }
+
+    /// [`Self::evaluate`] by the direct formula (all products dense): the tests' yardstick.
+    pub fn evaluate_dense(&mut self, g: &GenPlant, out: &mut ControllerMatrices) {
         let gi = 1.0 / self.gamma;
         // C^ = c_hat0 + c_hat_c1 C1 R
         self.c1r.gemm(1.0, &g.c1, &self.r, 0.0);
@@ -163,6 +379,11 @@ impl CentralController {
         out.ak.gemm(1.0, &self.n_inv, &self.a_hat, 0.0);
         out.bk.gemm(1.0, &self.n_inv, &self.b_hat, 0.0);
         out.dk.fill(0.0);
+    }
+
+    /// The reference-point plant's `A` (the one [`Self::evaluate`] takes differences to).
+    pub fn reference_a(&self) -> &DMatrix<f64> {
+        &self.a0
     }
 
     /// `(S, N, W)` of the closed-loop Lyapunov matrix `P = [S N; N' W]`.
@@ -199,7 +420,8 @@ pub struct LpvController {
     kmats: Vec<ControllerMatrices>,
     /// The plant each part's `kmats` were computed for, and whether the last
     /// [`LpvController::evaluate_parts`] changed them.
-    evaluated: Vec<Option<GenPlant>>,
+    evaluated: Vec<GenPlant>,
+    evaluated_valid: Vec<bool>,
     changed: Vec<bool>,
     t_v: nalgebra::Matrix6<f64>,
 }
@@ -232,13 +454,15 @@ impl LpvController {
             kmats.push(ControllerMatrices::zeros_sized(n, sub.size(), sub.size()));
         }
         let np = parts.len();
+        let evaluated_init = plants.clone();
         Ok(LpvController {
             model: model.clone(),
             gamma,
             parts,
             plants,
             kmats,
-            evaluated: vec![None; np],
+            evaluated: evaluated_init,
+            evaluated_valid: vec![false; np],
             changed: vec![true; np],
             t_v: robot_transform(),
         })
@@ -275,24 +499,24 @@ impl LpvController {
         for (k, (sub, cc)) in self.parts.iter_mut().enumerate() {
             self.model
                 .fill_subsystem(*sub, d, thc, &mut self.plants[k])?;
-            let same = self.evaluated[k].as_ref() == Some(&self.plants[k]);
+            let same = self.evaluated_valid[k] && self.evaluated[k] == self.plants[k];
             self.changed[k] = !same;
             if !same {
                 cc.evaluate(&self.plants[k], &mut self.kmats[k]);
-                match &mut self.evaluated[k] {
-                    Some(g) => {
-                        for (dst, src) in [
-                            (&mut g.a, &self.plants[k].a),
-                            (&mut g.c1, &self.plants[k].c1),
-                            (&mut g.b1, &self.plants[k].b1),
-                            (&mut g.b2, &self.plants[k].b2),
-                            (&mut g.c2, &self.plants[k].c2),
-                        ] {
-                            dst.copy_from(src);
-                        }
-                    }
-                    slot => *slot = Some(self.plants[k].clone()),
+                let (g, src) = (&mut self.evaluated[k], &self.plants[k]);
+                for (dst, src) in [
+                    (&mut g.a, &src.a),
+                    (&mut g.b1, &src.b1),
+                    (&mut g.b2, &src.b2),
+                    (&mut g.c1, &src.c1),
+                    (&mut g.c2, &src.c2),
+                    (&mut g.d11, &src.d11),
+                    (&mut g.d12, &src.d12),
+                    (&mut g.d21, &src.d21),
+                ] {
+                    dst.copy_from(src);
                 }
+                self.evaluated_valid[k] = true;
             }
         }
         Ok(&self.kmats)
@@ -325,7 +549,7 @@ impl LpvController {
             self.model
                 .fill_subsystem(*sub, d, thc, &mut self.plants[k])?;
             cc.evaluate(&self.plants[k], &mut self.kmats[k]);
-            self.evaluated[k] = None; // kmats now hold this rho, not evaluate_parts' cache
+            self.evaluated_valid[k] = false; // kmats now hold this rho, not evaluate_parts' cache
             let km = &self.kmats[k];
             let (rows, cols) = sub.channels();
             let n = km.ak.nrows();
@@ -380,5 +604,56 @@ impl LpvController {
             .copy_from(&(n_s.transpose() * &q));
         p.view_mut((n, n), (n, n)).copy_from(&w_s);
         p
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::lpv::artifact::{Artifact, ControllerData};
+
+    /// The rearranged formula equals the direct one for every committed preset (world and
+    /// rotating frame, constant and d-dependent weights), across the box and beyond it.
+    #[test]
+    fn fast_evaluation_equals_the_direct_formula() {
+        for name in ["lpv1", "lpv2", "lpv1-any-heading", "lpv2-any-heading"] {
+            let text = std::fs::read_to_string(format!(
+                "{}/controllers/{name}.controller.json",
+                env!("CARGO_MANIFEST_DIR")
+            ))
+            .unwrap();
+            let ControllerData::Lpv(l) = Artifact::from_json(&text).unwrap().controller else {
+                panic!()
+            };
+            let k = l.controller().unwrap();
+            for (sub, mut cc) in k.parts.clone() {
+                let m = sub.size();
+                let mut g = GenPlant::zeros(m);
+                let mut fast = ControllerMatrices::zeros_sized(4 * m, m, m);
+                let mut dense = fast.clone();
+                let mut worst: f64 = 0.0;
+                for (d, second) in [
+                    (1.0, 0.0),
+                    (1.0, 0.3),
+                    (2.7, -1.2),
+                    (9.9, 4.5),
+                    (0.5, 3.0),
+                    (15.0, -5.0),
+                ] {
+                    l.model.fill_subsystem(sub, d, second, &mut g).unwrap();
+                    cc.evaluate(&g, &mut fast);
+                    cc.evaluate_dense(&g, &mut dense);
+                    for (a, b) in [
+                        (&fast.ak, &dense.ak),
+                        (&fast.bk, &dense.bk),
+                        (&fast.ck, &dense.ck),
+                    ] {
+                        let scale = b.abs().max().max(1.0);
+                        worst = worst.max((a - b).abs().max() / scale);
+                    }
+                }
+                assert!(worst < 1e-11, "{name} {sub:?}: {worst:e}");
+            }
+        }
     }
 }

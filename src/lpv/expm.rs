@@ -69,6 +69,7 @@ pub struct Expm {
     w: DMatrix<f64>,
     x: DMatrix<f64>,
     scale: Vec<f64>,
+    inv_scale: Vec<f64>,
     /// Rows `top..` of the argument are zero (Van Loan's augmented matrix `[A B; 0 0]`): the
     /// Pade denominator is block triangular and only its `top x top` block is factorised.
     top: usize,
@@ -136,6 +137,7 @@ impl Expm {
             w: z(),
             x: z(),
             scale: vec![1.0; n],
+            inv_scale: vec![1.0; n],
             top,
             p: DMatrix::zeros(top, top),
             rhs: DMatrix::zeros(top, n),
@@ -148,6 +150,24 @@ impl Expm {
 
     /// `exp(m)`, or `None` if `m` is not finite or the Pade denominator is singular.
     pub fn compute(&mut self, m: &DMatrix<f64>) -> Option<&DMatrix<f64>> {
+        #[cfg(target_arch = "x86_64")]
+        {
+            if has_avx2_fma() {
+                // SAFETY: the CPU supports the features the function is compiled for.
+                return unsafe { self.compute_avx2(m) };
+            }
+        }
+        self.compute_impl(m)
+    }
+
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2,fma")]
+    unsafe fn compute_avx2(&mut self, m: &DMatrix<f64>) -> Option<&DMatrix<f64>> {
+        self.compute_impl(m)
+    }
+
+    #[inline(always)]
+    fn compute_impl(&mut self, m: &DMatrix<f64>) -> Option<&DMatrix<f64>> {
         let n = self.n;
         assert_eq!(m.shape(), (n, n));
         if m.rows(self.top, n - self.top).iter().any(|&x| x != 0.0) {
@@ -158,6 +178,10 @@ impl Expm {
         if !self.scale.iter().all(|s| s.is_finite() && *s > 0.0) {
             self.scale.fill(1.0);
         }
+        // the scale factors are powers of two: their reciprocals are exact
+        for (r, s) in self.inv_scale.iter_mut().zip(&self.scale) {
+            *r = 1.0 / s;
+        }
         for (j, (dst, src)) in self
             .a
             .as_mut_slice()
@@ -166,11 +190,14 @@ impl Expm {
             .enumerate()
         {
             let sj = self.scale[j];
-            for ((d, s), si) in dst.iter_mut().zip(src).zip(&self.scale) {
-                *d = s * sj / si;
+            for ((d, s), ri) in dst.iter_mut().zip(src).zip(&self.inv_scale) {
+                *d = s * sj * ri;
             }
         }
         super::analysis::balance_in_place(n, self.a.as_mut_slice(), &mut self.scale);
+        for (r, s) in self.inv_scale.iter_mut().zip(&self.scale) {
+            *r = 1.0 / s;
+        }
         let norm = self
             .a
             .as_slice()
@@ -299,6 +326,7 @@ impl Expm {
     /// `(n x n)(n x n)`. With `W = b1 I + sum b_(k+1) A^k` and `V = b0 I + sum b_k A^k`:
     /// `U_top = A_tt W_top + b1 [0 A_top,t..]`, `V_bottom = b0 [0 I]`, `U_bottom = 0`, and
     /// `(V - U) X = V + U` gives `X_top = P^-1 [V_tt + U_tt, 2 U_top,t..]`, `P = V_tt - U_tt`.
+    #[inline(always)]
     fn pade_top_rows(&mut self, deg: usize) -> Option<&DMatrix<f64>> {
         let (n, t) = (self.n, self.top);
         let b: &[f64] = match deg {
@@ -341,53 +369,100 @@ impl Expm {
         // U_top = A_tt W_top + b1 [0 | A_top[:, t..]]
         let ut = &mut self.p_tmp;
         ut.gemm(1.0, &at.columns(0, t), &*wt, 0.0);
-        for j in t..n {
-            for i in 0..t {
-                ut[(i, j)] += b[1] * self.a[(i, j)];
+        {
+            // column-major slices: column j of the t-row buffers is [j t, (j + 1) t)
+            let (ut, vt) = (ut.as_mut_slice(), vt.as_slice());
+            let a = self.a.as_slice();
+            let (p, rhs) = (self.p.as_mut_slice(), self.rhs.as_mut_slice());
+            for j in t..n {
+                for (u, x) in ut[j * t..(j + 1) * t].iter_mut().zip(&a[j * n..j * n + t]) {
+                    *u += b[1] * x;
+                }
             }
-        }
-        for j in 0..t {
-            for i in 0..t {
-                self.p[(i, j)] = vt[(i, j)] - ut[(i, j)];
-                self.rhs[(i, j)] = vt[(i, j)] + ut[(i, j)];
+            for k in 0..t * t {
+                p[k] = vt[k] - ut[k];
+                rhs[k] = vt[k] + ut[k];
             }
-        }
-        for j in t..n {
-            for i in 0..t {
-                self.rhs[(i, j)] = 2.0 * ut[(i, j)];
+            for k in t * t..t * n {
+                rhs[k] = 2.0 * ut[k];
             }
         }
         if !lu_solve_in_place(&mut self.p, &mut self.rhs) {
             return None;
         }
-        self.x.view_mut((0, 0), (t, n)).copy_from(&self.rhs);
-        self.x.view_mut((t, 0), (n - t, n)).fill(0.0);
-        for j in t..n {
-            self.x[(j, j)] = 1.0;
-        }
-        for (j, col) in self.x.as_mut_slice().chunks_exact_mut(n).enumerate() {
-            let sj = 1.0 / self.scale[j];
-            for (x, si) in col.iter_mut().zip(&self.scale) {
-                *x *= si * sj;
+        // exp = D [X_top; 0 I] D^-1, column by column
+        let (x, rhs) = (self.x.as_mut_slice(), self.rhs.as_slice());
+        for j in 0..n {
+            let col = &mut x[j * n..(j + 1) * n];
+            let sj = self.inv_scale[j];
+            for ((xi, r), si) in col[..t]
+                .iter_mut()
+                .zip(&rhs[j * t..(j + 1) * t])
+                .zip(&self.scale)
+            {
+                *xi = r * si * sj;
+            }
+            col[t..].fill(0.0);
+            if j >= t {
+                col[j] = 1.0; // D's factors cancel on the identity block
             }
         }
         Some(&self.x)
     }
 }
 
-/// Solves `A X = B` in place (`A` is overwritten by its LU factors, `B` by `X`); partial
-/// pivoting, column-oriented on the column-major storage. `false` if `A` is singular.
+/// Solves `A X = B` in place (`A` is destroyed, `B` overwritten by `X`) by Gauss-Jordan
+/// elimination with partial pivoting on `[A | B]`. For the small systems here (16 x 16 with
+/// 20 right-hand sides) it beats LU with substitutions: every update is a full-length column
+/// axpy on the column-major storage, which vectorises, where the substitutions' loops shrink
+/// to nothing. `false` if `A` is singular.
 pub fn lu_solve_in_place(a: &mut DMatrix<f64>, b: &mut DMatrix<f64>) -> bool {
     let n = a.nrows();
     let m = b.ncols();
-    let a = a.as_mut_slice();
-    let b = b.as_mut_slice();
+    #[cfg(target_arch = "x86_64")]
+    {
+        if has_avx2_fma() {
+            // SAFETY: the CPU supports the features the function is compiled for.
+            return unsafe { gauss_jordan_avx2(n, m, a.as_mut_slice(), b.as_mut_slice()) };
+        }
+    }
+    gauss_jordan(n, m, a.as_mut_slice(), b.as_mut_slice())
+}
+
+/// Whether the CPU has AVX2 and FMA (detected once): the small kernels are then compiled
+/// for them as well, with the baseline x86-64 code as the fallback, so the FMU binary still
+/// runs on any x86-64.
+#[cfg(target_arch = "x86_64")]
+pub fn has_avx2_fma() -> bool {
+    use std::sync::atomic::{AtomicU8, Ordering};
+    static STATE: AtomicU8 = AtomicU8::new(0); // 0 unknown, 1 no, 2 yes
+    match STATE.load(Ordering::Relaxed) {
+        0 => {
+            let yes = std::arch::is_x86_feature_detected!("avx2")
+                && std::arch::is_x86_feature_detected!("fma");
+            STATE.store(if yes { 2 } else { 1 }, Ordering::Relaxed);
+            yes
+        }
+        s => s == 2,
+    }
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+unsafe fn gauss_jordan_avx2(n: usize, m: usize, a: &mut [f64], b: &mut [f64]) -> bool {
+    gauss_jordan(n, m, a, b)
+}
+
+#[inline(always)]
+fn gauss_jordan(n: usize, m: usize, a: &mut [f64], b: &mut [f64]) -> bool {
+    let mut l = [0.0f64; 64];
+    assert!(n <= l.len(), "lu_solve_in_place: systems up to 64 x 64");
     for k in 0..n {
-        let col = &a[k * n..(k + 1) * n];
-        let (mut p, mut best) = (k, col[k].abs());
-        for (i, v) in col.iter().enumerate().skip(k + 1) {
-            if v.abs() > best {
-                best = v.abs();
+        let (mut p, mut best) = (k, a[k + k * n].abs());
+        for i in k + 1..n {
+            let v = a[i + k * n].abs();
+            if v > best {
+                best = v;
                 p = i;
             }
         }
@@ -395,47 +470,32 @@ pub fn lu_solve_in_place(a: &mut DMatrix<f64>, b: &mut DMatrix<f64>) -> bool {
             return false;
         }
         if p != k {
-            for j in 0..n {
+            for j in k..n {
                 a.swap(k + j * n, p + j * n);
             }
             for j in 0..m {
                 b.swap(k + j * n, p + j * n);
             }
         }
-        let (head, tail) = a.split_at_mut((k + 1) * n);
-        let colk = &mut head[k * n..];
-        let inv = 1.0 / colk[k];
-        for v in &mut colk[k + 1..] {
-            *v *= inv;
-        }
-        let lk = &colk[k + 1..];
-        for cj in tail.chunks_exact_mut(n) {
-            let akj = cj[k];
-            if akj != 0.0 {
-                for (x, l) in cj[k + 1..].iter_mut().zip(lk) {
-                    *x -= l * akj;
+        // multipliers: column k with its pivot row scaled out and zeroed
+        let inv = 1.0 / a[k + k * n];
+        let l = &mut l[..n];
+        l.copy_from_slice(&a[k * n..(k + 1) * n]);
+        l[k] = 0.0;
+        let eliminate = |col: &mut [f64]| {
+            let f = col[k] * inv;
+            col[k] = f;
+            if f != 0.0 {
+                for (x, li) in col.iter_mut().zip(l.iter()) {
+                    *x -= f * li;
                 }
             }
+        };
+        for col in a[(k + 1) * n..].chunks_exact_mut(n) {
+            eliminate(col);
         }
-        for bj in b.chunks_exact_mut(n) {
-            let bkj = bj[k];
-            if bkj != 0.0 {
-                for (x, l) in bj[k + 1..].iter_mut().zip(lk) {
-                    *x -= l * bkj;
-                }
-            }
-        }
-    }
-    for bj in b.chunks_exact_mut(n) {
-        for k in (0..n).rev() {
-            let colk = &a[k * n..k * n + k + 1];
-            let xk = bj[k] / colk[k];
-            bj[k] = xk;
-            if xk != 0.0 {
-                for (x, u) in bj[..k].iter_mut().zip(&colk[..k]) {
-                    *x -= u * xk;
-                }
-            }
+        for col in b.chunks_exact_mut(n) {
+            eliminate(col);
         }
     }
     true

@@ -245,6 +245,9 @@ impl DesignModel {
         }
         self.w1.validate("weights.W1", d_min, d_max)?;
         self.w2.validate("weights.W2", d_min, d_max)?;
+        if !self.w2.n1.is_constant() {
+            return Err("weights.W2: n1 (the high-frequency gain, D12) must not depend on d: the explicit controller formula takes D12 as constant".into());
+        }
         for d in [d_min, d_max] {
             if self.w1.ss(d).d != 0.0 {
                 return Err("weights.W1 must be strictly proper (numerator constant): the explicit controller formula assumes D11 = 0".into());

@@ -44,16 +44,19 @@ pub fn zoh_with(
     gam: &mut DMatrix<f64>,
 ) -> bool {
     let (n, m) = (a.nrows(), b.ncols());
-    aug.fill(0.0);
-    for j in 0..n {
-        for i in 0..n {
-            aug[(i, j)] = a[(i, j)] * h;
+    let nm = n + m;
+    // column-major: [A h; 0] then [B h; 0], bottom rows zero
+    let (dst, src_a, src_b) = (aug.as_mut_slice(), a.as_slice(), b.as_slice());
+    for (j, col) in dst.chunks_exact_mut(nm).enumerate() {
+        let src = if j < n {
+            &src_a[j * n..(j + 1) * n]
+        } else {
+            &src_b[(j - n) * n..(j - n + 1) * n]
+        };
+        for (d, x) in col[..n].iter_mut().zip(src) {
+            *d = x * h;
         }
-    }
-    for j in 0..m {
-        for i in 0..n {
-            aug[(i, n + j)] = b[(i, j)] * h;
-        }
+        col[n..].fill(0.0);
     }
     match ex.compute(aug) {
         Some(e) => {

@@ -88,7 +88,11 @@ enum Command {
         #[arg(long, default_value = "dist")]
         dist: PathBuf,
         /// Controllers (ClusterLpv_<name>.fmu in --dist).
-        #[arg(long, value_delimiter = ',', default_value = "LPV1_any_heading,LPV2_any_heading,LPV1,LPV2,PI")]
+        #[arg(
+            long,
+            value_delimiter = ',',
+            default_value = "LPV1_any_heading,LPV2_any_heading,LPV1,LPV2,PI"
+        )]
         controllers: Vec<String>,
         #[arg(long, default_value = "scenarios/paper.toml")]
         scenario: PathBuf,
