@@ -5,6 +5,8 @@
 //! through nalgebra's gemm, which hands them to matrixmultiply, and that allocates packing
 //! buffers per product (counted and printed here, not asserted).
 
+mod common;
+
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::sync::atomic::{AtomicUsize, Ordering};
 

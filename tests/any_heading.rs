@@ -7,25 +7,12 @@
 
 mod common;
 
-use cluster_lpv::cosim::{master, Fmu, Slave, Trace};
+use cluster_lpv::cosim::{master, Fmu, Trace};
 use cluster_lpv::fmi::types::Status;
 use common::*;
 
 fn load(name: &str) -> Fmu {
     Fmu::load(&controller_fmu(name)).expect("load controller FMU")
-}
-
-fn vrs(fmu: &Fmu, prefix: &str, parts: &[&str]) -> Vec<u32> {
-    names(prefix, parts)
-        .iter()
-        .map(|n| fmu.vr(n).unwrap())
-        .collect()
-}
-
-fn started(fmu: &Fmu) -> Slave {
-    let mut s = fmu.instantiate("ctrl", false).unwrap();
-    s.initialize(0.0, None).unwrap();
-    s
 }
 
 /// Output name -> names of the variables it depends on (ModelStructure).

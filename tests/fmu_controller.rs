@@ -15,19 +15,6 @@ fn load(name: &str) -> Fmu {
     Fmu::load(&controller_fmu(name)).expect("load controller FMU")
 }
 
-fn vrs(fmu: &Fmu, prefix: &str, parts: &[&str]) -> Vec<u32> {
-    names(prefix, parts)
-        .iter()
-        .map(|n| fmu.vr(n).unwrap())
-        .collect()
-}
-
-fn started(fmu: &Fmu) -> Slave {
-    let mut s = fmu.instantiate("ctrl", false).unwrap();
-    s.initialize(0.0, None).unwrap();
-    s
-}
-
 /// Sets c_ref and c (cluster order) and returns the slave's v_cmd.
 fn set_io(fmu: &Fmu, s: &mut Slave, c_ref: [f64; 6], c: [f64; 6]) {
     s.set_real(&vrs(fmu, "c_ref", &CLUSTER), &c_ref).unwrap();

@@ -11,19 +11,6 @@ fn load() -> Fmu {
     Fmu::load(&plant_fmu()).expect("load TwoRoverPlant.fmu")
 }
 
-fn vrs(fmu: &Fmu, prefix: &str, parts: &[&str]) -> Vec<u32> {
-    names(prefix, parts)
-        .iter()
-        .map(|n| fmu.vr(n).unwrap())
-        .collect()
-}
-
-fn started(fmu: &Fmu) -> Slave {
-    let mut s = fmu.instantiate("plant", false).unwrap();
-    s.initialize(0.0, None).unwrap();
-    s
-}
-
 fn assert_error_logged(r: Result<Status, cluster_lpv::cosim::CallError>, needle: &str) {
     let e = r.expect_err("call must fail");
     assert_eq!(e.status, Some(Status::Error), "{e}");

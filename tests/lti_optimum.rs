@@ -52,9 +52,26 @@ fn hamiltonian(a: &DMatrix<f64>, r: &DMatrix<f64>, q: &DMatrix<f64>) -> DMatrix<
     h
 }
 
-/// DGKF existence test at `gamma` for D11 = 0, general D12 (full column rank) and D21 (full
-/// row rank), after normalising D12'D12 = I and D21 D21' = I.
-fn dgkf_feasible(g: &GenPlant, gamma: f64) -> bool {
+/// The problem normalised to `D12'D12 = I`, `D21 D21' = I` (`u = s12 u~`, `y~ = s21 y`) and
+/// the two Hamiltonian data sets of DGKF at `gamma`, with their stabilising ARE solutions.
+struct Riccati {
+    b2: DMatrix<f64>,
+    d12: DMatrix<f64>,
+    c2: DMatrix<f64>,
+    d21: DMatrix<f64>,
+    s12: DMatrix<f64>,
+    s21: DMatrix<f64>,
+    ax: DMatrix<f64>,
+    rx: DMatrix<f64>,
+    qx: DMatrix<f64>,
+    ay: DMatrix<f64>,
+    ry: DMatrix<f64>,
+    qy: DMatrix<f64>,
+    x: DMatrix<f64>,
+    y: DMatrix<f64>,
+}
+
+fn riccati(g: &GenPlant, gamma: f64) -> Option<Riccati> {
     let inv_sqrt = |m: DMatrix<f64>| {
         let e = m.symmetric_eigen();
         &e.eigenvectors
@@ -76,19 +93,50 @@ fn dgkf_feasible(g: &GenPlant, gamma: f64) -> bool {
     let b1t = b1 * (DMatrix::<f64>::identity(nw, nw) - d21.transpose() * &d21);
     let ry = c1.transpose() * c1 * g2 - c2.transpose() * &c2;
     let qy = &b1t * b1t.transpose();
-    let (Some(x), Some(y)) = (
-        are(&hamiltonian(&ax, &rx, &qx)),
-        are(&hamiltonian(&ay.transpose(), &ry, &qy)),
-    ) else {
+    let x = are(&hamiltonian(&ax, &rx, &qx))?;
+    let y = are(&hamiltonian(&ay.transpose(), &ry, &qy))?;
+    Some(Riccati {
+        b2,
+        d12,
+        c2,
+        d21,
+        s12,
+        s21,
+        ax,
+        rx,
+        qx,
+        ay,
+        ry,
+        qy,
+        x,
+        y,
+    })
+}
+
+/// DGKF existence test at `gamma` for D11 = 0, general D12 (full column rank) and D21 (full
+/// row rank), after normalising D12'D12 = I and D21 D21' = I.
+fn dgkf_feasible(g: &GenPlant, gamma: f64) -> bool {
+    let Some(r) = riccati(g, gamma) else {
         return false;
     };
+    let Riccati {
+        ax,
+        rx,
+        qx,
+        ay,
+        ry,
+        qy,
+        x,
+        y,
+        ..
+    } = &r;
     let ok = |m: &DMatrix<f64>, res: DMatrix<f64>| {
         m.clone().symmetric_eigenvalues().min() > -1e-9 * m.norm().max(1.0)
             && res.norm() <= 1e-6 * (1.0 + m.norm()).powi(2)
     };
-    let res_x = ax.transpose() * &x + &x * &ax + &x * &rx * &x + &qx;
-    let res_y = &ay * &y + &y * ay.transpose() + &y * &ry * &y + &qy;
-    if !(ok(&x, res_x) && ok(&y, res_y)) {
+    let res_x = ax.transpose() * x + x * ax + x * rx * x + qx;
+    let res_y = ay * y + y * ay.transpose() + y * ry * y + qy;
+    if !(ok(x, res_x) && ok(y, res_y)) {
         return false;
     }
     // the closed-loop "A" matrices of the stabilising solutions must be stable
@@ -97,10 +145,10 @@ fn dgkf_feasible(g: &GenPlant, gamma: f64) -> bool {
             .map(|l| l.iter().all(|l| l.re < 0.0))
             .unwrap_or(false)
     };
-    if !(stable(&ax + &rx * &x) && stable(ay.transpose() + &ry * &y)) {
+    if !(stable(ax + rx * x) && stable(ay.transpose() + ry * y)) {
         return false;
     }
-    let Some(ev) = eigenvalues(&(&x * &y)) else {
+    let Some(ev) = eigenvalues(&(x * y)) else {
         return false;
     };
     let rho = ev.iter().map(|l| l.norm()).fold(0.0, f64::max);
@@ -115,17 +163,17 @@ fn dgkf_controller(
     g: &GenPlant,
     gamma: f64,
 ) -> Option<cluster_lpv::lpv::controller::ControllerMatrices> {
-    let (x, y) = riccati_pair(g, gamma)?;
-    let inv_sqrt = |m: DMatrix<f64>| {
-        let e = m.symmetric_eigen();
-        &e.eigenvectors
-            * DMatrix::from_diagonal(&e.eigenvalues.map(|x| 1.0 / x.sqrt()))
-            * e.eigenvectors.transpose()
-    };
-    let s12 = inv_sqrt(g.d12.transpose() * &g.d12);
-    let (b2, d12) = (&g.b2 * &s12, &g.d12 * &s12);
-    let s21 = inv_sqrt(&g.d21 * g.d21.transpose());
-    let (c2, d21) = (&s21 * &g.c2, &s21 * &g.d21);
+    let Riccati {
+        b2,
+        d12,
+        c2,
+        d21,
+        s12,
+        s21,
+        x,
+        y,
+        ..
+    } = riccati(g, gamma)?;
     let (b1, c1, n) = (&g.b1, &g.c1, g.a.nrows());
     let g2 = 1.0 / (gamma * gamma);
     let f = -(b2.transpose() * &x + d12.transpose() * c1);
@@ -139,38 +187,6 @@ fn dgkf_controller(
     let ck = &s12 * &f;
     let dk = DMatrix::zeros(ck.nrows(), bk.ncols());
     Some(cluster_lpv::lpv::controller::ControllerMatrices { ak, bk, ck, dk })
-}
-
-/// The stabilising ARE solutions `(X, Y)` of the normalised problem at `gamma`.
-fn riccati_pair(g: &GenPlant, gamma: f64) -> Option<(DMatrix<f64>, DMatrix<f64>)> {
-    let inv_sqrt = |m: DMatrix<f64>| {
-        let e = m.symmetric_eigen();
-        &e.eigenvectors
-            * DMatrix::from_diagonal(&e.eigenvalues.map(|x| 1.0 / x.sqrt()))
-            * e.eigenvectors.transpose()
-    };
-    let s12 = inv_sqrt(g.d12.transpose() * &g.d12);
-    let (b2, d12) = (&g.b2 * &s12, &g.d12 * &s12);
-    let s21 = inv_sqrt(&g.d21 * g.d21.transpose());
-    let (c2, d21) = (&s21 * &g.c2, &s21 * &g.d21);
-    let (b1, c1) = (&g.b1, &g.c1);
-    let (nz, nw) = (c1.nrows(), b1.ncols());
-    let g2 = 1.0 / (gamma * gamma);
-    let ax = &g.a - &b2 * d12.transpose() * c1;
-    let c1t = (DMatrix::<f64>::identity(nz, nz) - &d12 * d12.transpose()) * c1;
-    let x = are(&hamiltonian(
-        &ax,
-        &(b1 * b1.transpose() * g2 - &b2 * b2.transpose()),
-        &(c1t.transpose() * &c1t),
-    ))?;
-    let ay = &g.a - b1 * d21.transpose() * &c2;
-    let b1t = b1 * (DMatrix::<f64>::identity(nw, nw) - d21.transpose() * &d21);
-    let y = are(&hamiltonian(
-        &ay.transpose(),
-        &(c1.transpose() * c1 * g2 - c2.transpose() * &c2),
-        &(&b1t * b1t.transpose()),
-    ))?;
-    Some((x, y))
 }
 
 fn riccati_gamma(g: &GenPlant) -> f64 {
@@ -269,7 +285,7 @@ fn one_point_lpv_gamma_equals_the_riccati_lti_optimum() {
         // the velocities, so the filter Riccati solution Y is singular on them (measured:
         // eig Y down to 2e-11, eig S up to 4.7e10; eig R up to 2.4e6), while any SDP bound that
         // keeps the solver well conditioned (here 1e5; 1e7 ends in a numerical error) caps them.
-        let (x, y) = riccati_pair(&with_noise(&shape, 1e-4), level).unwrap();
+        let Riccati { x, y, .. } = riccati(&with_noise(&shape, 1e-4), level).unwrap();
         let s_max = (y.try_inverse().unwrap() * level)
             .symmetric_eigenvalues()
             .max();

@@ -3,6 +3,8 @@
 //! `A(0, d) - omega S` with `S = T^-1 dT/dthc`, and its exact decoupling into the centre and
 //! shape subsystems, as for the world-frame plant.
 
+mod common;
+
 use cluster_lpv::lpv::design::{parse, Design};
 use cluster_lpv::lpv::plant::{
     robot_transform, rotation_pairs, scaling_inverse, state_transform, DesignModel, Frame,
@@ -20,18 +22,8 @@ fn model(frame: Frame) -> DesignModel {
     model
 }
 
-/// Rotation by `th` on each listed pair of an `n`-vector, identity elsewhere.
-fn rot(n: usize, pairs: &[(usize, usize)], th: f64) -> DMatrix<f64> {
-    let mut t = DMatrix::identity(n, n);
-    let (s, c) = th.sin_cos();
-    for &(i, j) in pairs {
-        t[(i, i)] = c;
-        t[(i, j)] = -s;
-        t[(j, i)] = s;
-        t[(j, j)] = c;
-    }
-    t
-}
+/// Rotation by `th` on each listed pair of an `n`-vector, identity elsewhere (`T(theta_c)`).
+use cluster_lpv::lpv::rotating::rotation as rot;
 
 const W_PAIRS: &[(usize, usize)] = &[(0, 1)]; // reference (xc, yc)
 const U_PAIRS: &[(usize, usize)] = &[(0, 1), (3, 4)]; // each rover's planar command
@@ -246,17 +238,9 @@ fn any_heading_design_is_feasible_and_verified() {
 /// stable with ||T_zw|| < gamma at every heading.
 #[test]
 fn any_heading_presets_verify_in_the_world_frame_at_72_headings() {
-    use cluster_lpv::lpv::artifact::{Artifact, ControllerData};
     use cluster_lpv::lpv::verify;
     for name in ["lpv1-any-heading", "lpv2-any-heading"] {
-        let text = std::fs::read_to_string(format!(
-            "{}/controllers/{name}.controller.json",
-            env!("CARGO_MANIFEST_DIR")
-        ))
-        .unwrap();
-        let ControllerData::Lpv(l) = Artifact::from_json(&text).unwrap().controller else {
-            panic!()
-        };
+        let l = common::lpv_artifact(name);
         let mut k = l.controller().unwrap();
         let (w0, w1) = (l.scheduling_box.theta_c_min, l.scheduling_box.theta_c_max);
         assert_eq!((w0, w1), (-5.0, 5.0), "{name}: omega_max");

@@ -128,3 +128,30 @@ impl HandLoop {
         y
     }
 }
+
+/// Value references of `prefix.part` for each part.
+pub fn vrs(fmu: &cluster_lpv::cosim::Fmu, prefix: &str, parts: &[&str]) -> Vec<u32> {
+    names(prefix, parts)
+        .iter()
+        .map(|n| fmu.vr(n).unwrap())
+        .collect()
+}
+
+/// An instance of `fmu`, initialised at t = 0.
+pub fn started(fmu: &cluster_lpv::cosim::Fmu) -> cluster_lpv::cosim::Slave {
+    let mut s = fmu.instantiate("instance", false).unwrap();
+    s.initialize(0.0, None).unwrap();
+    s
+}
+
+/// The LPV data of a committed preset artifact (`lpv1`, `lpv1-any-heading`, ...).
+pub fn lpv_artifact(name: &str) -> cluster_lpv::lpv::artifact::LpvData {
+    let text = std::fs::read_to_string(artifact_path(name)).expect("preset artifact is committed");
+    match cluster_lpv::lpv::artifact::Artifact::from_json(&text)
+        .expect("preset artifact parses")
+        .controller
+    {
+        cluster_lpv::lpv::artifact::ControllerData::Lpv(l) => l,
+        _ => panic!("{name} is not an LPV artifact"),
+    }
+}

@@ -217,18 +217,7 @@ fn run(cli: Cli) -> Result<(), String> {
             runtime,
         } => {
             let runtime = fmu::runtime::locate_runtime(runtime.as_deref())?;
-            let info = models::plant::info();
-            let path = fmu::write_fmu(
-                &fmu::FmuContents {
-                    info,
-                    binary: &runtime,
-                    resources: vec![],
-                },
-                &out,
-            )?;
-            report(&path, &info.guid());
-            if feedthrough {
-                let info = models::feedthrough::info();
+            let package = |info: &cluster_lpv::fmi::ModelInfo| -> Result<(), String> {
                 let path = fmu::write_fmu(
                     &fmu::FmuContents {
                         info,
@@ -238,6 +227,11 @@ fn run(cli: Cli) -> Result<(), String> {
                     &out,
                 )?;
                 report(&path, &info.guid());
+                Ok(())
+            };
+            package(models::plant::info())?;
+            if feedthrough {
+                package(models::feedthrough::info())?;
             }
             for c in &controller {
                 export(c, &runtime, &out)?;
