@@ -55,6 +55,17 @@ CONTROLLER_INPUTS = {
     "c.phi1": (0.0, [(8.0005, 0.05)]),
     "c.phi2": (0.05, []),
 }
+# the any-heading controllers also read the robot velocities (their heading rate omega, between
+# about -1.6 and 1.2 rad/s here, well inside |omega| <= 5)
+VELOCITY_INPUTS = {
+    "v.x1": (0.1, [(2.2005, -0.2)]),
+    "v.y1": (0.8, [(0.5005, -0.6), (6.5005, 0.3)]),
+    "v.theta1": (0.3, []),
+    "v.x2": (-0.2, [(3.5005, 0.1)]),
+    "v.y2": (-0.8, [(1.4005, 0.5), (7.2005, -0.4)]),
+    "v.theta2": (0.0, [(5.2005, 0.2)]),
+}
+CONTROLLERS = ["LPV1", "LPV2", "PI", "LPV1_any_heading", "LPV2_any_heading"]
 PLANT_C0 = np.array([0.0, 0.0, 0.0, 1.0, 0.0, 0.0])  # the plant FMU's default c0: a cross-check sets no parameters
 
 
@@ -110,25 +121,30 @@ def plant_reference(k: float = 20.0):
     return t_out, {f"c.{n}": res[:, j] for j, n in enumerate(CLUSTER)}
 
 
-def controller_reference(artifact_path: Path):
-    """Outputs v_cmd.* of a controller FMU under CONTROLLER_INPUTS."""
+def controller_inputs(name: str) -> dict:
+    return CONTROLLER_INPUTS | VELOCITY_INPUTS if "any_heading" in name else CONTROLLER_INPUTS
+
+
+def controller_reference(artifact_path: Path, inputs: dict = CONTROLLER_INPUTS):
+    """Outputs v_cmd.* of a controller FMU under `inputs`."""
     ctl = controller.make(controller.load_artifact(artifact_path))
     x = np.zeros(ctl.n_states)
     t_out = np.round(np.arange(0.0, STOP + DT_OUT / 2, DT_OUT), 9)
     res = np.empty((t_out.size, 6))
-    for a, b in segments(CONTROLLER_INPUTS):
-        v = held(CONTROLLER_INPUTS, a + H / 2)
+    for a, b in segments(inputs):
+        v = held(inputs, a + H / 2)
         cref = np.array([v[f"c_ref.{n}"] for n in CLUSTER])
         c = np.array([v[f"c.{n}"] for n in CLUSTER])
+        vel = np.array([v[f"v.{n}"] for n in ROBOT]) if ctl.rotating else None
         e = cluster_error(cref, c)
-        f = lambda t, z, c=c, e=e: controller_derivative(ctl, c, e, z)
+        f = lambda t, z, c=c, e=e, vel=vel: controller_derivative(ctl, c, e, z, vel)
         # samples in (a, b] see this segment's inputs (held over the step ending there)
         sel = (t_out > a + 1e-12) & (t_out <= b + 1e-12)
         if a == 0.0:
             sel |= t_out == 0.0
         sol = solve_ivp(f, (a, b), x, method="DOP853", rtol=1e-12, atol=1e-14, dense_output=True)
         for i in np.nonzero(sel)[0]:
-            res[i] = command(ctl, c, e, sol.sol(min(max(t_out[i], a), b)))[0]
+            res[i] = command(ctl, c, e, sol.sol(min(max(t_out[i], a), b)), vel)[0]
         x = sol.sol(b)
     return t_out, {f"v_cmd.{n}": res[:, j] for j, n in enumerate(ROBOT)}
 
@@ -142,16 +158,23 @@ def main(argv=None) -> int:
     ap = argparse.ArgumentParser(prog="python -m cluster_lpv_reference.cross_check")
     ap.add_argument("--out", required=True)
     ap.add_argument("--controllers", default="controllers", help="folder with the preset artifacts")
+    ap.add_argument("--only", help="comma-separated models to (re)write, e.g. ClusterLpv_LPV1_any_heading (default: all)")
     args = ap.parse_args(argv)
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
-    write_inputs(PLANT_INPUTS, out / "TwoRoverPlant_in.csv")
-    t, cols = plant_reference()
-    write_ref(t, cols, out / "TwoRoverPlant_ref.csv")
-    for name in ["LPV1", "LPV2", "PI"]:
+    only = set(args.only.split(",")) if args.only else None
+    if only is None or "TwoRoverPlant" in only:
+        write_inputs(PLANT_INPUTS, out / "TwoRoverPlant_in.csv")
+        t, cols = plant_reference()
+        write_ref(t, cols, out / "TwoRoverPlant_ref.csv")
+    for name in CONTROLLERS:
         model = f"ClusterLpv_{name}"
-        write_inputs(CONTROLLER_INPUTS, out / f"{model}_in.csv")
-        t, cols = controller_reference(Path(args.controllers) / f"{name.lower()}.controller.json")
+        if only is not None and model not in only:
+            continue
+        inputs = controller_inputs(name)
+        write_inputs(inputs, out / f"{model}_in.csv")
+        artifact = Path(args.controllers) / f"{name.lower().replace('_', '-')}.controller.json"
+        t, cols = controller_reference(artifact, inputs)
         write_ref(t, cols, out / f"{model}_ref.csv")
     print(f"wrote the cross-check inputs and references into {out}")
     return 0

@@ -18,7 +18,7 @@ from fmpy.util import read_ref_opt_file
 from cluster_lpv_harness import dist_dir
 from cluster_lpv_harness.fmus import REPO
 
-MODELS = ["TwoRoverPlant", "ClusterLpv_LPV1", "ClusterLpv_LPV2", "ClusterLpv_PI"]
+MODELS = ["TwoRoverPlant", "ClusterLpv_LPV1", "ClusterLpv_LPV2", "ClusterLpv_PI", "ClusterLpv_LPV1_any_heading", "ClusterLpv_LPV2_any_heading"]
 
 
 @pytest.fixture(scope="module")
@@ -30,10 +30,10 @@ def repo(tmp_path_factory, tool):
 
 def test_vendor_repository_validation_is_clean(repo):
     fmus, results, problems = validate_repo(str(repo))
-    assert problems == [] and fmus == 4
+    assert problems == [] and fmus == len(MODELS)
     # the module's command line, as a vendor would run it
     out = subprocess.run([sys.executable, "-m", "fmpy.cross_check.validate_vendor_repo", str(repo)], capture_output=True, text=True, check=True).stdout
-    assert "0 problems found" in out and "Validated 4 FMUs" in out, out
+    assert "0 problems found" in out and f"Validated {len(MODELS)} FMUs" in out, out
 
 
 @pytest.mark.parametrize("model", MODELS)

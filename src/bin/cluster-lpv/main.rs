@@ -170,6 +170,8 @@ fn cross_check(out: &Path, dist: &Path, refs: &Path) -> Result<(), String> {
         "ClusterLpv_LPV1",
         "ClusterLpv_LPV2",
         "ClusterLpv_PI",
+        "ClusterLpv_LPV1_any_heading",
+        "ClusterLpv_LPV2_any_heading",
     ] {
         let dir = base.join(model);
         std::fs::create_dir_all(&dir).map_err(|e| io(&dir, e))?;
@@ -197,6 +199,7 @@ fn cross_check(out: &Path, dist: &Path, refs: &Path) -> Result<(), String> {
                 match model {
                     "TwoRoverPlant" => "two rovers with their inner velocity loops; outputs the cluster variables (default parameters)",
                     "ClusterLpv_PI" => "the paper's cluster-space PI controller",
+                    "ClusterLpv_LPV1_any_heading" | "ClusterLpv_LPV2_any_heading" => "a gridded LPV H-infinity cluster-space controller designed in the frame turning with the cluster (any heading; it also reads the plant's robot velocities v.*)",
                     _ => "a gridded LPV H-infinity cluster-space controller from the paper",
                 }
             ),
