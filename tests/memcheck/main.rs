@@ -29,7 +29,7 @@ fn cosim() {
             .expect("co-simulation");
         assert_eq!(r.trace.rows(), sc.n_steps() + 1);
     }
-    println!("cosim: 3 paper co-simulations done");
+    println!("cosim: {} paper co-simulations done", PRESETS.len());
 }
 
 /// 1000 instantiate/initialise/free cycles of each FMU.
