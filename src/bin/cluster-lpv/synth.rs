@@ -207,6 +207,14 @@ fn synth_lpv(
     }
     let total = t0.elapsed().as_secs_f64();
     println!("   -------------------------------------------------------------------------------");
+    let [s1, s2] = lpv.scheduling_variables();
+    let covers = match model.frame {
+        cluster_lpv::lpv::plant::Frame::World => "the heading window of the grid",
+        cluster_lpv::lpv::plant::Frame::Rotating => {
+            "every heading; the FMU measures omega from the robot velocities"
+        }
+    };
+    println!("   scheduled on           ({s1}, {s2})   ({covers})");
     println!("   gamma_opt              {:.6}   (minimum over constant Lyapunov pairs with R, S <= {} I)", res.gamma_opt, options.beta);
     for s in &res.subs {
         println!(
