@@ -118,7 +118,7 @@ fn mul_add(c: &mut DMatrix<f64>, alpha: f64, a: &DMatrix<f64>, b: &DMatrix<f64>)
     debug_assert_eq!((b.nrows(), c.nrows(), c.ncols()), (k, m, b.ncols()));
     #[cfg(target_arch = "x86_64")]
     {
-        if super::expm::has_avx2_fma() {
+        if super::cpu::has_avx2_fma() {
             // SAFETY: the CPU supports the features the function is compiled for.
             return unsafe {
                 mul_add_avx2(c.as_mut_slice(), alpha, a.as_slice(), b.as_slice(), m, k)
@@ -272,7 +272,7 @@ impl CentralController {
     pub fn evaluate(&mut self, g: &GenPlant, out: &mut ControllerMatrices) {
         #[cfg(target_arch = "x86_64")]
         {
-            if super::expm::has_avx2_fma() {
+            if super::cpu::has_avx2_fma() {
                 // SAFETY: the CPU supports the features the function is compiled for.
                 return unsafe { self.evaluate_avx2(g, out) };
             }

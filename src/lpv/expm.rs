@@ -152,7 +152,7 @@ impl Expm {
     pub fn compute(&mut self, m: &DMatrix<f64>) -> Option<&DMatrix<f64>> {
         #[cfg(target_arch = "x86_64")]
         {
-            if has_avx2_fma() {
+            if super::cpu::has_avx2_fma() {
                 // SAFETY: the CPU supports the features the function is compiled for.
                 return unsafe { self.compute_avx2(m) };
             }
@@ -284,7 +284,7 @@ impl Expm {
             *x = v + u;
         }
         if t == n {
-            if !lu_solve_in_place(&mut self.w, &mut self.x) {
+            if !gauss_jordan_solve(&mut self.w, &mut self.x) {
                 return None;
             }
         } else {
@@ -297,7 +297,7 @@ impl Expm {
                     self.rhs[(i, j)] -= self.w[(i, j)];
                 }
             }
-            if !lu_solve_in_place(&mut self.p, &mut self.rhs) {
+            if !gauss_jordan_solve(&mut self.p, &mut self.rhs) {
                 return None;
             }
             self.x.view_mut((0, 0), (t, n)).copy_from(&self.rhs);
@@ -387,7 +387,7 @@ impl Expm {
                 rhs[k] = 2.0 * ut[k];
             }
         }
-        if !lu_solve_in_place(&mut self.p, &mut self.rhs) {
+        if !gauss_jordan_solve(&mut self.p, &mut self.rhs) {
             return None;
         }
         // exp = D [X_top; 0 I] D^-1, column by column
@@ -416,35 +416,17 @@ impl Expm {
 /// 20 right-hand sides) it beats LU with substitutions: every update is a full-length column
 /// axpy on the column-major storage, which vectorises, where the substitutions' loops shrink
 /// to nothing. `false` if `A` is singular.
-pub fn lu_solve_in_place(a: &mut DMatrix<f64>, b: &mut DMatrix<f64>) -> bool {
+pub fn gauss_jordan_solve(a: &mut DMatrix<f64>, b: &mut DMatrix<f64>) -> bool {
     let n = a.nrows();
     let m = b.ncols();
     #[cfg(target_arch = "x86_64")]
     {
-        if has_avx2_fma() {
+        if super::cpu::has_avx2_fma() {
             // SAFETY: the CPU supports the features the function is compiled for.
             return unsafe { gauss_jordan_avx2(n, m, a.as_mut_slice(), b.as_mut_slice()) };
         }
     }
     gauss_jordan(n, m, a.as_mut_slice(), b.as_mut_slice())
-}
-
-/// Whether the CPU has AVX2 and FMA (detected once): the small kernels are then compiled
-/// for them as well, with the baseline x86-64 code as the fallback, so the FMU binary still
-/// runs on any x86-64.
-#[cfg(target_arch = "x86_64")]
-pub fn has_avx2_fma() -> bool {
-    use std::sync::atomic::{AtomicU8, Ordering};
-    static STATE: AtomicU8 = AtomicU8::new(0); // 0 unknown, 1 no, 2 yes
-    match STATE.load(Ordering::Relaxed) {
-        0 => {
-            let yes = std::arch::is_x86_feature_detected!("avx2")
-                && std::arch::is_x86_feature_detected!("fma");
-            STATE.store(if yes { 2 } else { 1 }, Ordering::Relaxed);
-            yes
-        }
-        s => s == 2,
-    }
 }
 
 #[cfg(target_arch = "x86_64")]
@@ -456,7 +438,7 @@ unsafe fn gauss_jordan_avx2(n: usize, m: usize, a: &mut [f64], b: &mut [f64]) ->
 #[inline(always)]
 fn gauss_jordan(n: usize, m: usize, a: &mut [f64], b: &mut [f64]) -> bool {
     let mut l = [0.0f64; 64];
-    assert!(n <= l.len(), "lu_solve_in_place: systems up to 64 x 64");
+    assert!(n <= l.len(), "gauss_jordan_solve: systems up to 64 x 64");
     for k in 0..n {
         let (mut p, mut best) = (k, a[k + k * n].abs());
         for i in k + 1..n {

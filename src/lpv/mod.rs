@@ -6,6 +6,7 @@
 pub mod analysis;
 pub mod artifact;
 pub mod controller;
+pub mod cpu;
 pub mod expm;
 pub mod grid;
 pub mod lmi;

@@ -17,7 +17,7 @@ use crate::cluster::{self, KinematicsError};
 use nalgebra::DMatrix;
 
 /// Planar pairs of the cluster-space signals `w`, `e` (the centre `(xc, yc)`).
-pub const CLUSTER_PAIRS: &[(usize, usize)] = &[(0, 1)];
+pub const CLUSTER_PAIRS: &[(usize, usize)] = &[(cluster::idx::XC, cluster::idx::YC)];
 /// Planar pairs of the robot-space command (each rover's `(x, y)`).
 pub const ROBOT_PAIRS: &[(usize, usize)] = &[(0, 1), (3, 4)];
 
@@ -45,15 +45,18 @@ fn rotate(v: &mut [f64; 6], i: usize, j: usize, th: f64) {
 /// The cluster-space error in the rotating frame: `(xc, yc)` turned by `-theta_c`.
 pub fn error_to_rotating(e: &[f64; 6], theta_c: f64) -> [f64; 6] {
     let mut r = *e;
-    rotate(&mut r, cluster::idx::XC, cluster::idx::YC, -theta_c);
+    for &(i, j) in CLUSTER_PAIRS {
+        rotate(&mut r, i, j, -theta_c);
+    }
     r
 }
 
 /// The robot-space command in the world frame: each rover's `(x, y)` turned by `+theta_c`.
 pub fn command_to_world(u: &[f64; 6], theta_c: f64) -> [f64; 6] {
     let mut w = *u;
-    rotate(&mut w, 0, 1, theta_c);
-    rotate(&mut w, 3, 4, theta_c);
+    for &(i, j) in ROBOT_PAIRS {
+        rotate(&mut w, i, j, theta_c);
+    }
     w
 }
 

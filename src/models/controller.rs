@@ -471,43 +471,61 @@ pub struct Schedule {
     /// The second scheduling value: `theta_c` (world frame) or `omega` (rotating frame).
     pub rho2: f64,
     pub outside: bool,
+    /// The measured `(d, rho2)` before clamping (for the messages).
+    pub measured: (f64, f64),
+}
+
+/// `d` clamped into the box, and whether it was further out than `tol` times the box's side
+/// (`d_min` for a box open above).
+fn schedule_d(b: &SchedulingBox, d: f64, tol: f64) -> (f64, bool) {
+    let dd = d.clamp(b.d_min, b.d_max);
+    let side = if b.d_max.is_finite() {
+        b.d_max - b.d_min
+    } else {
+        b.d_min
+    };
+    (dd, (dd - d).abs() > tol * side)
 }
 
 /// Clamps the measured `(d, theta_c)` into the box; `outside` when it was further out than
 /// `tol` times the box's side in either parameter.
 pub fn schedule(b: &SchedulingBox, d: f64, theta_c: f64, tol: f64) -> Schedule {
-    let dd = d.clamp(b.d_min, b.d_max);
+    let (dd, d_out) = schedule_d(b, d, tol);
     let (t, t_out) = clamp_heading(theta_c, b.theta_c_min, b.theta_c_max);
-    let d_side = if b.d_max.is_finite() {
-        b.d_max - b.d_min
-    } else {
-        b.d_min
-    };
     let t_side = (b.theta_c_max - b.theta_c_min).max(0.0);
-    let outside = (dd - d).abs() > tol * d_side || t_out > tol * t_side;
     Schedule {
         d: dd,
         rho2: t,
-        outside,
+        outside: d_out || t_out > tol * t_side,
+        measured: (d, theta_c),
     }
 }
 
 /// [`schedule`] for a rotating-frame design: `(d, omega)`, both clamped into their intervals.
 pub fn schedule_rate(b: &SchedulingBox, d: f64, omega: f64, tol: f64) -> Schedule {
-    let dd = d.clamp(b.d_min, b.d_max);
+    let (dd, d_out) = schedule_d(b, d, tol);
     let w = omega.clamp(b.theta_c_min, b.theta_c_max);
-    let d_side = if b.d_max.is_finite() {
-        b.d_max - b.d_min
-    } else {
-        b.d_min
-    };
     let w_side = (b.theta_c_max - b.theta_c_min).max(0.0);
-    let outside = (dd - d).abs() > tol * d_side || (w - omega).abs() > tol * w_side;
     Schedule {
         d: dd,
         rho2: w,
-        outside,
+        outside: d_out || (w - omega).abs() > tol * w_side,
+        measured: (d, omega),
     }
+}
+
+/// What the outputs need from the inputs, computed once per step ([`ControllerModel::measure`]).
+struct Measurement {
+    s: Schedule,
+    /// The wrapped error, and the one the controller's state equation takes (rotating frame:
+    /// turned by `-theta_c`).
+    e: [f64; 6],
+    e_core: [f64; 6],
+    /// The measured heading.
+    thc: f64,
+    /// `J` at the heading in use, and the PI's `J^-1`.
+    j: nalgebra::Matrix6<f64>,
+    jinv: Option<nalgebra::Matrix6<f64>>,
 }
 
 #[derive(Debug, Clone)]
@@ -588,9 +606,9 @@ impl ControllerModel {
         }
     }
 
-    /// Computes every output from the current inputs and state; returns the schedule and the
-    /// error the controller's state equation takes (rotating frame: turned by `-theta_c`).
-    fn evaluate(&mut self) -> Result<(Schedule, [f64; 6]), String> {
+    /// Reads and checks the inputs, schedules (re-evaluating `K(rho)` if `rho` moved) and
+    /// computes what the outputs need besides the controller state.
+    fn measure(&mut self) -> Result<Measurement, String> {
         let (r, c) = self.inputs()?;
         let tol = self.values.real[self.spec.vrs.box_tolerance];
         let (d_meas, rho2) = self.measured_rho(&c)?;
@@ -604,25 +622,47 @@ impl ControllerModel {
         let j_thc = if self.spec.rotating { thc } else { s.rho2 };
         let e = cluster::cluster_error(&r, &c);
         let mut e_core = e;
-        let mut v_cmd = [0.0; 6];
+        let mut jinv = None;
         match &mut self.core {
             Core::Lpv(k) => {
                 k.schedule(s.d, s.rho2).map_err(|e| e.to_string())?;
-                k.output(&mut v_cmd);
                 if self.spec.rotating {
                     e_core = rotating::error_to_rotating(&e, thc);
-                    v_cmd = rotating::command_to_world(&v_cmd, thc);
+                }
+            }
+            Core::Pi(_) => {
+                jinv = Some(cluster::jacobian_inverse_at(s.d, j_thc).map_err(|e| e.to_string())?);
+            }
+        }
+        let j = cluster::jacobian_at(s.d, j_thc).map_err(|e| e.to_string())?;
+        Ok(Measurement {
+            s,
+            e,
+            e_core,
+            thc,
+            j,
+            jinv,
+        })
+    }
+
+    /// Writes every output from a measurement and the current controller state.
+    fn write_outputs(&mut self, m: &Measurement) -> Result<(), String> {
+        let mut v_cmd = [0.0; 6];
+        match &self.core {
+            Core::Lpv(k) => {
+                k.output(&mut v_cmd);
+                if self.spec.rotating {
+                    v_cmd = rotating::command_to_world(&v_cmd, m.thc);
                 }
             }
             Core::Pi(p) => {
-                let vc = p.v_cluster(&e);
-                let jinv = cluster::jacobian_inverse_at(s.d, j_thc).map_err(|e| e.to_string())?;
+                let vc = p.v_cluster(&m.e);
+                let jinv = m.jinv.as_ref().expect("the PI's measurement holds J^-1");
                 let v = jinv * nalgebra::Vector6::from_row_slice(&vc);
                 v_cmd.copy_from_slice(v.as_slice());
             }
         }
-        let j = cluster::jacobian_at(s.d, j_thc).map_err(|e| e.to_string())?;
-        let vcl = j * nalgebra::Vector6::from_row_slice(&v_cmd);
+        let vcl = m.j * nalgebra::Vector6::from_row_slice(&v_cmd);
         if !(v_cmd.iter().all(|x| x.is_finite()) && vcl.iter().all(|x| x.is_finite())) {
             return Err("the controller output is not finite".into());
         }
@@ -631,44 +671,42 @@ impl ControllerModel {
         for k in 0..6 {
             x[vrs.v_cmd[k]] = v_cmd[k];
             x[vrs.v_cmd_cluster[k]] = vcl[k];
-            x[vrs.e[k]] = e[k];
+            x[vrs.e[k]] = m.e[k];
         }
-        x[vrs.rho_d] = s.d;
-        x[vrs.rho_second] = s.rho2;
-        self.values.boolean[vrs.out_of_design] = s.outside;
-        Ok((s, e_core))
+        x[vrs.rho_d] = m.s.d;
+        x[vrs.rho_second] = m.s.rho2;
+        self.values.boolean[vrs.out_of_design] = m.s.outside;
+        Ok(())
+    }
+
+    /// Computes every output from the current inputs and state.
+    fn evaluate(&mut self) -> Result<Measurement, String> {
+        let m = self.measure()?;
+        self.write_outputs(&m)?;
+        Ok(m)
     }
 
     fn strict(&self) -> bool {
         self.values.boolean[self.spec.vrs.strict]
     }
 
-    fn outside_message(&self, c_d: f64, rho2: f64) -> String {
-        let b = &self.spec.scheduling_box;
-        let (name, unit) = if self.spec.rotating {
+    /// Name and unit of the second scheduling value.
+    fn rho2_label(&self) -> (&'static str, &'static str) {
+        if self.spec.rotating {
             ("omega", "rad/s")
         } else {
             ("theta_c", "rad")
-        };
+        }
+    }
+
+    fn outside_message(&self, s: &Schedule) -> String {
+        let b = &self.spec.scheduling_box;
+        let (name, unit) = self.rho2_label();
+        let (c_d, rho2) = s.measured;
         format!(
             "measured rho = (d = {c_d:.6} m, {name} = {rho2:.6} {unit}) is outside the box the design's guarantee covers (d in [{}, {}] m, {name} in [{:.4}, {:.4}] {unit})",
             b.d_min, b.d_max, b.theta_c_min, b.theta_c_max
         )
-    }
-
-    /// The message for the current (outside) measurement.
-    fn outside_now(&self) -> Result<String, String> {
-        let (_, c) = self.inputs()?;
-        let (d, rho2) = self.measured_rho(&c)?;
-        Ok(self.outside_message(d, rho2))
-    }
-
-    fn rho2_name(&self) -> &'static str {
-        if self.spec.rotating {
-            "omega"
-        } else {
-            "theta_c"
-        }
     }
 }
 
@@ -713,16 +751,16 @@ impl Model for ControllerModel {
             return Err(format!("parameter box_tolerance = {bt} must be in [0, 1]"));
         }
         self.outside = false;
-        let (s, _) = self.evaluate()?;
+        let s = self.evaluate()?.s;
         if s.outside {
-            let msg = self.outside_now()?;
+            let msg = self.outside_message(&s);
             if self.strict() {
                 return Err(format!("{msg} (strict_scheduling)"));
             }
             log.warning(&format!(
                 "at initialisation: {msg}; clamped to (d = {}, {} = {})",
                 s.d,
-                self.rho2_name(),
+                self.rho2_label().0,
                 s.rho2
             ));
             self.outside = true;
@@ -737,15 +775,16 @@ impl Model for ControllerModel {
     fn do_step(&mut self, t: f64, h: f64, log: &Logger) -> Result<Status, String> {
         // Nothing below changes the state until the step is known to be good; the outputs
         // computed first are those of the current inputs, as a get would give.
-        let (s, e) = self.evaluate()?;
+        let m = self.evaluate()?;
+        let (s, e) = (m.s, m.e_core);
         let mut status = Status::Ok;
         if s.outside {
-            let msg = self.outside_now()?;
+            let msg = self.outside_message(&s);
             if self.strict() {
                 return Err(format!("{msg} (strict_scheduling)"));
             }
             if !self.outside {
-                log.warning(&format!("t = {t:.6}: {msg}; scheduling clamped to (d = {:.6}, {} = {:.6}) until it returns", s.d, self.rho2_name(), s.rho2));
+                log.warning(&format!("t = {t:.6}: {msg}; scheduling clamped to (d = {:.6}, {} = {:.6}) until it returns", s.d, self.rho2_label().0, s.rho2));
                 status = Status::Warning;
             }
         }
@@ -765,14 +804,14 @@ impl Model for ControllerModel {
             }
         };
         // Outputs at t + h, with the inputs still those of the step (the importer's next
-        // set refreshes them).
-        if let Err(err) = self.evaluate() {
+        // set refreshes them): only the state moved, so the measurement is reused.
+        if let Err(err) = self.write_outputs(&m) {
             match (&mut self.core, old_q) {
                 (Core::Lpv(k), _) => k.undo_step(),
                 (Core::Pi(p), Some(q)) => p.q = q,
                 _ => {}
             }
-            let _ = self.evaluate();
+            let _ = self.write_outputs(&m);
             return Err(err);
         }
         let was_outside = self.outside;
