@@ -1,12 +1,13 @@
 #!/usr/bin/env bash
-# Builds the command-line tool (with synthesis) and the FMU runtime (without BLAS), then
+# Builds the FMU runtime (without BLAS) and then the command-line tool (with synthesis, carrying
+# a copy of the runtime), then
 # packages the plant FMU and the controller FMUs of the preset artifacts (controllers/) into dist/.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-echo "== cargo build (cluster-lpv tool)"
-cargo build --release --bins
-echo "== cargo build (FMU runtime, no BLAS)"
+echo "== cargo zigbuild (FMU runtime: no BLAS, glibc 2.17 baseline, stripped)"
 bash scripts/build-runtime.sh
+echo "== cargo build (cluster-lpv tool, with the FMU runtime embedded)"
+cargo build --release --bins
 echo "== package FMUs into dist/"
 args=()
 for a in controllers/*.controller.json; do args+=(--controller "$a"); done
