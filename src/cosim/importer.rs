@@ -1,196 +1,20 @@
-//! A general FMI 2.0 co-simulation importer: unzips an `.fmu`, reads its model description,
-//! loads `binaries/linux64/<modelIdentifier>.so` with libloading, looks up every fmi2 function
+//! A general FMI 2.0 co-simulation importer: unzips an `.fmu`, reads its model description
+//! ([`super::description`]), loads `binaries/linux64/<modelIdentifier>.so` with libloading, looks up every fmi2 function
 //! (as tools do at load time) and drives instances through a safe [`Slave`] wrapper.
 //! It works for any FMI 2.0 CS FMU, not only ours.
 #![allow(non_snake_case)]
 
 use crate::fmi::types::*;
 use crate::fmi::uri::path_to_file_uri;
+pub use super::description::{
+    BaseType, CoSimulationXml, DefaultExperimentXml, ModelDescription, ScalarVariableXml,
+};
 use libloading::Library;
-use serde::Deserialize;
 use std::ffi::{CStr, CString};
 use std::fmt;
 use std::os::raw::{c_char, c_int, c_void};
 use std::path::{Path, PathBuf};
 use std::sync::{Arc, Mutex};
-
-// ---------------------------------------------------------------------------------------------
-// Model description (the part an importer needs)
-
-#[derive(Debug, Clone, Deserialize)]
-pub struct ModelDescription {
-    #[serde(rename = "@fmiVersion")]
-    pub fmi_version: String,
-    #[serde(rename = "@modelName")]
-    pub model_name: String,
-    #[serde(rename = "@guid")]
-    pub guid: String,
-    #[serde(rename = "CoSimulation")]
-    pub co_simulation: Option<CoSimulationXml>,
-    #[serde(rename = "DefaultExperiment")]
-    pub default_experiment: Option<DefaultExperimentXml>,
-    #[serde(rename = "ModelVariables")]
-    pub model_variables: ModelVariablesXml,
-    #[serde(rename = "ModelStructure", default)]
-    pub model_structure: ModelStructureXml,
-}
-
-#[derive(Debug, Clone, Deserialize, Default)]
-pub struct ModelStructureXml {
-    #[serde(rename = "Outputs", default)]
-    pub outputs: UnknownsXml,
-}
-
-#[derive(Debug, Clone, Deserialize, Default)]
-pub struct UnknownsXml {
-    #[serde(rename = "Unknown", default)]
-    pub unknowns: Vec<UnknownXml>,
-}
-
-#[derive(Debug, Clone, Deserialize)]
-pub struct UnknownXml {
-    /// 1-based index into ModelVariables.
-    #[serde(rename = "@index")]
-    pub index: usize,
-    /// Absent: depends on every input (and state); empty: on none (FMI 2.0 section 2.2.8).
-    #[serde(rename = "@dependencies")]
-    pub dependencies: Option<String>,
-}
-
-#[derive(Debug, Clone, Deserialize)]
-pub struct CoSimulationXml {
-    #[serde(rename = "@modelIdentifier")]
-    pub model_identifier: String,
-    #[serde(rename = "@canHandleVariableCommunicationStepSize", default)]
-    pub can_handle_variable_step: bool,
-}
-
-#[derive(Debug, Clone, Deserialize)]
-pub struct DefaultExperimentXml {
-    #[serde(rename = "@startTime")]
-    pub start_time: Option<f64>,
-    #[serde(rename = "@stopTime")]
-    pub stop_time: Option<f64>,
-    #[serde(rename = "@stepSize")]
-    pub step_size: Option<f64>,
-}
-
-#[derive(Debug, Clone, Deserialize, Default)]
-pub struct ModelVariablesXml {
-    #[serde(rename = "ScalarVariable", default)]
-    pub vars: Vec<ScalarVariableXml>,
-}
-
-#[derive(Debug, Clone, Deserialize)]
-pub struct TypeXml {
-    #[serde(rename = "@start")]
-    pub start: Option<String>,
-    #[serde(rename = "@unit")]
-    pub unit: Option<String>,
-}
-
-#[derive(Debug, Clone, Deserialize)]
-pub struct ScalarVariableXml {
-    #[serde(rename = "@name")]
-    pub name: String,
-    #[serde(rename = "@valueReference")]
-    pub value_reference: u32,
-    #[serde(rename = "@causality", default = "default_causality")]
-    pub causality: String,
-    #[serde(rename = "@variability", default = "default_variability")]
-    pub variability: String,
-    #[serde(rename = "@description")]
-    pub description: Option<String>,
-    #[serde(rename = "Real")]
-    pub real: Option<TypeXml>,
-    #[serde(rename = "Integer")]
-    pub integer: Option<TypeXml>,
-    #[serde(rename = "Boolean")]
-    pub boolean: Option<TypeXml>,
-    #[serde(rename = "String")]
-    pub string: Option<TypeXml>,
-    #[serde(rename = "Enumeration")]
-    pub enumeration: Option<TypeXml>,
-}
-
-fn default_causality() -> String {
-    "local".into()
-}
-fn default_variability() -> String {
-    "continuous".into()
-}
-
-/// Base type of a scalar variable as the importer sees it.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum BaseType {
-    Real,
-    Integer,
-    Boolean,
-    String,
-}
-
-impl ScalarVariableXml {
-    pub fn base_type(&self) -> BaseType {
-        if self.real.is_some() {
-            BaseType::Real
-        } else if self.boolean.is_some() {
-            BaseType::Boolean
-        } else if self.string.is_some() {
-            BaseType::String
-        } else {
-            BaseType::Integer // Integer and Enumeration share fmi2GetInteger
-        }
-    }
-}
-
-impl ModelDescription {
-    pub fn parse(xml: &str) -> Result<Self, String> {
-        quick_xml::de::from_str(xml).map_err(|e| format!("modelDescription.xml: {e}"))
-    }
-    pub fn variable(&self, name: &str) -> Option<&ScalarVariableXml> {
-        self.model_variables.vars.iter().find(|v| v.name == name)
-    }
-    pub fn model_identifier(&self) -> Option<&str> {
-        self.co_simulation
-            .as_ref()
-            .map(|c| c.model_identifier.as_str())
-    }
-
-    /// Whether some output depends directly on some input (direct feedthrough), from
-    /// `ModelStructure/Outputs`: an output without a `dependencies` attribute, or listing an
-    /// input, counts; an output missing from `Outputs` is treated as depending on everything.
-    pub fn has_direct_feedthrough(&self) -> bool {
-        let vars = &self.model_variables.vars;
-        let inputs: std::collections::HashSet<usize> = vars
-            .iter()
-            .enumerate()
-            .filter(|(_, v)| v.causality == "input")
-            .map(|(i, _)| i + 1)
-            .collect();
-        if inputs.is_empty() {
-            return false;
-        }
-        let listed: std::collections::HashMap<usize, &UnknownXml> = self
-            .model_structure
-            .outputs
-            .unknowns
-            .iter()
-            .map(|u| (u.index, u))
-            .collect();
-        vars.iter()
-            .enumerate()
-            .filter(|(_, v)| v.causality == "output")
-            .any(|(i, _)| match listed.get(&(i + 1)) {
-                None => true,
-                Some(u) => match &u.dependencies {
-                    None => true,
-                    Some(d) => d
-                        .split_whitespace()
-                        .any(|x| x.parse::<usize>().map_or(true, |k| inputs.contains(&k))),
-                },
-            })
-    }
-}
 
 // ---------------------------------------------------------------------------------------------
 // Errors

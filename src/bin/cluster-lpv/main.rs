@@ -115,6 +115,12 @@ enum Command {
         #[arg(long, default_value = "tests/reference/cross-check")]
         refs: PathBuf,
     },
+    /// Describe an FMU (anyone's): model, interface, default experiment and every variable with
+    /// causality, type, variability, start value and unit.
+    Info {
+        /// The .fmu file.
+        fmu: PathBuf,
+    },
     /// Write the modelDescription.xml of every FMU into a folder (the committed copies live in
     /// model-description/; a test checks them against the generator).
     ModelDescriptions {
@@ -274,6 +280,11 @@ fn run(cli: Cli) -> Result<(), String> {
             quiet,
         } => cosim::paper(&dist, &controllers, &scenario, &out, quiet),
         Command::CrossCheck { out, dist, refs } => cross_check(&out, &dist, &refs),
+        Command::Info { fmu } => {
+            let md = cluster_lpv::cosim::ModelDescription::read_from_fmu(&fmu)?;
+            print!("{}", md.summary());
+            Ok(())
+        }
         Command::ModelDescriptions { out, controllers } => {
             std::fs::create_dir_all(&out).map_err(|e| format!("{}: {e}", out.display()))?;
             let mut infos = vec![models::plant::info().clone()];
@@ -293,7 +304,26 @@ fn run(cli: Cli) -> Result<(), String> {
     }
 }
 
+/// Output into a closed pipe (`cluster-lpv ... | head`) ends the process quietly, as for any
+/// Unix filter, instead of a panic in `println!`: Rust ignores SIGPIPE by default, so restore
+/// the default action.
+fn default_sigpipe() {
+    #[cfg(unix)]
+    {
+        extern "C" {
+            fn signal(signum: i32, handler: usize) -> usize;
+        }
+        const SIGPIPE: i32 = 13;
+        const SIG_DFL: usize = 0;
+        // SAFETY: setting a signal's disposition to the default before any thread is started.
+        unsafe {
+            signal(SIGPIPE, SIG_DFL);
+        }
+    }
+}
+
 fn main() -> ExitCode {
+    default_sigpipe();
     match run(Cli::parse()) {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {
