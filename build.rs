@@ -32,6 +32,9 @@ fn main() {
     println!("cargo:rerun-if-changed={}", runtime.display());
     if runtime.is_file() {
         println!("cargo:rustc-cfg=cluster_lpv_embedded_runtime");
-        println!("cargo:rustc-env=CLUSTER_LPV_EMBEDDED_RUNTIME={}", runtime.display());
+        println!(
+            "cargo:rustc-env=CLUSTER_LPV_EMBEDDED_RUNTIME={}",
+            runtime.display()
+        );
     }
 }

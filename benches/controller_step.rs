@@ -100,7 +100,13 @@ fn bench(c: &mut Criterion) {
         let mut best_sim = 0.0;
         for _ in 0..3 {
             let start = Instant::now();
-            let r = master::simulate(&[ctrl_fmu.clone(), plant.clone()], &sc, None).unwrap();
+            let r = master::simulate(
+                &[ctrl_fmu.clone(), plant.clone()],
+                &sc,
+                Default::default(),
+                None,
+            )
+            .unwrap();
             let sim = start.elapsed().as_secs_f64();
             r.trace.write_csv(&out).unwrap();
             let all = start.elapsed().as_secs_f64();

@@ -34,7 +34,7 @@ fn main() {
     for _ in 0..3 {
         let mut ps = master::load(&[ft.clone(), ft.clone()]).unwrap(); // unzip and dlopen: not timed
         let start = Instant::now();
-        let r = master::run(&mut ps, &sc, None).unwrap();
+        let r = master::run(&mut ps, &sc, Default::default(), None).unwrap();
         best = best.min(start.elapsed().as_secs_f64());
         assert_eq!(r.trace.rows(), n + 1);
     }

@@ -223,6 +223,7 @@ fn run(ctrl: &str, scenario_name: &str) -> master::RunResult {
     master::simulate(
         &[controller_fmu(ctrl), plant_fmu()],
         &scenario(scenario_name),
+        Default::default(),
         None,
     )
     .unwrap_or_else(|e| panic!("{ctrl}: {e}"))

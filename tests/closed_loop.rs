@@ -7,8 +7,13 @@ use cluster_lpv::cosim::{master, metrics, Scenario, Trace};
 use common::*;
 
 fn run(ctrl: &str, sc: &Scenario) -> master::RunResult {
-    master::simulate(&[controller_fmu(ctrl), plant_fmu()], sc, None)
-        .unwrap_or_else(|e| panic!("{ctrl}: {e}"))
+    master::simulate(
+        &[controller_fmu(ctrl), plant_fmu()],
+        sc,
+        Default::default(),
+        None,
+    )
+    .unwrap_or_else(|e| panic!("{ctrl}: {e}"))
 }
 
 fn with_step(h: f64) -> Scenario {
@@ -263,9 +268,14 @@ fn master_reports_bad_scenarios_clearly() {
         "c_ref.nope".into(),
         cluster_lpv::cosim::scenario::Signal::Constant(1.0),
     );
-    let e = master::simulate(&[controller_fmu("lpv1"), plant_fmu()], &sc, None)
-        .err()
-        .unwrap();
+    let e = master::simulate(
+        &[controller_fmu("lpv1"), plant_fmu()],
+        &sc,
+        Default::default(),
+        None,
+    )
+    .err()
+    .unwrap();
     assert!(e.contains("'c_ref.nope' drives no input"), "{e}");
 
     let mut sc = scenario("paper");
@@ -273,9 +283,14 @@ fn master_reports_bad_scenarios_clearly() {
         "TwoRoverPlant.c.d".into(),
         "ClusterLpv_LPV1.out_of_design".into(),
     ]);
-    let e = master::simulate(&[controller_fmu("lpv1"), plant_fmu()], &sc, None)
-        .err()
-        .unwrap();
+    let e = master::simulate(
+        &[controller_fmu("lpv1"), plant_fmu()],
+        &sc,
+        Default::default(),
+        None,
+    )
+    .err()
+    .unwrap();
     assert!(e.contains("is not an input"), "{e}");
 
     let mut sc = scenario("paper");
@@ -283,14 +298,20 @@ fn master_reports_bad_scenarios_clearly() {
         "ClusterLpv_LPV1.out_of_design".into(),
         "TwoRoverPlant.v_cmd.x1".into(),
     ]);
-    let e = master::simulate(&[controller_fmu("lpv1"), plant_fmu()], &sc, None)
-        .err()
-        .unwrap();
+    let e = master::simulate(
+        &[controller_fmu("lpv1"), plant_fmu()],
+        &sc,
+        Default::default(),
+        None,
+    )
+    .err()
+    .unwrap();
     assert!(e.contains("incompatible types"), "{e}");
 
     let e = master::simulate(
         &[std::path::PathBuf::from("/nonexistent.fmu")],
         &scenario("paper"),
+        Default::default(),
         None,
     )
     .err()

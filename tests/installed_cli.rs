@@ -44,8 +44,18 @@ fn a_copied_binary_exports_working_fmus_from_anywhere() {
         .unwrap();
     assert!(info.status.success());
     let text = String::from_utf8_lossy(&info.stdout);
-    assert!(text.contains("ClusterLpv_PI (FMI 2.0, co-simulation"), "{text}");
-    for needle in ["c_ref.theta_c", "input", "v_cmd.x1", "output", "m/s", "strict_scheduling"] {
+    assert!(
+        text.contains("ClusterLpv_PI (FMI 2.0, co-simulation"),
+        "{text}"
+    );
+    for needle in [
+        "c_ref.theta_c",
+        "input",
+        "v_cmd.x1",
+        "output",
+        "m/s",
+        "strict_scheduling",
+    ] {
         assert!(text.contains(needle), "info lacks '{needle}':\n{text}");
     }
 }
@@ -83,7 +93,15 @@ fn output_into_a_closed_pipe_ends_quietly() {
     let out = child.wait_with_output().unwrap();
     let err = String::from_utf8_lossy(&out.stderr);
     assert!(!err.contains("panicked"), "{err}");
-    assert_ne!(out.status.code(), Some(101), "exit 101 is a Rust panic: {err}");
+    assert_ne!(
+        out.status.code(),
+        Some(101),
+        "exit 101 is a Rust panic: {err}"
+    );
     // ended by SIGPIPE (13) as a Unix filter is, or finished before noticing
-    assert!(out.status.signal() == Some(13) || out.status.success(), "{:?}: {err}", out.status);
+    assert!(
+        out.status.signal() == Some(13) || out.status.success(),
+        "{:?}: {err}",
+        out.status
+    );
 }

@@ -7,7 +7,8 @@ mod common;
 use std::process::Command;
 
 fn runtime() -> std::path::PathBuf {
-    cluster_lpv::fmu::runtime::locate_runtime(None).expect("the FMU runtime (scripts/build-runtime.sh)")
+    cluster_lpv::fmu::runtime::locate_runtime(None)
+        .expect("the FMU runtime (scripts/build-runtime.sh)")
 }
 
 /// `(major, minor[, patch])` of a `GLIBC_x.y[.z]` version name.
@@ -25,7 +26,11 @@ fn needs_no_glibc_symbol_version_above_2_17() {
         .arg(runtime())
         .output()
         .expect("objdump (binutils)");
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     let text = String::from_utf8_lossy(&out.stdout);
     let mut versions: Vec<&str> = text
         .split_whitespace()
@@ -35,7 +40,10 @@ fn needs_no_glibc_symbol_version_above_2_17() {
         .collect();
     versions.sort_by_key(|v| version(v));
     versions.dedup();
-    assert!(!versions.is_empty(), "no versioned glibc symbols read:\n{text}");
+    assert!(
+        !versions.is_empty(),
+        "no versioned glibc symbols read:\n{text}"
+    );
     let newest = versions.last().unwrap();
     assert!(
         version(newest) <= vec![2, 17],
@@ -45,14 +53,36 @@ fn needs_no_glibc_symbol_version_above_2_17() {
 
 #[test]
 fn is_stripped_but_exports_the_fmi_functions() {
-    let out = Command::new("readelf").arg("-S").arg(runtime()).output().expect("readelf");
+    let out = Command::new("readelf")
+        .arg("-S")
+        .arg(runtime())
+        .output()
+        .expect("readelf");
     let sections = String::from_utf8_lossy(&out.stdout);
     assert!(sections.contains(".dynsym"), "no dynamic symbol table");
-    assert!(!sections.contains(".symtab"), "the FMU binary is not stripped (has .symtab)");
-    assert!(!sections.contains(".debug_info"), "the FMU binary carries debug information");
-    let syms = Command::new("nm").args(["-D", "--defined-only"]).arg(runtime()).output().expect("nm");
+    assert!(
+        !sections.contains(".symtab"),
+        "the FMU binary is not stripped (has .symtab)"
+    );
+    assert!(
+        !sections.contains(".debug_info"),
+        "the FMU binary carries debug information"
+    );
+    let syms = Command::new("nm")
+        .args(["-D", "--defined-only"])
+        .arg(runtime())
+        .output()
+        .expect("nm");
     let syms = String::from_utf8_lossy(&syms.stdout);
-    for f in ["fmi2Instantiate", "fmi2DoStep", "fmi2GetReal", "fmi2SerializeFMUstate"] {
-        assert!(syms.lines().any(|l| l.ends_with(&format!(" T {f}"))), "{f} not exported");
+    for f in [
+        "fmi2Instantiate",
+        "fmi2DoStep",
+        "fmi2GetReal",
+        "fmi2SerializeFMUstate",
+    ] {
+        assert!(
+            syms.lines().any(|l| l.ends_with(&format!(" T {f}"))),
+            "{f} not exported"
+        );
     }
 }

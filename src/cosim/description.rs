@@ -186,15 +186,18 @@ impl ModelDescription {
     }
 }
 
-
 impl ModelDescription {
     /// Reads `modelDescription.xml` straight from an `.fmu` (nothing is unzipped or loaded).
     pub fn read_from_fmu(fmu: &Path) -> Result<Self, String> {
-        let f = std::fs::File::open(fmu).map_err(|e| format!("cannot open {}: {e}", fmu.display()))?;
+        let f =
+            std::fs::File::open(fmu).map_err(|e| format!("cannot open {}: {e}", fmu.display()))?;
         let mut zip = zip::ZipArchive::new(f)
             .map_err(|e| format!("{} is not an FMU (not a zip archive: {e})", fmu.display()))?;
         let mut entry = zip.by_name("modelDescription.xml").map_err(|_| {
-            format!("{} is not an FMU (no modelDescription.xml at its root)", fmu.display())
+            format!(
+                "{} is not an FMU (no modelDescription.xml at its root)",
+                fmu.display()
+            )
         })?;
         let mut xml = String::new();
         entry
@@ -211,7 +214,11 @@ impl ModelDescription {
             Some(cs) => format!("co-simulation, model identifier {}", cs.model_identifier),
             None => "no co-simulation interface".into(),
         };
-        let _ = writeln!(s, "Model         {} (FMI {}, {kind})", self.model_name, self.fmi_version);
+        let _ = writeln!(
+            s,
+            "Model         {} (FMI {}, {kind})",
+            self.model_name, self.fmi_version
+        );
         if let Some(d) = self.description.as_deref().filter(|d| !d.is_empty()) {
             let _ = writeln!(s, "Description   {d}");
         }
@@ -263,7 +270,11 @@ impl ModelDescription {
         let _ = writeln!(s, "{}", line(&head, "description"));
         for (r, v) in rows.iter().zip(vars) {
             let cells: Vec<&str> = r.iter().map(|c| c.as_str()).collect();
-            let _ = writeln!(s, "{}", line(&cells, v.description.as_deref().unwrap_or("")));
+            let _ = writeln!(
+                s,
+                "{}",
+                line(&cells, v.description.as_deref().unwrap_or(""))
+            );
         }
         s
     }

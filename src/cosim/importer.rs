@@ -4,11 +4,11 @@
 //! It works for any FMI 2.0 CS FMU, not only ours.
 #![allow(non_snake_case)]
 
-use crate::fmi::types::*;
-use crate::fmi::uri::path_to_file_uri;
 pub use super::description::{
     BaseType, CoSimulationXml, DefaultExperimentXml, ModelDescription, ScalarVariableXml,
 };
+use crate::fmi::types::*;
+use crate::fmi::uri::path_to_file_uri;
 use libloading::Library;
 use std::ffi::{CStr, CString};
 use std::fmt;
@@ -667,6 +667,32 @@ impl Slave {
         let v: Vec<fmi2Boolean> = values.iter().map(|&b| b as fmi2Boolean).collect();
         let r = unsafe { (self.api.fmi2SetBoolean)(self.c, vrs.as_ptr(), vrs.len(), v.as_ptr()) };
         self.check("fmi2SetBoolean", r)
+    }
+
+    pub fn set_string(&mut self, vrs: &[u32], values: &[&str]) -> Result<Status, CallError> {
+        assert_eq!(vrs.len(), values.len());
+        let owned: Vec<CString> = values
+            .iter()
+            .map(|v| CString::new(v.replace('\0', "")).expect("no NUL left"))
+            .collect();
+        let ptrs: Vec<fmi2String> = owned.iter().map(|c| c.as_ptr()).collect();
+        let r = unsafe { (self.api.fmi2SetString)(self.c, vrs.as_ptr(), vrs.len(), ptrs.as_ptr()) };
+        self.check("fmi2SetString", r)
+    }
+
+    /// `fmi2GetBooleanStatus(kind)`, e.g. [`FMI2_TERMINATED`] after a step returned fmi2Discard.
+    pub fn get_boolean_status(&mut self, kind: fmi2StatusKind) -> Result<bool, CallError> {
+        let mut v: fmi2Boolean = FMI2_FALSE;
+        let r = unsafe { (self.api.fmi2GetBooleanStatus)(self.c, kind, &mut v) };
+        self.check("fmi2GetBooleanStatus", r)
+            .map(|_| v != FMI2_FALSE)
+    }
+
+    /// `fmi2GetRealStatus(kind)`, e.g. [`FMI2_LAST_SUCCESSFUL_TIME`].
+    pub fn get_real_status(&mut self, kind: fmi2StatusKind) -> Result<f64, CallError> {
+        let mut v: fmi2Real = 0.0;
+        let r = unsafe { (self.api.fmi2GetRealStatus)(self.c, kind, &mut v) };
+        self.check("fmi2GetRealStatus", r).map(|_| v)
     }
 
     pub fn do_step(&mut self, t: f64, h: f64) -> Result<Status, CallError> {

@@ -1,5 +1,6 @@
 //! Scenario files (TOML): what a co-simulation run drives and how the FMUs are connected.
-//! The same files are read by the Python harness.
+//! The same files are read by the Python harness; every field, unit and error is documented in
+//! `docs/scenario-file.md`.
 //!
 //! ```toml
 //! name = "paper"
@@ -10,8 +11,9 @@
 //! "c_ref.d" = { kind = "step", t = 10.0, from = 1.0, to = 5.0 }
 //! "c_ref.theta_c" = { kind = "pulses", start = [1.0, 15.0], width = 3.0, low = 0.0, high = 1.5707963267948966 }
 //! "c_ref.xc" = 0.0
-//! [parameters]                       # Real parameters, by name, on every FMU that has them
-//! "c0.d" = 1.0
+//! [parameters]                       # by name, on every FMU that has them: Real, Integer,
+//! "c0.d" = 1.0                       # Boolean or String, as the FMU declares them
+//! "strict_scheduling" = true
 //! ```
 //!
 //! Connections: by default every output is connected to the input of the same name of every
@@ -29,38 +31,97 @@ fn yes() -> bool {
     true
 }
 
-#[derive(Debug, Clone, PartialEq, Deserialize)]
+/// The scenarios that ship with the tool, by name (`--scenario paper`).
+pub const SHIPPED: [(&str, &str); 2] = [
+    ("paper", include_str!("../../scenarios/paper.toml")),
+    ("turning", include_str!("../../scenarios/turning.toml")),
+];
+
+/// A scenario file as TOML gives it, before its signals and parameters are checked.
+#[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
+struct RawScenario {
+    name: String,
+    #[serde(default)]
+    description: String,
+    #[serde(default)]
+    start_time: f64,
+    stop_time: f64,
+    #[serde(default = "default_step")]
+    step: f64,
+    #[serde(default)]
+    signals: BTreeMap<String, toml::Value>,
+    #[serde(default)]
+    parameters: BTreeMap<String, toml::Value>,
+    #[serde(default)]
+    connections: Vec<[String; 2]>,
+    #[serde(default = "yes")]
+    auto_connect: bool,
+}
+
+#[derive(Debug, Clone, PartialEq)]
 pub struct Scenario {
     pub name: String,
-    #[serde(default)]
     pub description: String,
-    #[serde(default)]
     pub start_time: f64,
     pub stop_time: f64,
     /// Fixed communication step (s).
-    #[serde(default = "default_step")]
     pub step: f64,
-    #[serde(default)]
     pub signals: BTreeMap<String, Signal>,
-    #[serde(default)]
-    pub parameters: BTreeMap<String, f64>,
-    #[serde(default)]
+    pub parameters: BTreeMap<String, ParamValue>,
     pub connections: Vec<[String; 2]>,
-    #[serde(default = "yes")]
     pub auto_connect: bool,
 }
 
+/// A parameter value as the file gives it; the master checks it against the variable's type
+/// (an integer literal is accepted for a Real parameter).
+#[derive(Debug, Clone, PartialEq)]
+pub enum ParamValue {
+    Real(f64),
+    Integer(i64),
+    Boolean(bool),
+    String(String),
+}
+
+impl ParamValue {
+    /// The value for a Real variable, if the literal is a number.
+    pub fn as_real(&self) -> Option<f64> {
+        match self {
+            ParamValue::Real(x) => Some(*x),
+            ParamValue::Integer(i) => Some(*i as f64),
+            _ => None,
+        }
+    }
+
+    pub fn kind(&self) -> &'static str {
+        match self {
+            ParamValue::Real(_) => "a real number",
+            ParamValue::Integer(_) => "an integer",
+            ParamValue::Boolean(_) => "a Boolean",
+            ParamValue::String(_) => "a string",
+        }
+    }
+}
+
+impl std::fmt::Display for ParamValue {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            ParamValue::Real(x) => write!(f, "{x}"),
+            ParamValue::Integer(i) => write!(f, "{i}"),
+            ParamValue::Boolean(b) => write!(f, "{b}"),
+            ParamValue::String(s) => write!(f, "{s:?}"),
+        }
+    }
+}
+
 /// A signal driving an input: a constant or a shape.
-#[derive(Debug, Clone, PartialEq, Deserialize)]
-#[serde(untagged)]
+#[derive(Debug, Clone, PartialEq)]
 pub enum Signal {
     Constant(f64),
     Shape(Shape),
 }
 
-#[derive(Debug, Clone, PartialEq, Deserialize)]
-#[serde(tag = "kind", rename_all = "lowercase", deny_unknown_fields)]
+#[derive(Debug, Clone, PartialEq)]
 pub enum Shape {
     /// `from` before `t`, `to` from `t` on.
     Step { t: f64, from: f64, to: f64 },
@@ -80,7 +141,103 @@ pub enum Shape {
     },
 }
 
+/// The fields of each signal kind, in the order the documentation gives them.
+pub const SIGNAL_KINDS: [(&str, &[&str]); 3] = [
+    ("step", &["t", "from", "to"]),
+    ("pulses", &["start", "width", "low", "high"]),
+    ("ramp", &["t0", "t1", "from", "to"]),
+];
+
+fn number(v: &toml::Value) -> Option<f64> {
+    match v {
+        toml::Value::Float(x) => Some(*x),
+        toml::Value::Integer(i) => Some(*i as f64),
+        _ => None,
+    }
+}
+
 impl Signal {
+    /// Reads `signals."name" = ...`: a number, or a table with `kind` and exactly that kind's
+    /// fields. Every error names the signal, the field and what was expected.
+    fn from_toml(name: &str, v: &toml::Value) -> Result<Signal, String> {
+        let at = format!("signals.\"{name}\"");
+        if let Some(c) = number(v) {
+            return Ok(Signal::Constant(c));
+        }
+        let kinds = SIGNAL_KINDS.map(|k| k.0).join(" | ");
+        let toml::Value::Table(t) = v else {
+            return Err(format!(
+                "{at} = {v}: a signal is a number or a table {{ kind = {kinds}, ... }}"
+            ));
+        };
+        let kind = match t.get("kind") {
+            Some(toml::Value::String(k)) => k.as_str(),
+            Some(other) => return Err(format!("{at}.kind = {other}: must be one of {kinds}")),
+            None => return Err(format!("{at}: missing field 'kind' ({kinds})")),
+        };
+        let Some((_, fields)) = SIGNAL_KINDS.iter().find(|(k, _)| *k == kind) else {
+            return Err(format!(
+                "{at}.kind = \"{kind}\": unknown signal kind (one of {kinds})"
+            ));
+        };
+        for key in t.keys().filter(|k| *k != "kind") {
+            if !fields.contains(&key.as_str()) {
+                return Err(format!(
+                    "{at}.{key}: not a field of a {kind} signal (its fields: {})",
+                    fields.join(", ")
+                ));
+            }
+        }
+        let get = |f: &str| -> Result<f64, String> {
+            let x = t.get(f).ok_or_else(|| {
+                format!(
+                    "{at}: missing field '{f}' (a {kind} signal needs {})",
+                    fields.join(", ")
+                )
+            })?;
+            number(x).ok_or_else(|| format!("{at}.{f} = {x}: must be a number"))
+        };
+        Ok(Signal::Shape(match kind {
+            "step" => Shape::Step {
+                t: get("t")?,
+                from: get("from")?,
+                to: get("to")?,
+            },
+            "pulses" => {
+                let start = match t.get("start") {
+                    Some(toml::Value::Array(a)) => a
+                        .iter()
+                        .map(|x| {
+                            number(x).ok_or_else(|| format!("{at}.start: {x} is not a number"))
+                        })
+                        .collect::<Result<Vec<f64>, String>>()?,
+                    Some(x) => match number(x) {
+                        Some(s) => vec![s],
+                        None => return Err(format!("{at}.start = {x}: must be a list of times")),
+                    },
+                    None => {
+                        return Err(format!(
+                            "{at}: missing field 'start' (a pulses signal needs {})",
+                            fields.join(", ")
+                        ))
+                    }
+                };
+                Shape::Pulses {
+                    start,
+                    width: get("width")?,
+                    low: get("low")?,
+                    high: get("high")?,
+                }
+            }
+            _ => Shape::Ramp {
+                t0: get("t0")?,
+                t1: get("t1")?,
+                from: get("from")?,
+                to: get("to")?,
+            },
+        }))
+    }
+
     pub fn at(&self, t: f64) -> f64 {
         match self {
             Signal::Constant(c) => *c,
@@ -175,14 +332,71 @@ impl Signal {
     }
 }
 
+fn param_from_toml(name: &str, v: &toml::Value) -> Result<ParamValue, String> {
+    Ok(match v {
+        toml::Value::Float(x) => ParamValue::Real(*x),
+        toml::Value::Integer(i) => ParamValue::Integer(*i),
+        toml::Value::Boolean(b) => ParamValue::Boolean(*b),
+        toml::Value::String(s) => ParamValue::String(s.clone()),
+        other => {
+            return Err(format!(
+                "parameters.\"{name}\" = {other}: a parameter is a number, true/false or a string"
+            ))
+        }
+    })
+}
+
 impl Scenario {
     pub fn parse(text: &str) -> Result<Self, String> {
-        let s: Scenario = toml::from_str(text).map_err(|e| format!("scenario: {e}"))?;
+        let raw: RawScenario = toml::from_str(text).map_err(|e| {
+            // toml's message spans several lines (it quotes the source): keep the first and
+            // the explanation, on one line.
+            let msg = e.message().to_string();
+            match e.span() {
+                Some(span) => {
+                    let line = text[..span.start.min(text.len())].matches('\n').count() + 1;
+                    format!("scenario line {line}: {msg}")
+                }
+                None => format!("scenario: {msg}"),
+            }
+        })?;
+        let mut signals = BTreeMap::new();
+        for (k, v) in &raw.signals {
+            signals.insert(k.clone(), Signal::from_toml(k, v)?);
+        }
+        let mut parameters = BTreeMap::new();
+        for (k, v) in &raw.parameters {
+            parameters.insert(k.clone(), param_from_toml(k, v)?);
+        }
+        let s = Scenario {
+            name: raw.name,
+            description: raw.description,
+            start_time: raw.start_time,
+            stop_time: raw.stop_time,
+            step: raw.step,
+            signals,
+            parameters,
+            connections: raw.connections,
+            auto_connect: raw.auto_connect,
+        };
         s.validate()?;
         Ok(s)
     }
 
+    /// Reads a scenario file; a bare name that is not a file (`paper`, `turning`) is a
+    /// scenario shipped with the tool.
     pub fn load(path: &Path) -> Result<Self, String> {
+        if !path.exists() {
+            let name = path.to_string_lossy();
+            if let Some((_, text)) = SHIPPED.iter().find(|(n, _)| *n == name) {
+                return Self::parse(text).map_err(|e| format!("shipped scenario {name}: {e}"));
+            }
+            return Err(format!(
+                "{}: no such scenario file (shipped scenarios: {})",
+                path.display(),
+                SHIPPED.map(|s| s.0).join(", ")
+            ));
+        }
         let text = std::fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))?;
         Self::parse(&text).map_err(|e| format!("{}: {e}", path.display()))
     }
@@ -221,8 +435,10 @@ impl Scenario {
             s.validate(k)?;
         }
         for (k, v) in &self.parameters {
-            if !v.is_finite() {
-                return Err(format!("parameters.\"{k}\" = {v} must be finite"));
+            if let ParamValue::Real(x) = v {
+                if !x.is_finite() {
+                    return Err(format!("parameters.\"{k}\" = {x} must be finite"));
+                }
             }
         }
         for c in &self.connections {

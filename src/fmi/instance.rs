@@ -33,6 +33,12 @@ pub trait Model: Send {
     fn internal_state(&self) -> Vec<f64>;
     fn set_internal_state(&mut self, s: &[f64]) -> Result<(), String>;
     fn clone_box(&self) -> Box<dyn Model>;
+    /// Whether the model has asked to end the simulation (`fmi2GetBooleanStatus(fmi2Terminated)`).
+    /// A model that does so returns `Ok(Status::Discard)` from the step it does not take, with
+    /// its values left at the step's start.
+    fn terminated(&self) -> bool {
+        false
+    }
 }
 
 /// States of the FMI 2.0 co-simulation state machine (section 4.2.4). `StepInProgress` and
@@ -512,6 +518,13 @@ impl Instance {
             }
         }
         match self.model.do_step(self.time, h, &self.logger) {
+            Ok(Status::Discard) => {
+                // the step was not taken (FMI 2.0 section 4.2.3): StepFailed, where the master
+                // may ask fmi2Terminated and fmi2LastSuccessfulTime (= the step's start)
+                self.state = FmiState::StepFailed;
+                self.last_step_status = Status::Discard;
+                Status::Discard
+            }
             Ok(status) => {
                 self.time += h;
                 self.last_step_status = status;
@@ -603,8 +616,7 @@ impl Instance {
     pub fn status_boolean(&mut self, kind: i32) -> Result<bool, Status> {
         self.check_state(Call::GetStatus, "fmi2GetBooleanStatus")?;
         if kind == super::types::FMI2_TERMINATED {
-            // The slave never asks to end the simulation on its own.
-            Ok(false)
+            Ok(self.model.terminated())
         } else {
             Err(self.fail(&format!("fmi2GetBooleanStatus: status kind {kind} has no Boolean value (only fmi2Terminated)")))
         }

@@ -35,8 +35,12 @@ fn embedded_file(bytes: &[u8]) -> Result<PathBuf, String> {
         .map_err(|e| format!("cannot write the embedded FMU runtime to a temporary file: {e}"))?;
     std::io::Write::write_all(&mut tmp, bytes)
         .map_err(|e| format!("cannot write the embedded FMU runtime: {e}"))?;
-    tmp.persist(&path)
-        .map_err(|e| format!("cannot write the embedded FMU runtime to {}: {e}", path.display()))?;
+    tmp.persist(&path).map_err(|e| {
+        format!(
+            "cannot write the embedded FMU runtime to {}: {e}",
+            path.display()
+        )
+    })?;
     Ok(path)
 }
 

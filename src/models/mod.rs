@@ -4,6 +4,7 @@
 pub mod controller;
 pub mod feedthrough;
 pub mod plant;
+pub mod terminating;
 
 use crate::fmi::ModelFactory;
 
@@ -13,5 +14,6 @@ pub fn factories() -> &'static [&'static dyn ModelFactory] {
         &plant::PlantFactory,
         &controller::ControllerFactory,
         &feedthrough::FeedthroughFactory,
+        &terminating::TerminatingFactory,
     ]
 }

@@ -23,6 +23,15 @@ pub fn fmu_dir() -> &'static PathBuf {
             &dir,
         )
         .expect("package TwoRoverPlant.fmu");
+        fmu::write_fmu(
+            &fmu::FmuContents {
+                info: cluster_lpv::models::terminating::info(),
+                binary: &runtime,
+                resources: vec![],
+            },
+            &dir,
+        )
+        .expect("package Terminating.fmu");
         for name in PRESETS {
             let text =
                 std::fs::read_to_string(artifact_path(name)).expect("preset artifact is committed");

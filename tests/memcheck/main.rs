@@ -25,8 +25,13 @@ fn rss_kib() -> u64 {
 fn cosim() {
     let sc = scenario("paper");
     for name in PRESETS {
-        let r = master::simulate(&[controller_fmu(name), plant_fmu()], &sc, None)
-            .expect("co-simulation");
+        let r = master::simulate(
+            &[controller_fmu(name), plant_fmu()],
+            &sc,
+            Default::default(),
+            None,
+        )
+        .expect("co-simulation");
         assert_eq!(r.trace.rows(), sc.n_steps() + 1);
     }
     println!("cosim: {} paper co-simulations done", PRESETS.len());

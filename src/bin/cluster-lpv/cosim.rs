@@ -1,7 +1,7 @@
 //! `cluster-lpv cosim` and `cluster-lpv paper`: native co-simulation runs with a progress bar,
 //! traces (CSV) and the step-response table.
 
-use cluster_lpv::cosim::{master, metrics, Scenario};
+use cluster_lpv::cosim::{master, metrics, RunOptions, Scenario};
 use indicatif::{ProgressBar, ProgressStyle};
 use std::path::{Path, PathBuf};
 use std::time::Instant;
@@ -24,6 +24,7 @@ fn bar(label: &str, quiet: bool) -> ProgressBar {
 pub fn run_one(
     fmus: &[PathBuf],
     scenario: &Scenario,
+    options: RunOptions,
     label: &str,
     quiet: bool,
 ) -> Result<(master::RunResult, f64), String> {
@@ -33,7 +34,7 @@ pub fn run_one(
         pb.set_length(n as u64);
         pb.set_position(k as u64);
     };
-    let r = master::simulate(fmus, scenario, Some(&mut cb));
+    let r = master::simulate(fmus, scenario, options, Some(&mut cb));
     let wall = start.elapsed().as_secs_f64();
     pb.finish_and_clear();
     let r = r?;
@@ -41,6 +42,15 @@ pub fn run_one(
 }
 
 fn print_messages(label: &str, r: &master::RunResult) {
+    if let Some(end) = &r.terminated {
+        eprintln!(
+            "  [{label}] {} ended the simulation at t = {} (last successful time {}): the trace stops there",
+            end.fmu,
+            end.time,
+            end.last_successful_time
+                .map_or("not reported".to_string(), |t| format!("{t}"))
+        );
+    }
     let n = r.messages.len();
     for m in r.messages.iter().take(5) {
         eprintln!(
@@ -53,9 +63,30 @@ fn print_messages(label: &str, r: &master::RunResult) {
     }
 }
 
-pub fn cosim(fmus: &[PathBuf], scenario: &Path, out: &Path, quiet: bool) -> Result<(), String> {
+/// The name of a run in tables: the first FMU's model identifier, without our controllers'
+/// `ClusterLpv_` prefix.
+fn run_label(fmus: &[PathBuf]) -> String {
+    fmus.first()
+        .and_then(|f| cluster_lpv::cosim::ModelDescription::read_from_fmu(f).ok())
+        .and_then(|md| md.model_identifier().map(str::to_string))
+        .map(|id| {
+            id.strip_prefix("ClusterLpv_")
+                .map(str::to_string)
+                .unwrap_or(id)
+        })
+        .unwrap_or_else(|| "run".into())
+}
+
+pub fn cosim(
+    fmus: &[PathBuf],
+    scenario: &Path,
+    out: &Path,
+    options: RunOptions,
+    quiet: bool,
+) -> Result<(), String> {
     let sc = Scenario::load(scenario)?;
-    let (r, wall) = run_one(fmus, &sc, &sc.name, quiet)?;
+    let label = run_label(fmus);
+    let (r, wall) = run_one(fmus, &sc, options, &label, quiet)?;
     println!("connections:");
     for c in &r.connections {
         println!("  {c}");
@@ -73,7 +104,7 @@ pub fn cosim(fmus: &[PathBuf], scenario: &Path, out: &Path, quiet: bool) -> Resu
     print_messages(&sc.name, &r);
     if let Ok(m) = metrics::scenario_metrics(&r.trace, &sc) {
         if !m.is_empty() {
-            print!("{}", metrics::format_table(&[("run".into(), m)]));
+            print!("{}", metrics::format_table(&[(label, m)]));
         }
     }
     Ok(())
@@ -86,6 +117,7 @@ pub fn paper(
     controllers: &[String],
     scenario: &Path,
     out: &Path,
+    options: RunOptions,
     quiet: bool,
 ) -> Result<(), String> {
     let sc = Scenario::load(scenario)?;
@@ -101,7 +133,7 @@ pub fn paper(
                 fmu.display()
             ));
         }
-        let (r, wall) = run_one(&[fmu, plant.clone()], &sc, c, quiet)?;
+        let (r, wall) = run_one(&[fmu, plant.clone()], &sc, options, c, quiet)?;
         let csv = out.join(format!("{}_{}.csv", sc.name, c.to_lowercase()));
         r.trace.write_csv(&csv)?;
         println!(

@@ -35,6 +35,10 @@ enum Command {
         /// Also package the diagnostic Feedthrough.fmu (y = u), for measuring masters' overhead.
         #[arg(long)]
         feedthrough: bool,
+        /// Also package the diagnostic Terminating.fmu (ends the simulation itself at end_time),
+        /// for testing a master's handling of self-terminating FMUs.
+        #[arg(long)]
+        terminating: bool,
         /// The FMU runtime library (cdylib built without the synth feature).
         #[arg(long)]
         runtime: Option<PathBuf>,
@@ -73,11 +77,15 @@ enum Command {
         /// An FMU of the run (repeatable). Outputs connect to inputs of the same name.
         #[arg(long = "fmu", required = true)]
         fmus: Vec<PathBuf>,
-        #[arg(long, default_value = "scenarios/paper.toml")]
+        /// A scenario file, or the name of a shipped one (paper, turning).
+        #[arg(long, default_value = "paper")]
         scenario: PathBuf,
         /// The trace (CSV).
         #[arg(long, default_value = "out/trace.csv")]
         out: PathBuf,
+        /// Record every k-th communication point (and the last).
+        #[arg(long, default_value_t = 1, value_parser = clap::value_parser!(u64).range(1..))]
+        output_interval: u64,
         /// No progress bar.
         #[arg(long)]
         quiet: bool,
@@ -94,10 +102,14 @@ enum Command {
             default_value = "LPV1_any_heading,LPV2_any_heading,LPV1,LPV2,PI"
         )]
         controllers: Vec<String>,
-        #[arg(long, default_value = "scenarios/paper.toml")]
+        /// A scenario file, or the name of a shipped one (paper, turning).
+        #[arg(long, default_value = "paper")]
         scenario: PathBuf,
         #[arg(long, default_value = "out")]
         out: PathBuf,
+        /// Record every k-th communication point (and the last).
+        #[arg(long, default_value_t = 1, value_parser = clap::value_parser!(u64).range(1..))]
+        output_interval: u64,
         #[arg(long)]
         quiet: bool,
     },
@@ -130,6 +142,12 @@ enum Command {
         #[arg(long, default_value = "controllers")]
         controllers: PathBuf,
     },
+}
+
+fn run_options(output_interval: u64) -> cluster_lpv::cosim::RunOptions {
+    cluster_lpv::cosim::RunOptions {
+        output_interval: output_interval as usize,
+    }
 }
 
 fn read_text(p: &Path) -> Result<String, String> {
@@ -223,6 +241,7 @@ fn run(cli: Cli) -> Result<(), String> {
             out,
             controller,
             feedthrough,
+            terminating,
             runtime,
         } => {
             let runtime = fmu::runtime::locate_runtime(runtime.as_deref())?;
@@ -241,6 +260,9 @@ fn run(cli: Cli) -> Result<(), String> {
             package(models::plant::info())?;
             if feedthrough {
                 package(models::feedthrough::info())?;
+            }
+            if terminating {
+                package(models::terminating::info())?;
             }
             for c in &controller {
                 export(c, &runtime, &out)?;
@@ -265,20 +287,29 @@ fn run(cli: Cli) -> Result<(), String> {
             fmus,
             scenario,
             out,
+            output_interval,
             quiet,
         } => {
             if let Some(dir) = out.parent().filter(|d| !d.as_os_str().is_empty()) {
                 std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
             }
-            cosim::cosim(&fmus, &scenario, &out, quiet)
+            cosim::cosim(&fmus, &scenario, &out, run_options(output_interval), quiet)
         }
         Command::Paper {
             dist,
             controllers,
             scenario,
             out,
+            output_interval,
             quiet,
-        } => cosim::paper(&dist, &controllers, &scenario, &out, quiet),
+        } => cosim::paper(
+            &dist,
+            &controllers,
+            &scenario,
+            &out,
+            run_options(output_interval),
+            quiet,
+        ),
         Command::CrossCheck { out, dist, refs } => cross_check(&out, &dist, &refs),
         Command::Info { fmu } => {
             let md = cluster_lpv::cosim::ModelDescription::read_from_fmu(&fmu)?;
