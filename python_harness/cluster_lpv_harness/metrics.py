@@ -1,6 +1,11 @@
 """Step-response figures of a trace, as the Rust master's table (`src/cosim/metrics.rs`): for
 each step of a reference `c_ref.X` (followed by `c.X`), 10-90 % rise time, overshoot, 2 %
-settling time, error at the end of the hold segment, peak |v_cmd.*| over the segment."""
+settling time, error at the end of the hold segment, peak |v_cmd.*| over the segment.
+
+Angles (theta_c, phi1, phi2) are measured as the loop sees them: a reference step by ``a`` is a
+step by ``wrap(a)`` (the controllers wrap their errors), the output is unwrapped along the
+segment and the end error is wrapped; a segment whose output or commands are not finite, or
+leave the step by more than ``DIVERGED_FACTOR`` times its size, is reported as diverged."""
 
 from __future__ import annotations
 
@@ -11,6 +16,27 @@ import numpy as np
 from .scenario import Scenario
 
 SETTLING_BAND = 0.02
+DIVERGED_FACTOR = 100.0
+ANGLES = ("theta_c", "phi1", "phi2")
+
+
+def wrap_angle(a):
+    """Into (-pi, pi], as ``cluster::wrap_angle``."""
+    w = np.mod(np.asarray(a, dtype=float) + np.pi, 2 * np.pi) - np.pi
+    return np.where(w == -np.pi, np.pi, w) if np.ndim(w) else (np.pi if w == -np.pi else float(w))
+
+
+def _unwrap_from(y, near):
+    out = np.empty_like(y)
+    prev = near
+    for i, v in enumerate(y):
+        u = prev + wrap_angle(v - prev)
+        if np.isfinite(u):
+            out[i] = u
+            prev = u
+        else:
+            out[i] = v
+    return out
 
 
 @dataclass
@@ -26,6 +52,7 @@ class StepMetrics:
     settling_time: float | None
     final_error: float
     peak_v_cmd: float | None
+    diverged: bool = False
 
 
 def _crossing(t, yn, level):
@@ -71,19 +98,30 @@ def scenario_metrics(trace: np.ndarray, sc: Scenario) -> list[StepMetrics]:
             steps = [x for s in a["start"] for x in ((s, a["low"], a["high"]), (s + a["width"], a["high"], a["low"]))]
         else:
             continue
-        output = "c." + name[len("c_ref."):]
+        ch = name[len("c_ref."):]
+        output = "c." + ch
         if output not in trace.dtype.names:
             raise KeyError(f"trace has no column {output} to measure {name} against")
+        angle = ch in ANGLES
         y = trace[output]
         for ts, f, to in steps:
-            if f == to or ts >= sc.stop_time:
+            to_eff = f + wrap_angle(to - f) if angle else to
+            if abs(to_eff - f) < 1e-12 or ts >= sc.stop_time:
                 continue
             t_end = next((e for e in events if e > ts + 1e-12), sc.stop_time)
             t_last = t[t < t_end - 1e-12][-1]
-            rise, os_, settle, fe = step_metrics(t, y, ts, t_last, f, to)
+            ys = _unwrap_from(y, f) if angle else y
+            rise, os_, settle, fe = step_metrics(t, ys, ts, t_last, f, to_eff)
             m = (t >= ts) & (t <= t_last)
             peak = max(float(np.abs(c[m]).max()) for c in vcmd) if vcmd else None
-            out.append(StepMetrics(name, output, ts, t_last, f, to, rise, os_, settle, fe, peak))
+            amp = abs(to_eff - f)
+            seg = ys[m]
+            diverged = bool(
+                (~np.isfinite(seg)).any()
+                or (np.abs(seg - to_eff) > DIVERGED_FACTOR * amp).any()
+                or any((~np.isfinite(c[m])).any() for c in vcmd)
+            )
+            out.append(StepMetrics(name, output, ts, t_last, f, to, rise, os_, settle, wrap_angle(fe) if angle else fe, peak, diverged))
     out.sort(key=lambda m: m.t_step)
     return out
 
@@ -97,9 +135,15 @@ def format_table(runs: list[tuple[str, list[StepMetrics]]]) -> str:
     opt = lambda x, p: "-" if x is None else f"{x:.{p}f}"
     for name, ms in runs:
         for m in ms:
-            deg = m.signal.endswith(("theta_c", "phi1", "phi2"))
+            deg = m.output[len("c."):] in ANGLES
             f, to, e = (np.degrees(m.start), np.degrees(m.target), np.degrees(m.final_error)) if deg else (m.start, m.target, m.final_error)
             unit = "deg" if deg else "m"
+            if m.diverged:
+                lines.append(
+                    f"{name:<{w}} {m.signal:<14} {m.t_step:>6.2f} {f'{f:.0f} -> {to:.0f}':>11} {unit:<3} {'diverged':>9} "
+                    f"{'-':>10} {'-':>10} {'-':>11} {'-':>11}"
+                )
+                continue
             lines.append(
                 f"{name:<{w}} {m.signal:<14} {m.t_step:>6.2f} {f'{f:.0f} -> {to:.0f}':>11} {unit:<3} {opt(m.rise_time, 3):>9} "
                 f"{m.overshoot_pct:>9.1f}% {opt(m.settling_time, 2):>10} {e:>7.3f} {unit:<3} {opt(m.peak_v_cmd, 3):>11}"

@@ -1,12 +1,27 @@
 //! Step-response figures of a co-simulation trace: for every step of a reference signal
 //! (`c_ref.X`, followed by the output `c.X`), the 10-90 % rise time, the overshoot, the 2 %
 //! settling time, the error at the end of the hold segment and the peak robot-space command.
+//!
+//! Angles (`theta_c`, `phi1`, `phi2`) are measured as the loop sees them: the controllers wrap
+//! their errors into (-pi, pi], so a step of the reference by `a` is a step by `wrap(a)` (a
+//! 181 deg step is a -179 deg turn; a 720 deg step is none), the output is unwrapped along the
+//! segment and the end error is wrapped. A segment whose output or commands are not finite, or
+//! leave the step by more than [`DIVERGED_FACTOR`] times its size, is reported as diverged.
 
-use super::master::Trace;
 use super::scenario::{Scenario, Shape, Signal};
+use super::trace::Trace;
+use crate::cluster::wrap_angle;
 
 /// Settling band, as a fraction of the step.
 pub const SETTLING_BAND: f64 = 0.02;
+
+/// A response further than this many step sizes from the target is called diverged.
+pub const DIVERGED_FACTOR: f64 = 100.0;
+
+/// The cluster variables that are angles.
+pub fn is_angle(channel: &str) -> bool {
+    matches!(channel, "theta_c" | "phi1" | "phi2")
+}
 
 #[derive(Debug, Clone, PartialEq)]
 pub struct StepMetrics {
@@ -29,6 +44,9 @@ pub struct StepMetrics {
     pub final_error: f64,
     /// Largest |v_cmd.*| over the segment (robot space), if the trace has v_cmd.
     pub peak_v_cmd: Option<f64>,
+    /// The output or the commands left every bound (or were not finite) in the segment: the
+    /// other figures mean nothing then.
+    pub diverged: bool,
 }
 
 fn crossing(t: &[f64], yn: &[f64], level: f64) -> Option<f64> {
@@ -107,8 +125,15 @@ pub fn scenario_metrics(trace: &Trace, scenario: &Scenario) -> Result<Vec<StepMe
         let y = trace
             .column(&output)
             .ok_or_else(|| format!("trace has no column {output} to measure {name} against"))?;
+        let angle = is_angle(ch);
         for (ts, from, to) in steps {
-            if from == to || ts >= scenario.stop_time {
+            // the step the loop sees: wrapped for angles
+            let to_eff = if angle {
+                from + wrap_angle(to - from)
+            } else {
+                to
+            };
+            if (to_eff - from).abs() < 1e-12 || ts >= scenario.stop_time {
                 continue;
             }
             let t_end = all_events
@@ -123,17 +148,27 @@ pub fn scenario_metrics(trace: &Trace, scenario: &Scenario) -> Result<Vec<StepMe
                 .filter(|&x| x < t_end - 1e-12)
                 .last()
                 .unwrap_or(t_end);
-            let (rise, os, settle, fe) = step_metrics(&t, &y, ts, t_last, from, to);
+            let y_seg: Vec<f64> = if angle {
+                unwrap_from(&y, from)
+            } else {
+                y.clone()
+            };
+            let (rise, os, settle, fe) = step_metrics(&t, &y_seg, ts, t_last, from, to_eff);
+            let in_seg = |i: usize| t[i] >= ts && t[i] <= t_last;
             let peak = (!v_cmd.is_empty()).then(|| {
                 let mut m: f64 = 0.0;
-                for (i, &ti) in t.iter().enumerate() {
-                    if ti >= ts && ti <= t_last {
-                        for c in &v_cmd {
-                            m = m.max(c[i].abs());
-                        }
+                for i in (0..t.len()).filter(|&i| in_seg(i)) {
+                    for c in &v_cmd {
+                        m = m.max(c[i].abs());
                     }
                 }
                 m
+            });
+            let amp = (to_eff - from).abs();
+            let diverged = (0..t.len()).filter(|&i| in_seg(i)).any(|i| {
+                !y_seg[i].is_finite()
+                    || (y_seg[i] - to_eff).abs() > DIVERGED_FACTOR * amp
+                    || v_cmd.iter().any(|c| !c[i].is_finite())
             });
             out.push(StepMetrics {
                 signal: name.clone(),
@@ -145,13 +180,28 @@ pub fn scenario_metrics(trace: &Trace, scenario: &Scenario) -> Result<Vec<StepMe
                 rise_time: rise,
                 overshoot_pct: os,
                 settling_time: settle,
-                final_error: fe,
+                final_error: if angle { wrap_angle(fe) } else { fe },
                 peak_v_cmd: peak,
+                diverged,
             });
         }
     }
     out.sort_by(|a, b| a.t_step.partial_cmp(&b.t_step).unwrap());
     Ok(out)
+}
+
+/// An angle trace made continuous (no 2 pi jumps), its first sample taken nearest `near`.
+fn unwrap_from(y: &[f64], near: f64) -> Vec<f64> {
+    let mut out = Vec::with_capacity(y.len());
+    let mut prev = near;
+    for &v in y {
+        let u = prev + wrap_angle(v - prev);
+        out.push(if u.is_finite() { u } else { v });
+        if u.is_finite() {
+            prev = u;
+        }
+    }
+    out
 }
 
 fn opt(x: Option<f64>, prec: usize) -> String {
@@ -177,9 +227,7 @@ pub fn format_table(runs: &[(String, Vec<StepMetrics>)]) -> String {
     ));
     for (name, ms) in runs {
         for m in ms {
-            let deg = m.signal.ends_with("theta_c")
-                || m.signal.ends_with("phi1")
-                || m.signal.ends_with("phi2");
+            let deg = is_angle(m.output.trim_start_matches("c."));
             let (f, t, e) = if deg {
                 (
                     m.from.to_degrees(),
@@ -190,6 +238,21 @@ pub fn format_table(runs: &[(String, Vec<StepMetrics>)]) -> String {
                 (m.from, m.to, m.final_error)
             };
             let unit = if deg { "deg" } else { "m" };
+            if m.diverged {
+                s.push_str(&format!(
+                    "{:<w$} {:<14} {:>6.2} {:>11} {unit:<3} {:>9} {:>10} {:>10} {:>11} {:>11}\n",
+                    name,
+                    m.signal,
+                    m.t_step,
+                    format!("{f:.0} -> {t:.0}"),
+                    "diverged",
+                    "-",
+                    "-",
+                    "-",
+                    "-",
+                ));
+                continue;
+            }
             s.push_str(&format!(
                 "{:<w$} {:<14} {:>6.2} {:>11} {unit:<3} {:>9} {:>9.1}% {:>10} {:>7.3} {unit:<3} {:>11}\n",
                 name,
