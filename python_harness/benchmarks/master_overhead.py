@@ -24,7 +24,7 @@ from fmpy import extract, read_model_description
 from fmpy.fmi2 import FMU2Slave
 
 from cluster_lpv_harness import parse_scenario, run
-from cluster_lpv_harness.fmus import REPO
+REPO = Path(__file__).resolve().parents[2]
 
 SCENARIO = """
 name = "feedthrough-loop"

@@ -1,32 +1,46 @@
 """Command line of the harness.
 
-- ``info``: list and validate the built FMUs;
+- ``info``: list and validate the built FMUs (``--dist``);
 - ``cosim``: co-simulate any FMI 2.0 CS FMUs over a scenario file through fmpy, write the CSV;
-- ``paper``: the paper's comparison through fmpy (LPV1 vs PI, LPV2 vs PI): traces, the
+- ``paper``: the paper's comparison through fmpy (each controller with the plant): traces, the
   step-response table and Figs. 3-8;
-- ``figures``: Figs. 3-8 from existing traces (e.g. the native master's), for the paper-window
-  and the any-heading designs; with ``--scenario turning``, the turning figure.
+- ``figures``: Figs. 3-8 from existing traces (e.g. the native master's) for any set of
+  controllers, each against the first one given; with ``--scenario turning``, the turning figure.
+
+Every error is one line on stderr and exit status 1; ``CLUSTER_LPV_DEBUG=1`` shows tracebacks.
 """
 
 from __future__ import annotations
 
 import argparse
+import os
 import sys
 import time
 from pathlib import Path
 
-import fmpy
+from .fmus import dist_dir
 
-from .fmus import REPO, dist_dir
+DEFAULT_CONTROLLERS = "LPV1_any_heading,LPV2_any_heading,LPV1,LPV2,PI"
+FIGURE_CONTROLLERS = "PI,LPV1_any_heading,LPV2_any_heading,LPV1,LPV2"
 
 
-def _info() -> int:
-    fmus = sorted(dist_dir().glob("*.fmu"))
-    if not fmus:
-        print(f"no FMUs in {dist_dir()}", file=sys.stderr)
-        return 1
+def _version() -> str:
+    from importlib.metadata import PackageNotFoundError, version
+
+    try:
+        return version("cluster-lpv-harness")
+    except PackageNotFoundError:
+        return "unknown (not installed)"
+
+
+def _info(args) -> int:
+    import fmpy
     from fmpy.validation import validate_fmu
 
+    d = dist_dir(args.dist)
+    fmus = sorted(d.glob("*.fmu"))
+    if not fmus:
+        raise FileNotFoundError(f"no FMUs in {d} (give --dist, or set CLUSTER_LPV_DIST)")
     bad = 0
     for f in fmus:
         md = fmpy.read_model_description(str(f))
@@ -37,7 +51,6 @@ def _info() -> int:
 
 
 def _paper(args) -> int:
-    from .figures import paper_figures
     from .master import run
     from .metrics import format_table, scenario_metrics
     from .scenario import load_scenario
@@ -46,12 +59,15 @@ def _paper(args) -> int:
     sc = load_scenario(args.scenario)
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
-    plant = dist_dir() / "TwoRoverPlant.fmu"
+    d = dist_dir(args.dist)
+    plant = d / "TwoRoverPlant.fmu"
+    if not plant.is_file():
+        raise FileNotFoundError(f"{plant} does not exist (give --dist, or set CLUSTER_LPV_DIST)")
     traces, rows = {}, []
     for c in args.controllers.split(","):
-        fmu = dist_dir() / f"ClusterLpv_{c}.fmu"
+        fmu = d / f"ClusterLpv_{c}.fmu"
         t0 = time.perf_counter()
-        r = run([fmu, plant], sc, progress=not args.quiet)
+        r = run([fmu, plant], sc, progress=not args.quiet, output_interval=args.output_interval)
         wall = time.perf_counter() - t0
         p = out / f"{sc.name}_{c.lower()}_fmpy.csv"
         write_trace(r.trace, p)
@@ -62,77 +78,123 @@ def _paper(args) -> int:
         rows.append((c, scenario_metrics(r.trace, sc)))
     table = format_table(rows)
     print(f"\n{sc.name}: {sc.description}\n{table}")
-    (out / f"{sc.name}_summary_fmpy.txt").write_text(f"{sc.name}: {sc.description}\n{table}")
-    _draw(traces, sc.name, out)
+    summary = out / f"{sc.name}_summary_fmpy.txt"
+    summary.write_text(f"{sc.name}: {sc.description}\n{table}")
+    print(f"wrote {summary}")
+    order = [c for c in ("PI",) if c in traces] + [c for c in traces if c != "PI"]
+    _draw({c: traces[c] for c in order}, sc.name, out)
     return 0
 
 
-DEFAULT_CONTROLLERS = "LPV1_any_heading,LPV2_any_heading,LPV1,LPV2,PI"
-
-
-def _draw(traces, scenario_name: str, out) -> None:
+def _draw(traces, scenario_name: str, out) -> list[Path]:
+    """Figures of the traces (in the order given): the turning figure for the turning scenario,
+    else Figs. 3-8 of every controller against the first one (or of it alone)."""
     from .figures import paper_figures, turning_figure
 
     if scenario_name == "turning":
-        print(f"wrote {turning_figure(traces, out)}")
-        return
-    pairs = [(c, "PI") for c in traces if c != "PI" and "PI" in traces]
-    if pairs:
-        for p in paper_figures(traces, out, pairs=pairs):
-            print(f"wrote {p}")
+        written = [turning_figure(traces, out)]
+    else:
+        names = list(traces)
+        base, others = names[0], names[1:]
+        pairs = [(c, base) for c in others] if others else [(base, None)]
+        written = paper_figures(traces, out, pairs=pairs)
+    for p in written:
+        print(f"wrote {p}")
+    return written
+
+
+def _figures(args) -> int:
+    from .traces import read_trace
+
+    names = [n for n in args.controllers.split(",") if n]
+    files = {n: Path(args.traces) / f"{args.scenario}_{n.lower()}.csv" for n in names}
+    missing = [str(f) for f in files.values() if not f.is_file()]
+    if args.controllers != FIGURE_CONTROLLERS and missing:
+        # an explicit list must be drawn whole
+        raise FileNotFoundError(f"no trace for {', '.join(missing)} (run `cluster-lpv paper` or `cosim` first)")
+    traces = {n: read_trace(f) for n, f in files.items() if f.is_file()}
+    if not traces:
+        raise FileNotFoundError(f"no traces {args.scenario}_<controller>.csv in {args.traces} for {', '.join(names)}")
+    if missing:
+        print(f"(no trace, not drawn: {', '.join(missing)})", file=sys.stderr)
+    _draw(traces, args.scenario, args.out)
+    return 0
+
+
+def _cosim(args) -> int:
+    from .master import run
+    from .traces import write_trace
+
+    t0 = time.perf_counter()
+    r = run(args.fmu, args.scenario, progress=not args.quiet, output_interval=args.output_interval)
+    Path(args.out).parent.mkdir(parents=True, exist_ok=True)
+    write_trace(r.trace, args.out)
+    print("connections:\n  " + "\n  ".join(r.connections))
+    print(f"wrote {args.out} ({len(r.trace)} rows) in {time.perf_counter() - t0:.3f} s")
+    if r.terminated is not None:
+        e = r.terminated
+        print(f"{e.fmu} ended the simulation at t = {e.time} (last successful time {e.last_successful_time}): the trace stops there")
+    for m in r.messages[:5]:
+        print(f"  t = {m.time:.3f} {m.fmu}: {m.message}", file=sys.stderr)
+    return 0
+
+
+def _positive_int(text: str) -> int:
+    try:
+        k = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"'{text}' is not a whole number") from None
+    if k < 1:
+        raise argparse.ArgumentTypeError(f"{k}: record every k-th point with k >= 1")
+    return k
 
 
 def main(argv: list[str] | None = None) -> int:
-    parser = argparse.ArgumentParser(prog="cluster-lpv-harness")
+    parser = argparse.ArgumentParser(prog="cluster-lpv-harness", description="Co-simulate the cluster-lpv FMUs with fmpy.")
+    parser.add_argument("--version", action="version", version=f"%(prog)s {_version()}")
     sub = parser.add_subparsers(dest="command", required=True)
-    sub.add_parser("info", help="list the FMUs in the dist folder and validate them")
+    dist_help = "folder with the built FMUs (default: $CLUSTER_LPV_DIST, else ./dist)"
+    scen_help = "a scenario file, or the name of a shipped one: paper, turning (default: paper)"
+    interval_help = "record every k-th communication point and the last (default: 1)"
+    inf = sub.add_parser("info", help="list the FMUs in the dist folder and validate them")
+    inf.add_argument("--dist", help=dist_help)
     co = sub.add_parser("cosim", help="co-simulate FMUs over a scenario through fmpy and write the trace (CSV)")
     co.add_argument("--fmu", action="append", required=True, help="an FMU of the run (repeatable)")
-    co.add_argument("--scenario", default=str(REPO / "scenarios/paper.toml"))
+    co.add_argument("--scenario", default="paper", help=scen_help)
     co.add_argument("--out", default="out/trace_fmpy.csv")
+    co.add_argument("--output-interval", type=_positive_int, default=1, help=interval_help)
     co.add_argument("--quiet", action="store_true", help="no progress bar")
     pa = sub.add_parser("paper", help="the paper's comparison through fmpy: traces, table, Figs. 3-8")
-    pa.add_argument("--scenario", default=str(REPO / "scenarios/paper.toml"))
+    pa.add_argument("--dist", help=dist_help)
+    pa.add_argument("--scenario", default="paper", help=scen_help)
     pa.add_argument("--controllers", default=DEFAULT_CONTROLLERS)
     pa.add_argument("--out", default="out")
+    pa.add_argument("--output-interval", type=_positive_int, default=1, help=interval_help)
     pa.add_argument("--quiet", action="store_true")
-    fig = sub.add_parser("figures", help="draw the paper's Figs. 3-8 from traces <scenario>_<controller>.csv")
+    fig = sub.add_parser("figures", help="draw Figs. 3-8 from traces <scenario>_<controller>.csv, each controller against the first")
     fig.add_argument("--traces", default="out", help="folder with the trace CSVs (default: out)")
     fig.add_argument("--scenario", default="paper", help="scenario name, the traces' file prefix (default: paper)")
     fig.add_argument("--out", default="out", help="folder for the PNGs (default: out)")
-    fig.add_argument("--controllers", default=DEFAULT_CONTROLLERS, help="controllers whose traces to draw, if present")
+    fig.add_argument(
+        "--controllers",
+        default=FIGURE_CONTROLLERS,
+        help=f"controllers to draw, the first is the baseline of the comparisons (default: {FIGURE_CONTROLLERS}, those with traces)",
+    )
     args = parser.parse_args(argv)
+    commands = {"info": _info, "cosim": _cosim, "paper": _paper, "figures": _figures}
     try:
-        if args.command == "info":
-            return _info()
-        if args.command == "cosim":
-            from .master import run
-            from .traces import write_trace
-
-            t0 = time.perf_counter()
-            r = run(args.fmu, args.scenario, progress=not args.quiet)
-            Path(args.out).parent.mkdir(parents=True, exist_ok=True)
-            write_trace(r.trace, args.out)
-            print("connections:\n  " + "\n  ".join(r.connections))
-            print(f"wrote {args.out} ({len(r.trace)} rows) in {time.perf_counter() - t0:.3f} s")
-            for m in r.messages[:5]:
-                print(f"  t = {m.time:.3f} {m.fmu}: {m.message}", file=sys.stderr)
-            return 0
-        if args.command == "paper":
-            return _paper(args)
-        if args.command == "figures":
-            from .traces import read_trace
-
-            files = {n: Path(args.traces) / f"{args.scenario}_{n.lower()}.csv" for n in args.controllers.split(",")}
-            traces = {n: read_trace(f) for n, f in files.items() if f.is_file()}
-            if not traces:
-                raise FileNotFoundError(f"no traces {args.scenario}_<controller>.csv in {args.traces}")
-            _draw(traces, args.scenario, args.out)
-            return 0
-    except (FileNotFoundError, ValueError, RuntimeError, KeyError) as e:
-        print(f"error: {e}", file=sys.stderr)
+        return commands[args.command](args)
+    except KeyboardInterrupt:
+        print("interrupted", file=sys.stderr)
+        return 130
+    except Exception as e:  # one line for the user; the traceback on request
+        if os.environ.get("CLUSTER_LPV_DEBUG"):
+            raise
+        msg = str(e) or type(e).__name__
+        if not isinstance(e, (FileNotFoundError, ValueError, RuntimeError, KeyError)):
+            msg = f"{type(e).__name__}: {msg}"
+        print(f"error: {msg.splitlines()[0] if msg else msg}", file=sys.stderr)
         return 1
-    return 0
 
 
 if __name__ == "__main__":

@@ -31,7 +31,8 @@ def _scale(ch: str) -> float:
 
 
 def paper_figures(traces: dict[str, np.ndarray], out_dir: str | Path, pairs=(("LPV1", "PI"), ("LPV2", "PI"))) -> list[Path]:
-    """Writes fig3..fig8 PNGs for each (controller, baseline) pair; returns their paths."""
+    """Writes fig3..fig8 PNGs for each (controller, baseline) pair; returns their paths. A pair
+    whose baseline is None draws the controller alone."""
     import matplotlib
 
     matplotlib.use("Agg")
@@ -43,9 +44,9 @@ def paper_figures(traces: dict[str, np.ndarray], out_dir: str | Path, pairs=(("L
     for ctrl, base in pairs:
         # the paper's numbering: LPV1's weights Figs. 3-5, LPV2's Figs. 6-8
         fig_no = 6 if ctrl.upper().startswith("LPV2") else 3
-        if ctrl not in traces or base not in traces:
+        if ctrl not in traces or (base is not None and base not in traces):
             raise KeyError(f"need traces for {ctrl} and {base}; have {sorted(traces)}")
-        a, b = traces[ctrl], traces[base]
+        a, b = traces[ctrl], (traces[base] if base is not None else None)
         for title, prefix, channels, ylabel in LAYOUT:
             fig, axes = plt.subplots(3, 2, figsize=(11, 8), sharex=True)
             for k, ch in enumerate(channels):
@@ -53,7 +54,8 @@ def paper_figures(traces: dict[str, np.ndarray], out_dir: str | Path, pairs=(("L
                 s = _scale(ch)
                 col = f"{prefix}.{ch}"
                 ax.plot(a["time"], a[col] * s, "-", color="tab:blue", lw=1.4, label=ctrl)
-                ax.plot(b["time"], b[col] * s, "--", color="tab:red", lw=1.4, label=base)
+                if b is not None:
+                    ax.plot(b["time"], b[col] * s, "--", color="tab:red", lw=1.4, label=base)
                 if prefix == "c" and f"c_ref.{ch}" in a.dtype.names:
                     ax.plot(a["time"], a[f"c_ref.{ch}"] * s, ":", color="0.4", lw=1.0, label="reference")
                 ax.set_ylabel(ylabel.format(ch=ch, u=_unit(ch)))
@@ -61,9 +63,14 @@ def paper_figures(traces: dict[str, np.ndarray], out_dir: str | Path, pairs=(("L
             for ax in axes[-1]:
                 ax.set_xlabel("t (s)")
             axes[0][0].legend(loc="best", fontsize=8)
-            fig.suptitle(f"Fig. {fig_no}. {title}, {ctrl} vs. {base} (full vs. dashed line)")
+            if b is not None:
+                fig.suptitle(f"Fig. {fig_no}. {title}, {ctrl} vs. {base} (full vs. dashed line)")
+                name = f"fig{fig_no}_{ctrl.lower()}_vs_{base.lower()}_{prefix}.png"
+            else:
+                fig.suptitle(f"Fig. {fig_no}. {title}, {ctrl}")
+                name = f"fig{fig_no}_{ctrl.lower()}_{prefix}.png"
             fig.tight_layout()
-            p = out_dir / f"fig{fig_no}_{ctrl.lower()}_vs_{base.lower()}_{prefix}.png"
+            p = out_dir / name
             fig.savefig(p, dpi=110)
             plt.close(fig)
             written.append(p)

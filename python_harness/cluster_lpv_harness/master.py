@@ -7,7 +7,11 @@ same trace:
   scenario gives the connection explicitly (``connections = [["A.y", "B.u"]]``);
 - signals drive ``"FMU.input"``, or with a bare name every FMU's input of that name;
 - at each communication point ``t_k = t0 + k h``: set the scenario's signals, propagate the
-  connections, record one row, step every FMU. Propagation follows direct feedthrough (the
+  connections, record one row (every ``output_interval``-th point, and the last), step every
+  FMU; an FMU that ends the simulation itself (fmi2Discard from fmi2DoStep and
+  fmi2GetBooleanStatus(fmi2Terminated) true) ends the run normally, the trace keeping every
+  point up to the last completed one (``RunResult.terminated`` says who and when);
+- parameters are set in the type of the variable (Real, Integer/Enumeration, Boolean, String); Propagation follows direct feedthrough (the
   FMUs' ``ModelStructure``): links out of an FMU whose outputs depend on its inputs come after
   the links into it, in one ordered pass; FMUs with feedthrough in a loop (an algebraic loop)
   get as many passes as there are FMUs, and the result says so.
@@ -29,8 +33,12 @@ from pathlib import Path
 
 import numpy as np
 from fmpy import extract, read_model_description
+from fmpy.fmi1 import FMICallException
 from fmpy.fmi2 import (
     FMU2Slave,
+    fmi2Discard,
+    fmi2LastSuccessfulTime,
+    fmi2Terminated,
     fmi2Boolean,
     fmi2CallbackAllocateMemoryTYPE,
     fmi2CallbackFreeMemoryTYPE,
@@ -69,11 +77,21 @@ class Participant:
 
 
 @dataclass
+class Termination:
+    """An FMU ended the simulation before the stop time."""
+
+    fmu: str
+    time: float
+    last_successful_time: float | None
+
+
+@dataclass
 class RunResult:
     trace: np.ndarray
     messages: list[Message]
     connections: list[str]
     algebraic_loop: bool = False
+    terminated: Termination | None = None
 
 
 class _Buffers:
@@ -96,7 +114,10 @@ def load(paths, logging_on: bool = False) -> list[Participant]:
         p = Path(p)
         if not p.is_file():
             raise FileNotFoundError(f"no FMU at {p}")
-        md = read_model_description(str(p))
+        try:
+            md = read_model_description(str(p))
+        except Exception as e:  # fmpy raises zipfile, XML and its own errors alike
+            raise HarnessError(f"{p} is not an FMU ({type(e).__name__}: {e})") from None
         if md.fmiVersion != "2.0" or md.coSimulation is None:
             raise HarnessError(f"{p}: not an FMI 2.0 co-simulation FMU")
         ident = md.coSimulation.modelIdentifier
@@ -221,9 +242,9 @@ def _plan(ps: list[Participant], sc: Scenario):
             v = p.variables.get(name)
             if v is None:
                 continue
-            if v.causality != "parameter" or v.type != "Real":
-                raise HarnessError(f'parameters."{name}": {p.name}.{name} is not a Real parameter')
-            params.append((i, v.valueReference, value))
+            if v.causality != "parameter":
+                raise HarnessError(f'parameters."{name}": {p.name}.{name} is not a parameter (causality {v.causality})')
+            params.append((i, v.valueReference, v.type, _setting(name, value, p.name, v)))
             found = True
         if not found:
             raise HarnessError(f'parameters."{name}": no FMU of this run has a parameter of that name')
@@ -245,6 +266,42 @@ def _plan(ps: list[Participant], sc: Scenario):
             else:
                 rec.append((i, bt, [v.valueReference], [col]))
     return drives, links, names, params, rec, loop
+
+
+def _show(value) -> str:
+    """A parameter value as the Rust master prints it."""
+    if isinstance(value, bool):
+        return "true" if value else "false"
+    if isinstance(value, str):
+        return '"' + value.replace("\\", "\\\\").replace('"', '\\"') + '"'
+    return repr(value)
+
+
+def _setting(name: str, value, fmu: str, v):
+    """The value of ``parameters."name" = value`` for the variable ``v``, in its type."""
+    t = v.type
+    article = "an" if t[0] in "AEIOU" else "a"
+
+    def wrong(want):
+        return HarnessError(f'parameters."{name}" = {_show(value)}: {fmu}.{v.name} is {article} {t} parameter, give {want}')
+
+    if t == "Real":
+        if isinstance(value, bool) or not isinstance(value, (int, float)):
+            raise wrong("a number")
+        return float(value)
+    if t in ("Integer", "Enumeration"):
+        if isinstance(value, bool) or not isinstance(value, int):
+            raise wrong("an integer")
+        if not -(2**31) <= value < 2**31:
+            raise HarnessError(f'parameters."{name}" = {value}: out of the range of {fmu}.{v.name} (a 32-bit Integer)')
+        return value
+    if t == "Boolean":
+        if not isinstance(value, bool):
+            raise wrong("true or false")
+        return value
+    if not isinstance(value, str):
+        raise wrong("a quoted string")
+    return value
 
 
 def _has_feedthrough(md) -> bool:
@@ -289,8 +346,17 @@ def _order(ps, pairs):
 _CTYPE = {"Real": fmi2Real, "Integer": fmi2Integer, "Boolean": fmi2Boolean}
 
 
-def run(paths, scenario: Scenario | str | Path, progress: bool = False, logging_on: bool = False) -> RunResult:
-    """Co-simulates the FMUs at `paths` over `scenario` (a Scenario or a TOML path)."""
+def run(
+    paths,
+    scenario: Scenario | str | Path,
+    progress: bool = False,
+    logging_on: bool = False,
+    output_interval: int = 1,
+) -> RunResult:
+    """Co-simulates the FMUs at `paths` over `scenario` (a Scenario, a TOML path or the name of a
+    shipped scenario), recording every `output_interval`-th communication point and the last."""
+    if not (isinstance(output_interval, int) and output_interval >= 1):
+        raise HarnessError(f"output_interval = {output_interval!r}: record every k-th point with k >= 1")
     sc = scenario if isinstance(scenario, Scenario) else load_scenario(scenario)
     ps = load(paths)
     messages: list[Message] = []
@@ -327,7 +393,8 @@ def run(paths, scenario: Scenario | str | Path, progress: bool = False, logging_
             rec_bufs.append((get, s.component, buf, view, off))
             off += len(vrs)
         n = sc.n_steps
-        data = np.empty((n + 1, len(columns)))
+        data = np.empty((n // output_interval + 2, len(columns)))
+        rows = 0
         passes = max(len(ps), 1) if loop else 1
 
         def set_signals(t):
@@ -344,8 +411,9 @@ def run(paths, scenario: Scenario | str | Path, progress: bool = False, logging_
                     get(ca, src.vr, src.n, src.val)
                     put(cb, dst.vr, dst.n, dst.val)
 
-        for i, vr, v in params:
-            ps[i].slave.setReal([vr], [v])
+        for i, vr, t, v in params:
+            sl = ps[i].slave
+            {"Real": sl.setReal, "Integer": sl.setInteger, "Enumeration": sl.setInteger, "Boolean": sl.setBoolean, "String": sl.setString}[t]([vr], [v])
         for p in ps:
             p.slave.setupExperiment(startTime=sc.start_time, stopTime=sc.stop_time)
             p.slave.enterInitializationMode()
@@ -361,34 +429,63 @@ def run(paths, scenario: Scenario | str | Path, progress: bool = False, logging_
             bar = tqdm(total=n, desc=sc.name, unit="step", file=sys.stderr, mininterval=0.5)
         h = sc.step
         slaves = [p.slave for p in ps]
-        for k in range(n + 1):
-            t = sc.time(k)
-            clock[0] = t
-            row = data[k]
+        terminated = None
+
+        def record(t, vals):
+            nonlocal rows
+            row = data[rows]
             row[0] = t
-            row[1 : 1 + len(sig_names)] = set_signals(t)
-            propagate()
+            row[1 : 1 + len(sig_names)] = vals
             for get, comp, buf, view, o in rec_bufs:
                 get(comp, buf.vr, buf.n, buf.val)
                 row[o : o + buf.n] = view
+            rows += 1
+
+        for k in range(n + 1):
+            t = sc.time(k)
+            clock[0] = t
+            vals = set_signals(t)
+            propagate()
+            if k % output_interval == 0 or k == n:
+                record(t, vals)
             if k == n:
                 break
-            for s in slaves:
+            for p, s in zip(ps, slaves):
                 try:
                     s.fmi2DoStep(s.component, t, h, 1)
+                except FMICallException as e:
+                    if e.status == fmi2Discard and s.getBooleanStatus(fmi2Terminated):
+                        try:
+                            last = s.getRealStatus(fmi2LastSuccessfulTime)
+                        except Exception:
+                            last = None
+                        terminated = Termination(p.name, t, last)
+                        break
+                    why = "; ".join(m.message for m in messages[-5:])
+                    if e.status == fmi2Discard:
+                        raise HarnessError(
+                            f"{p.name} at t = {t}: fmi2DoStep returned fmi2Discard without asking to terminate "
+                            "(fmi2Terminated is false); a fixed-step master cannot shorten the step"
+                        ) from None
+                    raise HarnessError(f"fmi2DoStep failed at t = {t}: {e} {why}") from None
                 except Exception as e:
                     why = "; ".join(m.message for m in messages[-5:])
                     raise HarnessError(f"fmi2DoStep failed at t = {t}: {e} {why}") from None
+            if terminated is not None:
+                if k % output_interval != 0:
+                    record(t, vals)
+                break
             if bar is not None and k % 250 == 0:
                 bar.update(250 if k + 250 <= n else n - k)
         if bar is not None:
             bar.close()
         for p in ps:
             p.slave.terminate()
-        trace = np.empty(n + 1, dtype=[(c, "f8") for c in columns])
+        data = data[:rows]
+        trace = np.empty(rows, dtype=[(c, "f8") for c in columns])
         for j, c in enumerate(columns):
             trace[c] = data[:, j]
-        return RunResult(trace, messages, names, loop)
+        return RunResult(trace, messages, names, loop, terminated)
     finally:
         for p in ps:
             try:

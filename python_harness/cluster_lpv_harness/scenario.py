@@ -1,6 +1,7 @@
-"""Scenario files (TOML), the same ones the Rust master reads (`scenarios/*.toml`; format in
-`src/cosim/scenario.rs`): signals driving inputs by name, Real parameters by name, optional
-explicit connections, a fixed communication step."""
+"""Scenario files (TOML), the same ones the Rust master reads (format: ``docs/scenario-file.md``):
+signals driving inputs by name, parameters by name (Real, Integer, Boolean or String, as the FMU
+declares them), optional explicit connections, a fixed communication step. The messages for bad
+input are the Rust reader's."""
 
 from __future__ import annotations
 
@@ -46,39 +47,91 @@ class Signal:
         }[self.kind]()
 
 
-_FIELDS = {
-    "step": {"t", "from", "to"},
-    "pulses": {"start", "width", "low", "high"},
-    "ramp": {"t0", "t1", "from", "to"},
+_ORDER = {
+    "step": ["t", "from", "to"],
+    "pulses": ["start", "width", "low", "high"],
+    "ramp": ["t0", "t1", "from", "to"],
 }
+_FIELDS = {k: set(v) for k, v in _ORDER.items()}
+
+
+_KINDS = " | ".join(_FIELDS)
+
+
+def _toml(x) -> str:
+    """A value as TOML (and the Rust reader's messages) write it."""
+    if isinstance(x, bool):
+        return "true" if x else "false"
+    if isinstance(x, str):
+        return '"' + x.replace("\\", "\\\\").replace('"', '\\"') + '"'
+    if isinstance(x, list):
+        return "[" + ", ".join(_toml(y) for y in x) + "]"
+    if isinstance(x, dict):
+        return "{ " + ", ".join(f"{k} = {_toml(v)}" for k, v in x.items()) + " }"
+    return repr(x)
+
+
+def _is_number(x) -> bool:
+    return isinstance(x, (int, float)) and not isinstance(x, bool)
 
 
 def _signal(name: str, v) -> Signal:
     where = f'signals."{name}"'
-    if isinstance(v, (int, float)) and not isinstance(v, bool):
+    if _is_number(v):
         if not math.isfinite(v):
-            raise ScenarioError(f"{where} = {v} must be finite")
+            raise ScenarioError(f"{where}.value = {v} must be finite")
         return Signal("constant", {"value": float(v)})
-    if not isinstance(v, dict) or "kind" not in v:
-        raise ScenarioError(f"{where}: a number or a table with kind = step | pulses | ramp")
+    if not isinstance(v, dict):
+        raise ScenarioError(f"{where} = {_toml(v)}: a signal is a number or a table {{ kind = {_KINDS}, ... }}")
+    if "kind" not in v:
+        raise ScenarioError(f"{where}: missing field 'kind' ({_KINDS})")
     kind = v["kind"]
+    if not isinstance(kind, str):
+        raise ScenarioError(f"{where}.kind = {_toml(kind)}: must be one of {_KINDS}")
     if kind not in _FIELDS:
-        raise ScenarioError(f"{where}: unknown kind '{kind}' (step, pulses, ramp)")
-    keys = set(v) - {"kind"}
-    if keys != _FIELDS[kind]:
-        raise ScenarioError(f"{where}: kind {kind} takes {sorted(_FIELDS[kind])}, got {sorted(keys)}")
+        raise ScenarioError(f'{where}.kind = "{kind}": unknown signal kind (one of {_KINDS})')
+    fields = _ORDER[kind]
+    for k in v:
+        if k != "kind" and k not in _FIELDS[kind]:
+            raise ScenarioError(f"{where}.{k}: not a field of a {kind} signal (its fields: {', '.join(fields)})")
     args = {}
-    for k in keys:
+    for k in fields:
+        if k not in v:
+            raise ScenarioError(f"{where}: missing field '{k}' (a {kind} signal needs {', '.join(fields)})")
         x = v[k]
-        vals = x if isinstance(x, list) else [x]
-        if not all(isinstance(y, (int, float)) and math.isfinite(y) for y in vals):
-            raise ScenarioError(f"{where}.{k} = {x} must be finite numbers")
-        args[k] = [float(y) for y in x] if isinstance(x, list) else float(x)
+        if k == "start":
+            vals = x if isinstance(x, list) else [x]
+            for y in vals:
+                if not _is_number(y):
+                    raise ScenarioError(f"{where}.start: {_toml(y)} is not a number")
+            args[k] = [float(y) for y in vals]
+        else:
+            if not _is_number(x):
+                raise ScenarioError(f"{where}.{k} = {_toml(x)}: must be a number")
+            args[k] = float(x)
+    for k, x in args.items():
+        for y in x if isinstance(x, list) else [x]:
+            if not math.isfinite(y):
+                raise ScenarioError(f"{where}.{k} = {y} must be finite")
     if kind == "pulses" and not args["width"] > 0:
         raise ScenarioError(f"{where}.width = {args['width']} must be positive")
     if kind == "ramp" and not args["t1"] > args["t0"]:
         raise ScenarioError(f"{where}: t1 = {args['t1']} must be after t0 = {args['t0']}")
     return Signal(kind, args)
+
+
+def _parameter(name: str, v):
+    """A parameter value as given: float, int, bool or str (checked against the variable's type
+    by the master)."""
+    if isinstance(v, bool) or isinstance(v, str):
+        return v
+    if isinstance(v, int):
+        return v
+    if isinstance(v, float):
+        if not math.isfinite(v):
+            raise ScenarioError(f'parameters."{name}" = {v} must be finite')
+        return v
+    raise ScenarioError(f'parameters."{name}" = {_toml(v)}: a parameter is a number, true/false or a string')
 
 
 @dataclass
@@ -89,7 +142,7 @@ class Scenario:
     step: float = 1e-3
     description: str = ""
     signals: dict[str, Signal] = field(default_factory=dict)
-    parameters: dict[str, float] = field(default_factory=dict)
+    parameters: dict[str, float | int | bool | str] = field(default_factory=dict)
     connections: list[tuple[str, str]] = field(default_factory=list)
     auto_connect: bool = True
 
@@ -127,15 +180,14 @@ def parse_scenario(text: str) -> Scenario:
         raise ScenarioError(f"scenario: {e}") from None
     unknown = set(d) - _TOP
     if unknown:
-        raise ScenarioError(f"scenario: unknown field(s) {sorted(unknown)}")
+        raise ScenarioError(f"scenario: unknown field(s) {sorted(unknown)} (fields: {', '.join(sorted(_TOP))})")
     for req in ("name", "stop_time"):
         if req not in d:
             raise ScenarioError(f"scenario: missing field '{req}'")
-    params = {}
-    for k, v in d.get("parameters", {}).items():
-        if not (isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v)):
-            raise ScenarioError(f'parameters."{k}" = {v} must be a finite number')
-        params[k] = float(v)
+    for k in ("start_time", "stop_time", "step"):
+        if k in d and not _is_number(d[k]):
+            raise ScenarioError(f"scenario: {k} = {_toml(d[k])} must be a number")
+    params = {k: _parameter(k, v) for k, v in d.get("parameters", {}).items()}
     sc = Scenario(
         name=d["name"],
         description=d.get("description", ""),
@@ -152,9 +204,11 @@ def parse_scenario(text: str) -> Scenario:
 
 
 def load_scenario(path: str | Path) -> Scenario:
-    path = Path(path)
-    if not path.is_file():
-        raise FileNotFoundError(f"no scenario file at {path}")
+    """Reads a scenario file; a bare name that is not a file (``paper``, ``turning``) is a
+    scenario shipped with the package."""
+    from .fmus import scenario_path
+
+    path = scenario_path(path)
     try:
         return parse_scenario(path.read_text())
     except ScenarioError as e:

@@ -1,9 +1,12 @@
 """Load the two FMUs, connect them, run the paper's scenario, plot theta_c.
 
-    .venv/bin/python python_harness/examples/paper_theta_c.py [dist/ClusterLpv_LPV1_any_heading.fmu]
+    python paper_theta_c.py [--dist FOLDER] [--controller LPV1_any_heading]
+
+FOLDER holds the FMUs (`cluster-lpv build-fmus`); default: $CLUSTER_LPV_DIST, else ./dist.
+Runs from any directory: the scenario ships with the package.
 """
 
-import sys
+import argparse
 
 import matplotlib
 
@@ -11,14 +14,19 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
 
-from cluster_lpv_harness import load_scenario, run
+from cluster_lpv_harness import fmu_path, load_scenario, run
 
-controller = sys.argv[1] if len(sys.argv) > 1 else "dist/ClusterLpv_LPV1_any_heading.fmu"
+parser = argparse.ArgumentParser()
+parser.add_argument("--dist", help="folder with the FMUs (default: $CLUSTER_LPV_DIST, else ./dist)")
+parser.add_argument("--controller", default="LPV1_any_heading", help="ClusterLpv_<name>.fmu (default: LPV1_any_heading)")
+args = parser.parse_args()
 
 # Outputs connect to the inputs of the same name: the plant's c.* and v.* to the controller,
 # the controller's v_cmd.* to the plant's v_cmd.*. The scenario drives c_ref.*.
-scenario = load_scenario("scenarios/paper.toml")
-result = run([controller, "dist/TwoRoverPlant.fmu"], scenario)
+scenario = load_scenario("paper")  # shipped with the package; or a path to your own .toml
+controller = fmu_path(f"ClusterLpv_{args.controller}", args.dist)
+plant = fmu_path("TwoRoverPlant", args.dist)
+result = run([controller, plant], scenario)
 trace = result.trace  # numpy structured array: trace["time"], trace["c.theta_c"], ...
 
 plt.plot(trace["time"], np.degrees(trace["c_ref.theta_c"]), ":", label="reference")

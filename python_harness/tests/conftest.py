@@ -8,7 +8,7 @@ from pathlib import Path
 import pytest
 
 from cluster_lpv_harness import fmu_path, load_scenario
-from cluster_lpv_harness.fmus import REPO
+from repo import REPO
 
 CONTROLLERS = ["LPV1", "LPV2", "PI", "LPV1_any_heading", "LPV2_any_heading"]
 

@@ -16,7 +16,7 @@ from fmpy.cross_check.validate_vendor_repo import read_csv, validate_repo
 from fmpy.util import read_ref_opt_file
 
 from cluster_lpv_harness import dist_dir
-from cluster_lpv_harness.fmus import REPO
+from repo import REPO
 
 MODELS = ["TwoRoverPlant", "ClusterLpv_LPV1", "ClusterLpv_LPV2", "ClusterLpv_PI", "ClusterLpv_LPV1_any_heading", "ClusterLpv_LPV2_any_heading"]
 

@@ -11,7 +11,7 @@ import subprocess
 
 import pytest
 
-from cluster_lpv_harness.fmus import REPO
+from repo import REPO
 
 cvxpy = pytest.importorskip("cvxpy")
 

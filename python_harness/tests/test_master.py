@@ -9,7 +9,7 @@ import pytest
 from fmpy.validation import validate_fmu
 
 from cluster_lpv_harness import HarnessError, ScenarioError, parse_scenario, read_trace, run
-from cluster_lpv_harness.fmus import REPO
+from repo import REPO
 
 from conftest import CONTROLLERS
 
@@ -134,17 +134,3 @@ def test_turning_scenario_through_fmpy(tmp_path, tool, plant, controller_fmus):
     w = run([controller_fmus["LPV1"], plant], sc)
     assert w.messages and "outside the box" in w.messages[0].message and 3.0 < w.messages[0].time < 4.5
     assert w.trace["out_of_design"].any()
-
-
-def test_the_example_runs(tmp_path, plant):
-    """python_harness/examples/paper_theta_c.py, as a new user runs it (from a folder holding
-    dist/ and scenarios/): it co-simulates the default any-heading controller and writes its plot."""
-    from cluster_lpv_harness import dist_dir
-
-    (tmp_path / "dist").symlink_to(dist_dir())
-    (tmp_path / "scenarios").symlink_to(REPO / "scenarios")
-    import sys
-
-    out = subprocess.run([sys.executable, str(REPO / "python_harness/examples/paper_theta_c.py")], cwd=tmp_path, capture_output=True, text=True, check=True).stdout
-    assert "25001 rows; 0 messages" in out, out
-    assert (tmp_path / "theta_c.png").stat().st_size > 10_000

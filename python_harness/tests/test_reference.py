@@ -8,7 +8,7 @@ import pytest
 from scipy.integrate import solve_ivp
 
 from cluster_lpv_harness import parse_scenario, read_trace, run
-from cluster_lpv_harness.fmus import REPO
+from repo import REPO
 from cluster_lpv_reference import closed_loop, controller, kinematics
 
 from conftest import CONTROLLERS, artifact_path
