@@ -12,3 +12,4 @@ pub mod fmu;
 pub mod lpv;
 pub mod models;
 pub mod plant;
+pub mod text;

@@ -318,10 +318,21 @@ fn bad_design_files_name_the_field() {
             base.replace("backoff = 1.2", "backoff = 0.5"),
             "solver.backoff",
         ),
+        // an extra coefficient in a weight is refused, not ignored
+        (
+            base.replace("n0 = { c0 = 10.0 }", "n0 = { c0 = 10.0, c2 = 3.0 }"),
+            "unknown field `c2`, expected `c0` or `c1`",
+        ),
+        // an unstable weight pole is printed with its sign once
+        (
+            base.replace("p = { c0 = 200.0 }", "p = { c0 = -200.0 }"),
+            "pole at s = 200 for d = 1",
+        ),
     ];
     for (text, needle) in cases {
         let e = design::parse(&text, "test.toml").unwrap_err();
         assert!(e.contains(needle), "error '{e}' does not name '{needle}'");
+        assert_eq!(e.lines().count(), 1, "one line: {e}");
     }
 }
 

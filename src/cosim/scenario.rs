@@ -348,18 +348,8 @@ fn param_from_toml(name: &str, v: &toml::Value) -> Result<ParamValue, String> {
 
 impl Scenario {
     pub fn parse(text: &str) -> Result<Self, String> {
-        let raw: RawScenario = toml::from_str(text).map_err(|e| {
-            // toml's message spans several lines (it quotes the source): keep the first and
-            // the explanation, on one line.
-            let msg = e.message().to_string();
-            match e.span() {
-                Some(span) => {
-                    let line = text[..span.start.min(text.len())].matches('\n').count() + 1;
-                    format!("scenario line {line}: {msg}")
-                }
-                None => format!("scenario: {msg}"),
-            }
-        })?;
+        let raw: RawScenario = toml::from_str(text)
+            .map_err(|e| format!("scenario {}", crate::text::toml_error(text, &e)))?;
         let mut signals = BTreeMap::new();
         for (k, v) in &raw.signals {
             signals.insert(k.clone(), Signal::from_toml(k, v)?);

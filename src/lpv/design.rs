@@ -121,7 +121,8 @@ fn weight(w: &WeightToml) -> FirstOrderWeight {
 
 /// Parses a design file's text (`source` names it in errors).
 pub fn parse(text: &str, source: &str) -> Result<Design, String> {
-    let t: DesignToml = toml::from_str(text).map_err(|e| format!("{source}: {e}"))?;
+    let t: DesignToml = toml::from_str(text)
+        .map_err(|e| format!("{source} {}", crate::text::toml_error(text, &e)))?;
     let hash = format!("{:x}", Sha256::digest(text.as_bytes()));
     if t.name.is_empty()
         || !t

@@ -12,6 +12,7 @@ use serde::{Deserialize, Serialize};
 
 /// `c0 + c1 d`.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct Affine {
     pub c0: f64,
     #[serde(default)]
@@ -47,23 +48,6 @@ pub struct WeightSs {
 }
 
 impl FirstOrderWeight {
-    /// `k/(s + p)`.
-    pub fn low_pass(k: Affine, p: Affine) -> Self {
-        FirstOrderWeight {
-            n1: Affine::constant(0.0),
-            n0: k,
-            p,
-        }
-    }
-    /// `k s/(s + p)`.
-    pub fn high_pass(k: Affine, p: Affine) -> Self {
-        FirstOrderWeight {
-            n1: k,
-            n0: Affine::constant(0.0),
-            p,
-        }
-    }
-
     /// `W = n1 + (n0 - n1 p)/(s + p)`.
     pub fn ss(&self, d: f64) -> WeightSs {
         let p = self.p.at(d);
@@ -89,7 +73,8 @@ impl FirstOrderWeight {
             let p = self.p.at(d);
             if !(p > 0.0) {
                 return Err(format!(
-                    "{name}: pole at s = -{p} for d = {d}; the weight must be stable (p(d) > 0 over the d range)"
+                    "{name}: pole at s = {} for d = {d}; the weight must be stable (p(d) > 0 over the d range)",
+                    -p
                 ));
             }
         }
