@@ -97,6 +97,16 @@ fn synth_lpv(
     let bar = ProgressBar::new_spinner();
     bar.set_style(ProgressStyle::with_template("   {spinner} [{elapsed_precise}] {msg}").unwrap());
     bar.enable_steady_tick(std::time::Duration::from_millis(120));
+    // On a terminal the bar shows progress and prints above itself; into a log (not a
+    // terminal, where indicatif draws nothing) every line is printed plainly.
+    let logged = bar.is_hidden();
+    let say = |line: String| {
+        if logged {
+            println!("{line}");
+        } else {
+            bar.println(line);
+        }
+    };
     let res = synth::synthesize(model, grid, options, &mut |p| match p {
         Progress::Solving {
             phase,
@@ -104,12 +114,14 @@ fn synth_lpv(
             active,
             total,
         } => {
-            bar.set_message(format!(
-                "{phase}: round {round}, LMIs of {active} of {total} grid points"
-            ));
+            let msg = format!("{phase}: round {round}, LMIs of {active} of {total} grid points");
+            if logged {
+                println!("   ... {msg}");
+            }
+            bar.set_message(msg);
         }
         Progress::Solved(r) => {
-            bar.println(format!(
+            say(format!(
                 "   {:<20} {:>3} points  {:<8} value {:>10.6}  {:>3} it  {:>6.2} s  res {:.1e}/{:.1e}  ({} vars, {} cones, {} rows)  worst off-set point {:+.2e}",
                 r.phase, r.active_points, r.status, r.value, r.stats.iterations, r.stats.solve_time, r.stats.r_prim, r.stats.r_dual, r.stats.n_vars, r.stats.n_cones, r.stats.n_rows, r.worst_violation
             ));
