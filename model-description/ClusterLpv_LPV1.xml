@@ -24,7 +24,7 @@
   </LogCategories>
   <DefaultExperiment startTime="0" stopTime="25" stepSize="0.001"/>
   <ModelVariables>
-    <ScalarVariable name="strict_scheduling" valueReference="0" description="if true, a measured scheduling value outside the design box makes fmi2DoStep return fmi2Error; if false (default) it is clamped to the box, out_of_design is raised and one warning is logged per excursion" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="strict_scheduling" valueReference="0" description="if true, a measured scheduling value (d, theta_c) outside the design box makes fmi2DoStep return fmi2Error; if false (default) it is clamped to the box (theta_c to the nearer end of its heading window), out_of_design is raised and one warning is logged per excursion" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="false"/>
     </ScalarVariable>
     <ScalarVariable name="box_tolerance" valueReference="0" description="a measurement outside the design box by at most this fraction of the box's side (per parameter) is clamped without raising out_of_design" causality="parameter" variability="fixed" initial="exact">
@@ -198,10 +198,10 @@
     <ScalarVariable name="rho_d" valueReference="56" description="scheduling value d in use (the measured c.d clamped to the design box)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="rho_theta_c" valueReference="57" description="scheduling value theta_c in use (the measured c.theta_c clamped to the design box)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="rho_theta_c" valueReference="57" description="scheduling value theta_c in use (the measured c.theta_c clamped to the heading window of the design)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="out_of_design" valueReference="1" description="true while the measured scheduling values are outside the box the design's guarantee covers" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="out_of_design" valueReference="1" description="true while the measured (d, theta_c) is outside the box the design's guarantee covers" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
   </ModelVariables>

@@ -24,13 +24,13 @@
   </LogCategories>
   <DefaultExperiment startTime="0" stopTime="25" stepSize="0.001"/>
   <ModelVariables>
-    <ScalarVariable name="strict_scheduling" valueReference="0" description="if true, a measured scheduling value outside the design box makes fmi2DoStep return fmi2Error; if false (default) it is clamped to the box, out_of_design is raised and one warning is logged per excursion" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="strict_scheduling" valueReference="0" description="if true, a measured (d, omega) outside the design box (the d range and |omega| &lt;= omega_max; every heading is inside) makes fmi2DoStep return fmi2Error; if false (default) d and omega are clamped to the box, out_of_design is raised and one warning is logged per excursion" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="box_tolerance" valueReference="0" description="a measurement outside the design box by at most this fraction of the box's side (per parameter) is clamped without raising out_of_design" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="box_tolerance" valueReference="0" description="a measurement outside the design box by at most this fraction of the box's side (per parameter, d and omega) is clamped without raising out_of_design" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.001"/>
     </ScalarVariable>
-    <ScalarVariable name="rho_tolerance" valueReference="1" description="K(rho) and its discretisation are recomputed when rho moves more than this from where they were computed (relative in d, radians in theta_c)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="rho_tolerance" valueReference="1" description="K(rho) and its discretisation are recomputed when rho moves more than this from where they were computed (relative in d, rad/s in omega)" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="0.1" start="0.0001"/>
     </ScalarVariable>
     <ScalarVariable name="x0[1]" valueReference="2" description="initial controller state 1 (subsystem coordinates [centre 8; shape 16], see the documentation; 0 = at rest)" causality="parameter" variability="fixed" initial="exact">
@@ -219,7 +219,7 @@
     <ScalarVariable name="rho_omega" valueReference="63" description="scheduling value omega in use: the measured heading rate (theta_c row of J times v) clamped to the design box" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="out_of_design" valueReference="1" description="true while the measured scheduling values are outside the box the design's guarantee covers" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="out_of_design" valueReference="1" description="true while the measured (d, omega) is outside the box the design's guarantee covers (the heading itself is never outside)" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
   </ModelVariables>

@@ -24,10 +24,10 @@
   </LogCategories>
   <DefaultExperiment startTime="0" stopTime="25" stepSize="0.001"/>
   <ModelVariables>
-    <ScalarVariable name="strict_scheduling" valueReference="0" description="if true, a measured scheduling value outside the design box makes fmi2DoStep return fmi2Error; if false (default) it is clamped to the box, out_of_design is raised and one warning is logged per excursion" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="strict_scheduling" valueReference="0" description="if true, a measured d below 0.001 m (where the inverse Jacobian J^-1 the PI applies is singular) makes fmi2DoStep return fmi2Error; if false (default) J^-1 is evaluated at d = 0.001 m, out_of_design is raised and one warning is logged per excursion. The PI is not scheduled: every heading and every larger d are in its range" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="box_tolerance" valueReference="0" description="a measurement outside the design box by at most this fraction of the box's side (per parameter) is clamped without raising out_of_design" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="box_tolerance" valueReference="0" description="a measured d below 0.001 m by at most this fraction of 0.001 m is floored without raising out_of_design" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.001"/>
     </ScalarVariable>
     <ScalarVariable name="x0[1]" valueReference="1" description="initial integrator state 1: int e of cluster channel xc (0 = at rest)" causality="parameter" variability="fixed" initial="exact">
@@ -138,13 +138,13 @@
     <ScalarVariable name="e.phi2" valueReference="36" description="tracking error c_ref.phi2 - c.phi2, wrapped to (-pi, pi]" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="rho_d" valueReference="37" description="scheduling value d in use (the measured c.d clamped to the design box)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="rho_d" valueReference="37" description="the d at which J and J^-1 are evaluated: the measured c.d, floored at 0.001 m" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="rho_theta_c" valueReference="38" description="scheduling value theta_c in use (the measured c.theta_c clamped to the design box)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="rho_theta_c" valueReference="38" description="the heading at which J and J^-1 are evaluated: the measured c.theta_c (the PI is not scheduled, nothing is clamped)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="out_of_design" valueReference="1" description="true while the measured scheduling values are outside the box the design's guarantee covers" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="out_of_design" valueReference="1" description="true while the measured d is below 0.001 m, where J^-1 is singular (the PI has no design range beyond that)" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
   </ModelVariables>

@@ -120,16 +120,17 @@ impl ControllerSpec {
                 false,
             ),
         };
+        let words = Wording::new(is_lpv, rotating);
         let mut vars = vec![Variable::boolean_parameter(
             "strict_scheduling",
             false,
-            "if true, a measured scheduling value outside the design box makes fmi2DoStep return fmi2Error; if false (default) it is clamped to the box, out_of_design is raised and one warning is logged per excursion",
+            words.strict,
         )];
         let mut bt = Variable::real_parameter(
             "box_tolerance",
             DEFAULT_BOX_TOLERANCE,
             None,
-            "a measurement outside the design box by at most this fraction of the box's side (per parameter) is clamped without raising out_of_design",
+            words.box_tolerance,
         );
         bt.min = Some(0.0);
         bt.max = Some(1.0);
@@ -139,7 +140,7 @@ impl ControllerSpec {
                 "rho_tolerance",
                 DEFAULT_RHO_TOLERANCE,
                 None,
-                "K(rho) and its discretisation are recomputed when rho moves more than this from where they were computed (relative in d, radians in theta_c)",
+                words.rho_tolerance,
             );
             t.min = Some(0.0);
             t.max = Some(0.1);
@@ -250,11 +251,7 @@ impl ControllerSpec {
             v.output_dependencies = vec![c_ref_idx[k], c_idx[k]];
             outs.push(v);
         }
-        let mut v = Variable::real_output(
-            "rho_d",
-            Some("m"),
-            "scheduling value d in use (the measured c.d clamped to the design box)",
-        );
+        let mut v = Variable::real_output("rho_d", Some("m"), words.rho_d);
         v.output_dependencies = vec![c_first + cluster::idx::D];
         outs.push(v);
         if rotating {
@@ -262,11 +259,11 @@ impl ControllerSpec {
             v.output_dependencies = sched_idx.clone();
             outs.push(v);
         } else {
-            let mut v = Variable::real_output("rho_theta_c", Some("rad"), "scheduling value theta_c in use (the measured c.theta_c clamped to the design box)");
+            let mut v = Variable::real_output("rho_theta_c", Some("rad"), words.rho_theta_c);
             v.output_dependencies = vec![c_first + cluster::idx::THETA_C];
             outs.push(v);
         }
-        let mut v = Variable::boolean_output("out_of_design", "true while the measured scheduling values are outside the box the design's guarantee covers");
+        let mut v = Variable::boolean_output("out_of_design", words.out_of_design);
         v.output_dependencies = sched_idx.clone();
         outs.push(v);
         for v in outs.iter_mut() {
@@ -362,7 +359,7 @@ fn documentation(a: &Artifact, b: &SchedulingBox) -> String {
             let rotating = l.model.frame == Frame::Rotating;
             let (model_line, grid_line, guarantee) = if rotating {
                 (
-                    "in coordinates turning with the cluster (rotating frame, issue 7): c' = J(d, 0) v - omega S c, v' = K (v_cmd - v) - omega S v (S rotates each planar pair), rho = (d, omega), omega = theta_c'".to_string(),
+                    "in coordinates turning with the cluster (rotating frame): c' = J(d, 0) v - omega S c, v' = K (v_cmd - v) - omega S v (S rotates each planar pair), rho = (d, omega), omega = theta_c'".to_string(),
                     format!("d = {:?} m; omega at the vertices {:?} rad/s", l.grid.d, l.grid.theta_c),
                     format!(
                         "for every trajectory of (d, omega) inside the box d in [{}, {}] m, omega in [{:.4}, {:.4}] rad/s, at EVERY heading theta_c",
@@ -429,14 +426,69 @@ fn documentation(a: &Artifact, b: &SchedulingBox) -> String {
             ));
         }
     }
-    s.push_str(
-        "<h3>Out-of-range policy</h3>\n<p>Outside the box the guarantee covers, by default the scheduling values are clamped \
-         (theta_c to the nearer end of its window, measured around the circle); when the measurement is further out than \
-         box_tolerance times the box's side, out_of_design is true and one warning is logged (fmi2DoStep returns fmi2Warning) \
-         each time it leaves the box. With strict_scheduling = true, \
-         fmi2DoStep returns fmi2Error instead. Non-finite inputs are an error. No output is ever NaN.</p>\n",
-    );
+    let rotating =
+        matches!(&a.controller, ControllerData::Lpv(l) if l.model.frame == Frame::Rotating);
+    let words = Wording::new(matches!(a.controller, ControllerData::Lpv(_)), rotating);
+    s.push_str(&format!(
+        "<h3>Out-of-range policy</h3>\n<p>{}</p>\n",
+        words.policy
+    ));
     s
+}
+
+/// What the policy variables mean for each kind of controller: the PI has no design box (only
+/// the floor on d below which J^-1 is singular), a paper-window design a box in (d, theta_c),
+/// an any-heading design a box in (d, omega) at every heading.
+struct Wording {
+    strict: &'static str,
+    box_tolerance: &'static str,
+    rho_tolerance: &'static str,
+    rho_d: &'static str,
+    rho_theta_c: &'static str,
+    out_of_design: &'static str,
+    policy: &'static str,
+}
+
+impl Wording {
+    fn new(is_lpv: bool, rotating: bool) -> Self {
+        match (is_lpv, rotating) {
+            (false, _) => Wording {
+                strict: "if true, a measured d below 0.001 m (where the inverse Jacobian J^-1 the PI applies is singular) makes fmi2DoStep return fmi2Error; if false (default) J^-1 is evaluated at d = 0.001 m, out_of_design is raised and one warning is logged per excursion. The PI is not scheduled: every heading and every larger d are in its range",
+                box_tolerance: "a measured d below 0.001 m by at most this fraction of 0.001 m is floored without raising out_of_design",
+                rho_tolerance: "",
+                rho_d: "the d at which J and J^-1 are evaluated: the measured c.d, floored at 0.001 m",
+                rho_theta_c: "the heading at which J and J^-1 are evaluated: the measured c.theta_c (the PI is not scheduled, nothing is clamped)",
+                out_of_design: "true while the measured d is below 0.001 m, where J^-1 is singular (the PI has no design range beyond that)",
+                policy: "The PI is not scheduled and holds no guarantee region: it needs only J^-1, singular at d = 0. A measured d below 0.001 m is floored there; further out than box_tolerance times 0.001 m, out_of_design is true and one warning is logged (fmi2DoStep returns fmi2Warning) each time; with strict_scheduling = true fmi2DoStep returns fmi2Error instead. Non-finite inputs are an error. No output is ever NaN.",
+            },
+            (true, false) => Wording {
+                strict: "if true, a measured scheduling value (d, theta_c) outside the design box makes fmi2DoStep return fmi2Error; if false (default) it is clamped to the box (theta_c to the nearer end of its heading window), out_of_design is raised and one warning is logged per excursion",
+                box_tolerance: "a measurement outside the design box by at most this fraction of the box's side (per parameter) is clamped without raising out_of_design",
+                rho_tolerance: "K(rho) and its discretisation are recomputed when rho moves more than this from where they were computed (relative in d, radians in theta_c)",
+                rho_d: "scheduling value d in use (the measured c.d clamped to the design box)",
+                rho_theta_c: "scheduling value theta_c in use (the measured c.theta_c clamped to the heading window of the design)",
+                out_of_design: "true while the measured (d, theta_c) is outside the box the design's guarantee covers",
+                policy: "Outside the box the guarantee covers, by default the scheduling values are clamped \
+                    (theta_c to the nearer end of its window, measured around the circle); when the measurement is further out than \
+                    box_tolerance times the box's side, out_of_design is true and one warning is logged (fmi2DoStep returns fmi2Warning) \
+                    each time it leaves the box. With strict_scheduling = true, fmi2DoStep returns fmi2Error instead. \
+                    Non-finite inputs are an error. No output is ever NaN.",
+            },
+            (true, true) => Wording {
+                strict: "if true, a measured (d, omega) outside the design box (the d range and |omega| <= omega_max; every heading is inside) makes fmi2DoStep return fmi2Error; if false (default) d and omega are clamped to the box, out_of_design is raised and one warning is logged per excursion",
+                box_tolerance: "a measurement outside the design box by at most this fraction of the box's side (per parameter, d and omega) is clamped without raising out_of_design",
+                rho_tolerance: "K(rho) and its discretisation are recomputed when rho moves more than this from where they were computed (relative in d, rad/s in omega)",
+                rho_d: "scheduling value d in use (the measured c.d clamped to the design box)",
+                rho_theta_c: "",
+                out_of_design: "true while the measured (d, omega) is outside the box the design's guarantee covers (the heading itself is never outside)",
+                policy: "The guarantee covers every heading; outside its box in (d, omega) (the d range and |omega| <= omega_max) \
+                    by default d and omega are clamped; when the measurement is further out than box_tolerance times the box's side, \
+                    out_of_design is true and one warning is logged (fmi2DoStep returns fmi2Warning) each time it leaves the box. \
+                    With strict_scheduling = true, fmi2DoStep returns fmi2Error instead. \
+                    Non-finite inputs are an error. No output is ever NaN.",
+            },
+        }
+    }
 }
 
 /// Clamps `theta` into the window `[lo, hi]`; outside, to the end nearer around the circle.
