@@ -80,3 +80,19 @@ def test_the_installed_command_line(fresh_venv, tmp_path, plant):
     r = subprocess.run([str(exe), "cosim", "--fmu", str(bogus), "--quiet"], cwd=tmp_path, capture_output=True, text=True)
     assert r.returncode == 1
     assert r.stderr.count("\n") == 1 and "is not an FMU" in r.stderr and "Traceback" not in r.stderr, r.stderr
+
+
+def test_the_readme_snippet_runs_from_a_temporary_folder(fresh_venv, tmp_path, plant):
+    """The Python block of the README, as a reader pastes it, in a folder holding dist/."""
+    import re
+
+    from cluster_lpv_harness import dist_dir
+
+    text = (REPO / "README.md").read_text()
+    blocks = re.findall(r"```python\n(.*?)```", text, re.S)
+    assert blocks, "the README has a Python example"
+    (tmp_path / "dist").symlink_to(dist_dir())
+    (tmp_path / "snippet.py").write_text(blocks[0])
+    r = subprocess.run([str(fresh_venv / "bin" / "python"), "snippet.py"], cwd=tmp_path, capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    assert "25001 rows; final theta_c" in r.stdout, r.stdout

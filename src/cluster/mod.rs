@@ -1,11 +1,11 @@
-//! Cluster-space kinematics of the two-rover formation (paper eqs. 1-10, with NOTES.md).
+//! Cluster-space kinematics of the two-rover formation (paper eqs. 1-10, with the corrections of docs/conventions.md).
 //!
 //! Robot space `r = [x1, y1, th1, x2, y2, th2]` (eq. 1); cluster space
 //! `c = [xc, yc, theta_c, d, phi1, phi2]` (eqs. 3-7) where `d` is HALF the rover-to-rover
 //! distance, `theta_c = atan2(y1 - y2, x1 - x2)` and `phi_i = th_i - theta_c`.
 //!
 //! The paper's printed Jacobian (eq. 10) does not match eqs. 5-7 (column order, swapped rows,
-//! full instead of half distance; see NOTES.md). [`jacobian`] is derived from eqs. 5-7 directly
+//! full instead of half distance; see docs/conventions.md). [`jacobian`] is derived from eqs. 5-7 directly
 //! and its determinant is `1/(4d)` in magnitude, not the `1/d` of eq. (19).
 
 use nalgebra::Matrix6;
@@ -68,7 +68,7 @@ pub fn wrap_angle(a: f64) -> f64 {
     w
 }
 
-/// Cluster-space error `w - c` with angle components wrapped to (-pi, pi] (NOTES: every error
+/// Cluster-space error `w - c` with angle components wrapped to (-pi, pi] (docs/conventions.md: every error
 /// between two angles is wrapped before a controller sees it).
 pub fn cluster_error(reference: &[f64; 6], c: &[f64; 6]) -> [f64; 6] {
     let mut e = [0.0; 6];
@@ -107,7 +107,7 @@ pub fn forward(r: &[f64; 6]) -> Result<[f64; 6], KinematicsError> {
     ])
 }
 
-/// Inverse kinematics `r = f^-1(c)` in closed form (NOTES): `x1 = xc + d cos thc`,
+/// Inverse kinematics `r = f^-1(c)` in closed form (docs/conventions.md): `x1 = xc + d cos thc`,
 /// `x2 = xc - d cos thc`, likewise for `y`, `th_i = phi_i + thc`.
 pub fn inverse(c: &[f64; 6]) -> Result<[f64; 6], KinematicsError> {
     if !all_finite(c) {

@@ -1,6 +1,6 @@
 //! The augmented LPV plant `G(rho)` of eq. (24) for mixed-sensitivity design (Fig. 2).
 //!
-//! Design model (eq. 18, NOTES): `c' = J(rho) v`, `v' = K (v_cmd - v)`, `rho = (d, theta_c)`.
+//! Design model (eq. 18, docs/conventions.md): `c' = J(rho) v`, `v' = K (v_cmd - v)`, `rho = (d, theta_c)`.
 //! Exogenous input `w` = cluster reference, control `u = v_cmd` (robot space), measurement
 //! `y = e = w - c`, performance outputs `z = (W1 e, W2 u)`, each weight applied per channel.
 //!
@@ -95,7 +95,7 @@ pub enum Frame {
     /// World coordinates, `rho = (d, theta_c)`: the paper's design.
     #[default]
     World,
-    /// Coordinates turning with the cluster (NOTES, "rotation symmetry"): the heading drops out
+    /// Coordinates turning with the cluster (docs/conventions.md): the heading drops out
     /// and its rate enters affinely, `A = A(0, d) - omega S`, `rho = (d, omega)`. The grid's
     /// second coordinate is then `omega` (rad/s). Synthesis and verification only so far: the
     /// controller FMU refuses such artifacts until it rotates error and command at run time.
@@ -135,7 +135,7 @@ pub struct DesignModel {
     pub w1: FirstOrderWeight,
     /// Control-sensitivity weight `W2` on `u`, per channel (eqs. 29, 31).
     pub w2: FirstOrderWeight,
-    /// World frame (the paper) or the rotating frame of issue 7.
+    /// World frame (the paper) or the rotating frame (any heading, `docs/any-heading.md`).
     #[serde(default, skip_serializing_if = "is_world")]
     pub frame: Frame,
 }

@@ -1,4 +1,4 @@
-//! The run-time side of a rotating-frame design (issue 7, NOTES "rotation symmetry").
+//! The run-time side of a rotating-frame design (docs/conventions.md, "The paper's heading grid cannot be solved").
 //!
 //! The design model is exactly symmetric under rotation, `G(theta_c, d) = T(theta_c) G(0, d)
 //! T(theta_c)^-1`, with `T` rotating every planar pair by `theta_c`. A controller designed for
@@ -21,7 +21,7 @@ pub const CLUSTER_PAIRS: &[(usize, usize)] = &[(cluster::idx::XC, cluster::idx::
 /// Planar pairs of the robot-space command (each rover's `(x, y)`).
 pub const ROBOT_PAIRS: &[(usize, usize)] = &[(0, 1), (3, 4)];
 
-/// The `n x n` rotation by `th` on each listed pair, identity elsewhere (`T(theta_c)` of NOTES
+/// The `n x n` rotation by `th` on each listed pair, identity elsewhere (`T(theta_c)` of docs/conventions.md
 /// restricted to a signal or state vector).
 pub fn rotation(n: usize, pairs: &[(usize, usize)], th: f64) -> DMatrix<f64> {
     let mut t = DMatrix::identity(n, n);

@@ -134,7 +134,7 @@ pub fn antipodal_explanation(grid: &Grid) -> Option<String> {
         "the heading grid contains {} antipodal pair(s) of headings ({}{}). With the control in robot space (u = v_cmd), \
          the theta_c and d rows of the Jacobian change sign when theta_c -> theta_c + 180 deg (the rovers swap roles), \
          while one constant Lyapunov matrix cannot: the synthesis LMI that must be negative at one heading is then positive \
-         at the other (NOTES.md, 'The paper's grid is infeasible as stated'). No quadratically stabilising controller with a \
+         at the other (docs/conventions.md, 'The paper's heading grid cannot be solved'). No quadratically stabilising controller with a \
          single Lyapunov function exists for both headings, whatever the weights. Use a heading window narrower than 180 deg \
          (designs/lpv1.toml: 0..90 deg) or a rotating-frame (any-heading) design.",
         pairs.len(),
@@ -143,7 +143,7 @@ pub fn antipodal_explanation(grid: &Grid) -> Option<String> {
     ))
 }
 
-/// A solver-independent proof of infeasibility (NOTES.md): two grid points with the same `d`
+/// A solver-independent proof of infeasibility (docs/conventions.md): two grid points with the same `d`
 /// whose plant rows for `theta_c` (or `d`) in `c' = J v` are exact negatives of each other. The
 /// unit vector of that cluster state lies in the kernel used by the state-feedback LMI, where
 /// the LMI reads `2 (A R)_kk = 2 sum_j A_kj R_jk`: the two points' values sum to zero for

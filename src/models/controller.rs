@@ -8,7 +8,7 @@
 //! (the paper's "control action in cluster space"), the wrapped error `e = c_ref - c`, the
 //! scheduling values in use and `out_of_design`.
 //!
-//! A rotating-frame artifact (issue 7, [`crate::lpv::rotating`]) also reads the plant's robot
+//! A rotating-frame artifact ([`crate::lpv::rotating`]) also reads the plant's robot
 //! velocities `v` (the heading rate `omega` is measured through the Jacobian), schedules on
 //! `(d, omega)`, turns the error into the rotating frame and the command back out, and outputs
 //! `rho_omega` instead of `rho_theta_c`: it holds at every heading.

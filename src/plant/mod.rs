@@ -1,9 +1,9 @@
 //! The two-rover plant: planar rigid bodies (eqs. 11, 20-22) closed by the inner velocity loop
-//! (eqs. 14-17, NOTES).
+//! (eqs. 14-17, docs/conventions.md).
 //!
 //! Per rover `A_i = diag(m_i, m_i, I_i)`, viscous friction `b` (translation) and `b_theta`
 //! (rotation), no gravity. The inner loop commands `Gamma = b_c v + A K (v_cmd - v)`, where the
-//! loop compensates the plant's friction (`b_c = b`, the NOTES' law) unless
+//! loop compensates the plant's friction (`b_c = b`, the law of docs/conventions.md) unless
 //! `friction_compensation` is off (`b_c = 0`). Each of the six robot-space channels then obeys
 //!
 //! ```text
@@ -25,7 +25,7 @@ pub struct PlantParams {
     pub b_theta: f64,
     /// Inner velocity-loop bandwidth (1/s): `v/v_cmd = K/(s+K)` (eq. 17).
     pub k: f64,
-    /// Whether the inner loop cancels the friction (NOTES: `Gamma = b v + A K (v_cmd - v)`).
+    /// Whether the inner loop cancels the friction (docs/conventions.md: `Gamma = b v + A K (v_cmd - v)`).
     pub friction_compensation: bool,
 }
 
