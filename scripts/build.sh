@@ -12,3 +12,4 @@ echo "== package FMUs into dist/"
 args=()
 for a in controllers/*.controller.json; do args+=(--controller "$a"); done
 ./target/release/cluster-lpv build-fmus --out dist "${args[@]}"
+./target/release/cluster-lpv reference-fmu --scenario paper --out dist

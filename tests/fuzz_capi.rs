@@ -412,6 +412,13 @@ proptest! {
     }
 
     #[test]
+    fn reference_survives_random_call_sequences(ops in sequence()) {
+        static FMU: std::sync::OnceLock<Fmu> = std::sync::OnceLock::new();
+        let fmu = FMU.get_or_init(|| Fmu::load(&reference_fmu()).unwrap());
+        fuzz(fmu, &ops)?;
+    }
+
+    #[test]
     fn pi_survives_random_call_sequences(ops in sequence()) {
         static FMU: std::sync::OnceLock<Fmu> = std::sync::OnceLock::new();
         let fmu = FMU.get_or_init(|| Fmu::load(&controller_fmu("pi")).unwrap());

@@ -98,3 +98,19 @@ fn description_has_what_tools_need() {
         assert!(xml.contains(needle), "missing {needle}");
     }
 }
+
+/// The reference FMUs of the shipped scenarios have their descriptions committed.
+#[test]
+fn committed_reference_descriptions_match_generator() {
+    let root = env!("CARGO_MANIFEST_DIR");
+    for (name, text) in cluster_lpv::cosim::scenario::SHIPPED {
+        let spec = models::reference::ReferenceSpec::from_scenario_text(text).unwrap();
+        assert_eq!(spec.info.model_identifier, format!("Reference_{name}"));
+        let path = format!("{root}/model-description/Reference_{name}.xml");
+        let committed = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{path}: {e}"));
+        assert!(
+            committed == fmu::model_description_xml(&spec.info),
+            "{path} differs from the generator; run `cargo run --release -- model-descriptions` and review the diff"
+        );
+    }
+}

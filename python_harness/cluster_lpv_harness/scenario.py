@@ -15,19 +15,29 @@ class ScenarioError(ValueError):
     """A scenario file that cannot be used, with the field named."""
 
 
+EVENT_TOLERANCE = 1e-9
+
+
+def reached(t: float, te: float) -> bool:
+    """Whether time t has reached the event at te."""
+    return t >= te - EVENT_TOLERANCE * max(1.0, abs(te))
+
+
 @dataclass(frozen=True)
 class Signal:
     kind: str  # constant, step, pulses, ramp
     args: dict
 
     def at(self, t: float) -> float:
+        """The value at t; an event counts as reached EVENT_TOLERANCE * max(1, |t_event|) before
+        it (as the Rust reader: computed and accumulated times differ in the last bits)."""
         a = self.args
         if self.kind == "constant":
             return a["value"]
         if self.kind == "step":
-            return a["to"] if t >= a["t"] else a["from"]
+            return a["to"] if reached(t, a["t"]) else a["from"]
         if self.kind == "pulses":
-            on = any(s <= t < s + a["width"] for s in a["start"])
+            on = any(reached(t, s) and not reached(t, s + a["width"]) for s in a["start"])
             return a["high"] if on else a["low"]
         if self.kind == "ramp":
             if t <= a["t0"]:

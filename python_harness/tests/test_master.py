@@ -14,8 +14,12 @@ from repo import REPO
 from conftest import CONTROLLERS
 
 
-def test_validate_fmu_is_clean_for_every_fmu(plant, controller_fmus):
-    for f in [plant, *controller_fmus.values()]:
+def test_validate_fmu_is_clean_for_every_fmu(plant, controller_fmus, tool, tmp_path):
+    refs = []
+    for sc in ("paper", "turning"):
+        subprocess.run([str(tool), "reference-fmu", "--scenario", sc, "--out", str(tmp_path)], check=True, capture_output=True)
+        refs.append(tmp_path / f"Reference_{sc}.fmu")
+    for f in [plant, *controller_fmus.values(), *refs]:
         assert validate_fmu(str(f)) == [], f
 
 

@@ -148,6 +148,15 @@ pub const SIGNAL_KINDS: [(&str, &[&str]); 3] = [
     ("ramp", &["t0", "t1", "from", "to"]),
 ];
 
+/// How far before an event time (relative to `max(1, |t_event|)`, in s) the event counts as
+/// reached.
+pub const EVENT_TOLERANCE: f64 = 1e-9;
+
+/// Whether time `t` has reached the event at `te` (see [`EVENT_TOLERANCE`]).
+pub fn reached(t: f64, te: f64) -> bool {
+    t >= te - EVENT_TOLERANCE * te.abs().max(1.0)
+}
+
 fn number(v: &toml::Value) -> Option<f64> {
     match v {
         toml::Value::Float(x) => Some(*x),
@@ -238,11 +247,14 @@ impl Signal {
         }))
     }
 
+    /// The value at `t`. An event time counts as reached from [`EVENT_TOLERANCE`] before it,
+    /// so that a master's computed communication points (`t0 + k h`) and an FMU's accumulated
+    /// time (`t_k + h`), which differ in the last bits, see a step on the same point.
     pub fn at(&self, t: f64) -> f64 {
         match self {
             Signal::Constant(c) => *c,
             Signal::Shape(Shape::Step { t: ts, from, to }) => {
-                if t >= *ts {
+                if reached(t, *ts) {
                     *to
                 } else {
                     *from
@@ -254,7 +266,10 @@ impl Signal {
                 low,
                 high,
             }) => {
-                if start.iter().any(|&s| t >= s && t < s + width) {
+                if start
+                    .iter()
+                    .any(|&s| reached(t, s) && !reached(t, s + width))
+                {
                     *high
                 } else {
                     *low

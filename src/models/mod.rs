@@ -4,6 +4,7 @@
 pub mod controller;
 pub mod feedthrough;
 pub mod plant;
+pub mod reference;
 pub mod terminating;
 
 use crate::fmi::ModelFactory;
@@ -13,6 +14,7 @@ pub fn factories() -> &'static [&'static dyn ModelFactory] {
     &[
         &plant::PlantFactory,
         &controller::ControllerFactory,
+        &reference::ReferenceFactory,
         &feedthrough::FeedthroughFactory,
         &terminating::TerminatingFactory,
     ]

@@ -32,6 +32,12 @@ pub fn fmu_dir() -> &'static PathBuf {
             &dir,
         )
         .expect("package Terminating.fmu");
+        let paper = std::fs::read_to_string(
+            PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("scenarios/paper.toml"),
+        )
+        .expect("scenarios/paper.toml");
+        cluster_lpv::models::reference::export(&paper, &runtime, &dir)
+            .expect("package Reference_paper.fmu");
         for name in PRESETS {
             let text =
                 std::fs::read_to_string(artifact_path(name)).expect("preset artifact is committed");
@@ -44,6 +50,11 @@ pub fn fmu_dir() -> &'static PathBuf {
 
 pub fn plant_fmu() -> PathBuf {
     fmu_dir().join("TwoRoverPlant.fmu")
+}
+
+/// The reference FMU of the paper's scenario (its signals as outputs).
+pub fn reference_fmu() -> PathBuf {
+    fmu_dir().join("Reference_paper.fmu")
 }
 
 pub const ROBOT: [&str; 6] = ["x1", "y1", "theta1", "x2", "y2", "theta2"];

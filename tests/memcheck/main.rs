@@ -34,12 +34,28 @@ fn cosim() {
         .expect("co-simulation");
         assert_eq!(r.trace.rows(), sc.n_steps() + 1);
     }
-    println!("cosim: {} paper co-simulations done", PRESETS.len());
+    // the closed loop with the scenario's signals from the reference FMU (as in an SSP package)
+    let mut alone = sc.clone();
+    alone.signals.clear();
+    let r = master::simulate(
+        &[reference_fmu(), controller_fmu("lpv2"), plant_fmu()],
+        &alone,
+        Default::default(),
+        None,
+    )
+    .expect("co-simulation with the reference FMU");
+    assert_eq!(r.trace.rows(), sc.n_steps() + 1);
+    println!("cosim: {} paper co-simulations done", PRESETS.len() + 1);
 }
 
 /// 1000 instantiate/initialise/free cycles of each FMU.
 fn cycles() {
-    for path in [plant_fmu(), controller_fmu("lpv2"), controller_fmu("pi")] {
+    for path in [
+        plant_fmu(),
+        controller_fmu("lpv2"),
+        controller_fmu("pi"),
+        reference_fmu(),
+    ] {
         let fmu = Fmu::load(&path).unwrap();
         for k in 0..1000 {
             let mut s = fmu.instantiate(&format!("i{k}"), false).unwrap();
@@ -53,7 +69,7 @@ fn cycles() {
                 .is_err());
         }
     }
-    println!("cycles: 3 x 1000 instantiate/free");
+    println!("cycles: 4 x 1000 instantiate/free");
 }
 
 /// 1000 get/set/serialise/deserialise/free cycles of FMU states.
