@@ -25,7 +25,7 @@ bash scripts/build.sh
 echo "== validate the FMUs with fmpy"
 .venv/bin/cluster-lpv-harness info --dist dist
 echo "== the paper's scenario, natively: each controller with the plant"
-./target/release/cluster-lpv paper --dist dist --scenario paper --out out
+./target/release/cluster-lpv paper --dist dist --scenario paper --out out --ssp-out dist
 echo "== the turning scenario (2.5 turns), natively: the paper-window designs leave their window"
 ./target/release/cluster-lpv paper --dist dist --scenario turning --out out --quiet
 echo "== figures (the paper's Figs. 3-8, paper-window and any-heading; the turning figure)"
@@ -36,6 +36,7 @@ echo "== the same comparison through fmpy (Python master), into out/fmpy/"
 echo
 echo "== produced"
 for f in dist/*.fmu; do printf '  %-44s %s\n' "$f" "$(du -h "$f" | cut -f1)"; done
+for f in dist/*.ssp; do printf '  %-44s %s\n' "$f" "the paper's closed loop as an SSP 1.0 package ($(du -h "$f" | cut -f1))"; done
 printf '  %-44s %s\n' "out/paper_summary.txt" "the step-response table of the paper's scenario (also printed above)"
 printf '  %-44s %s\n' "out/turning_summary.txt" "the same for the turning scenario"
 printf '  %-44s %s\n' "out/fig*.png, out/turning.png" "$(ls out/*.png | wc -l) figures: the paper's Figs. 3-8 per design, the turning figure"

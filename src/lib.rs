@@ -12,4 +12,5 @@ pub mod fmu;
 pub mod lpv;
 pub mod models;
 pub mod plant;
+pub mod ssp_export;
 pub mod text;

@@ -150,6 +150,7 @@ fn terminating_run(interval: usize) -> master::RunResult {
         &sc,
         RunOptions {
             output_interval: interval,
+            ..Default::default()
         },
         None,
     )
@@ -184,7 +185,10 @@ fn output_interval_records_every_kth_point_and_the_last() {
     let thin = master::simulate(
         &[controller_fmu("pi"), plant_fmu()],
         &sc,
-        RunOptions { output_interval: 7 },
+        RunOptions {
+            output_interval: 7,
+            ..Default::default()
+        },
         None,
     )
     .unwrap();

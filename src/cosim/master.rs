@@ -10,7 +10,7 @@
 //! which FMU ended it and when.
 
 use super::importer::{BaseType, Fmu, Slave};
-use super::plan::{plan, Plan, Setting};
+use super::plan::{plan, Member, Plan, Setting};
 use super::scenario::Scenario;
 pub use super::trace::Trace;
 use crate::fmi::types::{FMI2_LAST_SUCCESSFUL_TIME, FMI2_TERMINATED};
@@ -56,16 +56,32 @@ pub struct RunResult {
     pub terminated: Option<Termination>,
 }
 
-/// How a run records.
+/// When outputs travel to inputs.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum TransferOrder {
+    /// Before the FMUs step, in direct-feedthrough order (an output that depends on an input
+    /// is read after that input is set): one pass gives every FMU its inputs at `t_k`.
+    Feedthrough,
+    /// After all FMUs stepped, every connection at once (Jacobi), as libcosim's fixed-step
+    /// algorithm does: an FMU with direct feedthrough then passes the inputs of the previous
+    /// point on, one step late.
+    Jacobi,
+}
+
+/// How a run proceeds and records.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct RunOptions {
     /// Record every k-th communication point (and always the last one); 1 = every point.
     pub output_interval: usize,
+    pub transfer: TransferOrder,
 }
 
 impl Default for RunOptions {
     fn default() -> Self {
-        RunOptions { output_interval: 1 }
+        RunOptions {
+            output_interval: 1,
+            transfer: TransferOrder::Feedthrough,
+        }
     }
 }
 
@@ -74,9 +90,16 @@ pub type Progress<'a> = &'a mut dyn FnMut(usize, usize);
 
 /// Loads and instantiates the FMUs (named by model identifier; a repeated one gets `_2`, ...).
 pub fn load(paths: &[impl AsRef<Path>]) -> Result<Vec<Participant>, String> {
+    let named: Vec<(Option<String>, &Path)> = paths.iter().map(|p| (None, p.as_ref())).collect();
+    load_named(&named)
+}
+
+/// Loads and instantiates the FMUs, each under the given name (an SSP component's) or, for
+/// `None`, its model identifier.
+pub fn load_named(fmus: &[(Option<String>, &Path)]) -> Result<Vec<Participant>, String> {
     let mut ps: Vec<Participant> = Vec::new();
-    for path in paths {
-        let path = path.as_ref();
+    for (given, path) in fmus {
+        let path: &Path = path;
         let fmu = Fmu::load(path).map_err(|e| e.to_string())?;
         let id = fmu
             .description
@@ -88,10 +111,14 @@ pub fn load(paths: &[impl AsRef<Path>]) -> Result<Vec<Participant>, String> {
                 )
             })?
             .to_string();
-        let mut name = id.clone();
+        let base = given.clone().unwrap_or(id);
+        if given.is_some() && ps.iter().any(|p| p.name == base) {
+            return Err(format!("two FMUs of the run are named '{base}'"));
+        }
+        let mut name = base.clone();
         let mut k = 2;
         while ps.iter().any(|p| p.name == name) {
-            name = format!("{id}_{k}");
+            name = format!("{base}_{k}");
             k += 1;
         }
         let slave = fmu
@@ -250,6 +277,67 @@ fn record(
     Ok(())
 }
 
+/// The values of every connection, got from all sources before any input is set (Jacobi).
+struct JacobiBuffers {
+    real: Vec<Vec<f64>>,
+}
+
+impl JacobiBuffers {
+    fn new(plan: &Plan) -> Self {
+        JacobiBuffers {
+            real: plan
+                .links
+                .iter()
+                .map(|l| vec![0.0; l.from_vrs.len()])
+                .collect(),
+        }
+    }
+
+    fn transfer(&mut self, ps: &mut [Participant], plan: &Plan, t: f64) -> Result<(), String> {
+        let mut others: Vec<Option<(Vec<bool>, Vec<i32>)>> = vec![None; plan.links.len()];
+        for (i, l) in plan.links.iter().enumerate() {
+            let p = &mut ps[l.from];
+            match l.btype {
+                BaseType::Real => {
+                    p.slave
+                        .get_real_into(&l.from_vrs, &mut self.real[i])
+                        .map_err(|e| call_err(p, t, e))?;
+                }
+                BaseType::Boolean => {
+                    let v = p
+                        .slave
+                        .get_boolean(&l.from_vrs)
+                        .map_err(|e| call_err(p, t, e))?;
+                    others[i] = Some((v, vec![]));
+                }
+                BaseType::Integer => {
+                    let v = p
+                        .slave
+                        .get_integer(&l.from_vrs)
+                        .map_err(|e| call_err(p, t, e))?;
+                    others[i] = Some((vec![], v));
+                }
+                BaseType::String => {}
+            }
+        }
+        for (i, l) in plan.links.iter().enumerate() {
+            let q = &mut ps[l.to];
+            match l.btype {
+                BaseType::Real => q.slave.set_real(&l.to_vrs, &self.real[i]),
+                BaseType::Boolean => q
+                    .slave
+                    .set_boolean(&l.to_vrs, &others[i].as_ref().unwrap().0),
+                BaseType::Integer => q
+                    .slave
+                    .set_integer(&l.to_vrs, &others[i].as_ref().unwrap().1),
+                BaseType::String => continue,
+            }
+            .map_err(|e| call_err(q, t, e))?;
+        }
+        Ok(())
+    }
+}
+
 /// Steps every FMU from `t`; `Ok(Some(..))` when one of them ended the simulation.
 fn step_all(
     ps: &mut [Participant],
@@ -301,7 +389,16 @@ pub fn run(
     if options.output_interval == 0 {
         return Err("output interval = 0: record every k-th point with k >= 1".into());
     }
-    let plan = plan(ps, scenario)?;
+    let members: Vec<Member> = ps
+        .iter()
+        .map(|p| Member {
+            name: &p.name,
+            description: &p.fmu.description,
+        })
+        .collect();
+    let plan = plan(&members, scenario)?;
+    drop(members);
+    let jacobi = options.transfer == TransferOrder::Jacobi;
     let n = scenario.n_steps();
     let every = options.output_interval;
     let mut data = Vec::with_capacity((n / every + 2) * plan.columns.len());
@@ -332,23 +429,44 @@ pub fn run(
     take_messages(ps, t0, &mut messages);
 
     let mut terminated = None;
+    let mut jacobi_buf = JacobiBuffers::new(&plan);
+    if jacobi {
+        // the record at t_k is taken right after the step to t_k, before the transfer
+        set_signals(ps, &plan, scenario, t0, &mut now)?;
+        record(ps, &plan, t0, &now, &mut buf, &mut data)?;
+    }
     for k in 0..=n {
         let t = scenario.time(k);
-        set_signals(ps, &plan, scenario, t, &mut now)?;
-        propagate(ps, &plan, t, &mut buf)?;
-        if k % every == 0 || k == n {
-            record(ps, &plan, t, &now, &mut buf, &mut data)?;
-        }
         if k == n {
+            if !jacobi {
+                set_signals(ps, &plan, scenario, t, &mut now)?;
+                propagate(ps, &plan, t, &mut buf)?;
+                record(ps, &plan, t, &now, &mut buf, &mut data)?;
+            }
             break;
+        }
+        set_signals(ps, &plan, scenario, t, &mut now)?;
+        if !jacobi {
+            propagate(ps, &plan, t, &mut buf)?;
+            if k % every == 0 {
+                record(ps, &plan, t, &now, &mut buf, &mut data)?;
+            }
         }
         if let Some(end) = step_all(ps, t, h, &mut messages)? {
             // keep the last completed point even when it falls between recorded ones
-            if k % every != 0 {
+            if !jacobi && k % every != 0 {
                 record(ps, &plan, t, &now, &mut buf, &mut data)?;
             }
             terminated = Some(end);
             break;
+        }
+        if jacobi {
+            let t1 = scenario.time(k + 1);
+            if (k + 1) % every == 0 || k + 1 == n {
+                // the signals' values recorded are those the FMUs stepped with
+                record(ps, &plan, t1, &now, &mut buf, &mut data)?;
+            }
+            jacobi_buf.transfer(ps, &plan, t1)?;
         }
         take_messages(ps, t, &mut messages);
         if let Some(cb) = progress.as_mut() {

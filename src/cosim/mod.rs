@@ -8,6 +8,7 @@ pub mod master;
 pub mod metrics;
 pub mod plan;
 pub mod scenario;
+pub mod ssp;
 pub mod trace;
 
 pub use description::ModelDescription;

@@ -4,8 +4,8 @@
 //! where (checked against each variable's type), and what is recorded. The master
 //! ([`super::master`]) only executes a plan.
 
+use super::description::ModelDescription;
 use super::importer::{BaseType, ScalarVariableXml};
-use super::master::Participant;
 use super::scenario::{ParamValue, Scenario};
 use std::collections::BTreeMap;
 
@@ -17,6 +17,8 @@ pub struct Link {
     pub btype: BaseType,
     pub from_vrs: Vec<u32>,
     pub to_vrs: Vec<u32>,
+    /// The variables, `(output, input)`.
+    pub variables: Vec<(String, String)>,
     /// For reports: "A.x -> B.x".
     pub names: Vec<String>,
 }
@@ -44,6 +46,7 @@ pub enum Setting {
 pub struct Param {
     pub participant: usize,
     pub vr: u32,
+    pub variable: String,
     pub value: Setting,
 }
 
@@ -68,6 +71,14 @@ pub struct Plan {
     pub columns: Vec<String>,
 }
 
+/// One FMU of a run as the plan sees it: its name in the run and its model description (no
+/// instance is needed: the SSP writer plans from descriptions alone).
+#[derive(Clone, Copy)]
+pub struct Member<'a> {
+    pub name: &'a str,
+    pub description: &'a ModelDescription,
+}
+
 impl Plan {
     /// The connections made, one line each ("A.x -> B.x").
     pub fn connection_names(&self) -> Vec<String> {
@@ -78,10 +89,10 @@ impl Plan {
     }
 }
 
-fn qualified_outputs(ps: &[Participant]) -> Vec<(usize, ScalarVariableXml, String)> {
+fn qualified_outputs(ps: &[Member]) -> Vec<(usize, ScalarVariableXml, String)> {
     let mut count: BTreeMap<String, usize> = BTreeMap::new();
     for p in ps {
-        for v in &p.fmu.description.model_variables.vars {
+        for v in &p.description.model_variables.vars {
             if v.causality == "output" {
                 *count.entry(v.name.clone()).or_default() += 1;
             }
@@ -89,7 +100,7 @@ fn qualified_outputs(ps: &[Participant]) -> Vec<(usize, ScalarVariableXml, Strin
     }
     let mut out = Vec::new();
     for (i, p) in ps.iter().enumerate() {
-        for v in &p.fmu.description.model_variables.vars {
+        for v in &p.description.model_variables.vars {
             if v.causality == "output" && v.base_type() != BaseType::String {
                 let col = if count[&v.name] > 1 {
                     format!("{}.{}", p.name, v.name)
@@ -103,7 +114,7 @@ fn qualified_outputs(ps: &[Participant]) -> Vec<(usize, ScalarVariableXml, Strin
     out
 }
 
-fn split_end<'a>(end: &'a str, ps: &[Participant]) -> Result<(usize, &'a str), String> {
+fn split_end<'a>(end: &'a str, ps: &[Member]) -> Result<(usize, &'a str), String> {
     for (i, p) in ps.iter().enumerate() {
         if let Some(rest) = end.strip_prefix(&p.name).and_then(|r| r.strip_prefix('.')) {
             return Ok((i, rest));
@@ -111,10 +122,7 @@ fn split_end<'a>(end: &'a str, ps: &[Participant]) -> Result<(usize, &'a str), S
     }
     Err(format!(
         "connection end '{end}' names no FMU of this run (they are: {})",
-        ps.iter()
-            .map(|p| p.name.as_str())
-            .collect::<Vec<_>>()
-            .join(", ")
+        ps.iter().map(|p| p.name).collect::<Vec<_>>().join(", ")
     ))
 }
 
@@ -160,21 +168,21 @@ pub fn setting(
 }
 
 /// Plans `scenario` over the loaded FMUs.
-pub fn plan(ps: &[Participant], scenario: &Scenario) -> Result<Plan, String> {
+pub fn plan(ps: &[Member], scenario: &Scenario) -> Result<Plan, String> {
     // --- signals: "FMU.input" drives that input; a bare name every input of that name
     let mut drives = Vec::new();
     for (k, sig) in scenario.signals.keys().enumerate() {
         let qualified = ps.iter().enumerate().find_map(|(i, p)| {
             sig.strip_prefix(&p.name)
                 .and_then(|r| r.strip_prefix('.'))
-                .and_then(|r| p.fmu.description.variable(r).map(|v| (i, v)))
+                .and_then(|r| p.description.variable(r).map(|v| (i, v)))
         });
         let targets: Vec<(usize, &ScalarVariableXml)> = match qualified {
             Some(t) => vec![t],
             None => ps
                 .iter()
                 .enumerate()
-                .filter_map(|(i, p)| p.fmu.description.variable(sig).map(|v| (i, v)))
+                .filter_map(|(i, p)| p.description.variable(sig).map(|v| (i, v)))
                 .collect(),
         };
         if targets.is_empty() {
@@ -213,13 +221,13 @@ pub fn plan(ps: &[Participant], scenario: &Scenario) -> Result<Plan, String> {
     for [from, to] in &scenario.connections {
         let (a, an) = split_end(from, ps)?;
         let (b, bn) = split_end(to, ps)?;
-        let va = ps[a].fmu.description.variable(an).ok_or_else(|| {
+        let va = ps[a].description.variable(an).ok_or_else(|| {
             format!(
                 "connection {from} -> {to}: {} has no variable '{an}'",
                 ps[a].name
             )
         })?;
-        let vb = ps[b].fmu.description.variable(bn).ok_or_else(|| {
+        let vb = ps[b].description.variable(bn).ok_or_else(|| {
             format!(
                 "connection {from} -> {to}: {} has no variable '{bn}'",
                 ps[b].name
@@ -251,7 +259,7 @@ pub fn plan(ps: &[Participant], scenario: &Scenario) -> Result<Plan, String> {
     }
     if scenario.auto_connect {
         for b in 0..ps.len() {
-            for vb in &ps[b].fmu.description.model_variables.vars {
+            for vb in &ps[b].description.model_variables.vars {
                 if vb.causality != "input"
                     || driven(&pairs, b, &vb.name)
                     || drives
@@ -264,7 +272,6 @@ pub fn plan(ps: &[Participant], scenario: &Scenario) -> Result<Plan, String> {
                     .filter(|&a| a != b)
                     .filter(|&a| {
                         ps[a]
-                            .fmu
                             .description
                             .variable(&vb.name)
                             .is_some_and(|v| v.causality == "output")
@@ -273,7 +280,7 @@ pub fn plan(ps: &[Participant], scenario: &Scenario) -> Result<Plan, String> {
                 match sources.as_slice() {
                     [] => {}
                     [a] => {
-                        let va = ps[*a].fmu.description.variable(&vb.name).unwrap().clone();
+                        let va = ps[*a].description.variable(&vb.name).unwrap().clone();
                         if va.base_type() != vb.base_type() {
                             return Err(format!(
                                 "{}.{n} -> {}.{n}: incompatible types ({:?} output to {:?} input)",
@@ -291,7 +298,7 @@ pub fn plan(ps: &[Participant], scenario: &Scenario) -> Result<Plan, String> {
                             "input {}.{} could be connected to the outputs of several FMUs ({}): give it in the scenario's connections",
                             ps[b].name,
                             vb.name,
-                            many.iter().map(|&a| ps[a].name.as_str()).collect::<Vec<_>>().join(", ")
+                            many.iter().map(|&a| ps[a].name).collect::<Vec<_>>().join(", ")
                         ))
                     }
                 }
@@ -308,6 +315,7 @@ pub fn plan(ps: &[Participant], scenario: &Scenario) -> Result<Plan, String> {
         {
             l.from_vrs.push(va.value_reference);
             l.to_vrs.push(vb.value_reference);
+            l.variables.push((va.name.clone(), vb.name.clone()));
             l.names.push(name);
         } else {
             links.push(Link {
@@ -316,35 +324,48 @@ pub fn plan(ps: &[Participant], scenario: &Scenario) -> Result<Plan, String> {
                 btype: bt,
                 from_vrs: vec![va.value_reference],
                 to_vrs: vec![vb.value_reference],
+                variables: vec![(va.name.clone(), vb.name.clone())],
                 names: vec![name],
             });
         }
     }
     let (links, algebraic_loop) = order_links(ps, links);
-    // --- parameters, in the type of the variable each is set on
+    // --- parameters, in the type of the variable each is set on: "FMU.name" on that FMU,
+    // a bare name on every FMU that has it
     let mut params = Vec::new();
     for (name, value) in &scenario.parameters {
-        let mut found = false;
-        for (i, p) in ps.iter().enumerate() {
-            if let Some(v) = p.fmu.description.variable(name) {
-                if v.causality != "parameter" {
-                    return Err(format!(
-                        "parameters.\"{name}\": {}.{name} is not a parameter (causality {})",
-                        p.name, v.causality
-                    ));
-                }
-                params.push(Param {
-                    participant: i,
-                    vr: v.value_reference,
-                    value: setting(name, value, &p.name, v)?,
-                });
-                found = true;
-            }
-        }
-        if !found {
+        let qualified = ps.iter().enumerate().find_map(|(i, p)| {
+            name.strip_prefix(p.name)
+                .and_then(|r| r.strip_prefix('.'))
+                .and_then(|r| p.description.variable(r).map(|v| (i, v)))
+        });
+        let targets: Vec<(usize, &ScalarVariableXml)> = match qualified {
+            Some(t) => vec![t],
+            None => ps
+                .iter()
+                .enumerate()
+                .filter_map(|(i, p)| p.description.variable(name).map(|v| (i, v)))
+                .collect(),
+        };
+        if targets.is_empty() {
             return Err(format!(
                 "parameters.\"{name}\": no FMU of this run has a parameter of that name"
             ));
+        }
+        for (i, v) in targets {
+            let p = &ps[i];
+            if v.causality != "parameter" {
+                return Err(format!(
+                    "parameters.\"{name}\": {}.{} is not a parameter (causality {})",
+                    p.name, v.name, v.causality
+                ));
+            }
+            params.push(Param {
+                participant: i,
+                vr: v.value_reference,
+                variable: v.name.clone(),
+                value: setting(name, value, p.name, v)?,
+            });
         }
     }
     // --- recording: one get per participant and type
@@ -377,11 +398,11 @@ pub fn plan(ps: &[Participant], scenario: &Scenario) -> Result<Plan, String> {
 /// FMU with direct feedthrough comes after every FMU feeding it (Kahn's algorithm on the
 /// feedthrough FMUs), and links go out of FMUs in that order. Returns whether the feedthrough
 /// FMUs form a loop (then the order is the given one and propagation is repeated).
-fn order_links(ps: &[Participant], links: Vec<Link>) -> (Vec<Link>, bool) {
+fn order_links(ps: &[Member], links: Vec<Link>) -> (Vec<Link>, bool) {
     let n = ps.len();
     let ft: Vec<bool> = ps
         .iter()
-        .map(|p| p.fmu.description.has_direct_feedthrough())
+        .map(|p| p.description.has_direct_feedthrough())
         .collect();
     // edges a -> b where b's outputs depend on what a sends it
     let mut indeg = vec![0usize; n];

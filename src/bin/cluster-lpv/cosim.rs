@@ -87,11 +87,11 @@ pub fn cosim(
     let sc = Scenario::load(scenario)?;
     let label = run_label(fmus);
     let (r, wall) = run_one(fmus, &sc, options, &label, quiet)?;
+    r.trace.write_csv(out)?;
     println!("connections:");
     for c in &r.connections {
         println!("  {c}");
     }
-    r.trace.write_csv(out)?;
     println!(
         "wrote {} ({} rows x {} columns); {} steps of {} s in {:.3} s wall",
         out.display(),
@@ -107,6 +107,43 @@ pub fn cosim(
             print!("{}", metrics::format_table(&[(label, m)]));
         }
     }
+    Ok(())
+}
+
+/// Runs an SSP package: its components (named as in the SSD), connections, parameters and
+/// default experiment.
+pub fn cosim_ssp(ssp: &Path, out: &Path, options: RunOptions, quiet: bool) -> Result<(), String> {
+    let sys = cluster_lpv::cosim::ssp::read(ssp)?;
+    let named: Vec<(Option<String>, &Path)> = sys
+        .components
+        .iter()
+        .map(|(n, p)| (Some(n.clone()), p.as_path()))
+        .collect();
+    let mut ps = master::load_named(&named)?;
+    let pb = bar(&sys.scenario.name, quiet);
+    let start = Instant::now();
+    let mut cb = |k: usize, n: usize| {
+        pb.set_length(n as u64);
+        pb.set_position(k as u64);
+    };
+    let r = master::run(&mut ps, &sys.scenario, options, Some(&mut cb));
+    pb.finish_and_clear();
+    let r = r?;
+    let wall = start.elapsed().as_secs_f64();
+    r.trace.write_csv(out)?;
+    println!("connections:");
+    for c in &r.connections {
+        println!("  {c}");
+    }
+    println!(
+        "wrote {} ({} rows x {} columns); {} steps of {} s in {wall:.3} s wall",
+        out.display(),
+        r.trace.rows(),
+        r.trace.columns.len(),
+        sys.scenario.n_steps(),
+        sys.scenario.step
+    );
+    print_messages(&sys.scenario.name, &r);
     Ok(())
 }
 

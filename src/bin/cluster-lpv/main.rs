@@ -75,20 +75,52 @@ enum Command {
     /// fixed communication step, and write the trace (CSV).
     Cosim {
         /// An FMU of the run (repeatable). Outputs connect to inputs of the same name.
-        #[arg(long = "fmu", required = true)]
+        #[arg(long = "fmu", required_unless_present = "ssp", conflicts_with = "ssp")]
         fmus: Vec<PathBuf>,
-        /// A scenario file, or the name of a shipped one (paper, turning).
-        #[arg(long, default_value = "paper")]
-        scenario: PathBuf,
+        /// Run an SSP package (.ssp, an unpacked folder or an .ssd) instead: its components,
+        /// connections, parameters and default experiment (no --fmu, no --scenario).
+        #[arg(long, conflicts_with = "scenario")]
+        ssp: Option<PathBuf>,
+        /// A scenario file, or the name of a shipped one (paper, turning; default paper).
+        #[arg(long)]
+        scenario: Option<PathBuf>,
         /// The trace (CSV).
         #[arg(long, default_value = "out/trace.csv")]
         out: PathBuf,
         /// Record every k-th communication point (and the last).
         #[arg(long, default_value_t = 1, value_parser = clap::value_parser!(u64).range(1..))]
         output_interval: u64,
+        /// When outputs travel to inputs: `feedthrough` (before the step, in direct-feedthrough
+        /// order) or `jacobi` (after every FMU stepped, all at once, as libcosim does).
+        #[arg(long, default_value = "feedthrough", value_parser = ["feedthrough", "jacobi"])]
+        transfer: String,
         /// No progress bar.
         #[arg(long)]
         quiet: bool,
+    },
+    /// Write the closed loop of a controller artifact, the plant and a scenario as an SSP 1.0
+    /// package: the three FMUs (the scenario's signals as a reference FMU), every connection,
+    /// the scenario's parameters and its default experiment.
+    Ssp {
+        #[arg(long)]
+        controller: PathBuf,
+        /// A scenario file, or the name of a shipped one.
+        #[arg(long, default_value = "paper")]
+        scenario: PathBuf,
+        #[arg(long)]
+        out: PathBuf,
+        #[arg(long)]
+        runtime: Option<PathBuf>,
+    },
+    /// Write the FMU whose outputs are a scenario's signals (Reference_<scenario>.fmu), every
+    /// field of every signal a parameter.
+    ReferenceFmu {
+        #[arg(long, default_value = "paper")]
+        scenario: PathBuf,
+        #[arg(long, default_value = "dist")]
+        out: PathBuf,
+        #[arg(long)]
+        runtime: Option<PathBuf>,
     },
     /// The paper's comparison: each controller FMU of --dist with the plant over the scenario;
     /// traces and the step-response table into --out.
@@ -110,6 +142,9 @@ enum Command {
         /// Record every k-th communication point (and the last).
         #[arg(long, default_value_t = 1, value_parser = clap::value_parser!(u64).range(1..))]
         output_interval: u64,
+        /// Also write each controller's closed loop as an SSP package into this folder.
+        #[arg(long)]
+        ssp_out: Option<PathBuf>,
         #[arg(long)]
         quiet: bool,
     },
@@ -147,6 +182,42 @@ enum Command {
 fn run_options(output_interval: u64) -> cluster_lpv::cosim::RunOptions {
     cluster_lpv::cosim::RunOptions {
         output_interval: output_interval as usize,
+        ..Default::default()
+    }
+}
+
+/// A scenario's exact text: a file, or a shipped scenario by name.
+fn scenario_text(p: &Path) -> Result<String, String> {
+    if p.exists() {
+        return read_text(p);
+    }
+    let name = p.to_string_lossy();
+    cluster_lpv::cosim::scenario::SHIPPED
+        .iter()
+        .find(|(n, _)| *n == name)
+        .map(|(_, t)| t.to_string())
+        .ok_or_else(|| {
+            format!(
+                "{}: no such scenario file (shipped scenarios: paper, turning)",
+                p.display()
+            )
+        })
+}
+
+/// The committed artifact of a preset controller name (`LPV2_any_heading` ->
+/// `controllers/lpv2-any-heading.controller.json`).
+fn find_artifact(controller: &str) -> Result<PathBuf, String> {
+    let p = PathBuf::from("controllers").join(format!(
+        "{}.controller.json",
+        controller.to_lowercase().replace('_', "-")
+    ));
+    if p.is_file() {
+        Ok(p)
+    } else {
+        Err(format!(
+            "{}: no artifact for controller {controller} (run from the repository root)",
+            p.display()
+        ))
     }
 }
 
@@ -285,15 +356,70 @@ fn run(cli: Cli) -> Result<(), String> {
         } => synth::run(&design, &out, reuse, quick),
         Command::Cosim {
             fmus,
+            ssp,
             scenario,
             out,
             output_interval,
+            transfer,
             quiet,
         } => {
             if let Some(dir) = out.parent().filter(|d| !d.as_os_str().is_empty()) {
                 std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
             }
-            cosim::cosim(&fmus, &scenario, &out, run_options(output_interval), quiet)
+            let mut options = run_options(output_interval);
+            if transfer == "jacobi" {
+                options.transfer = cluster_lpv::cosim::master::TransferOrder::Jacobi;
+            }
+            match ssp {
+                Some(p) => cosim::cosim_ssp(&p, &out, options, quiet),
+                None => {
+                    let scenario = scenario.unwrap_or_else(|| PathBuf::from("paper"));
+                    cosim::cosim(&fmus, &scenario, &out, options, quiet)
+                }
+            }
+        }
+        Command::Ssp {
+            controller,
+            scenario,
+            out,
+            runtime,
+        } => {
+            let runtime = fmu::runtime::locate_runtime(runtime.as_deref())?;
+            let text = scenario_text(&scenario)?;
+            let p = cluster_lpv::ssp_export::export_loop(
+                &read_text(&controller)?,
+                &text,
+                &runtime,
+                &out,
+            )
+            .map_err(|e| format!("{}: {e}", controller.display()))?;
+            println!(
+                "wrote {} ({} components: {}; {} connections; {} s to {} s at {} s)",
+                out.display(),
+                p.components.len(),
+                p.components
+                    .iter()
+                    .map(|c| c.name.as_str())
+                    .collect::<Vec<_>>()
+                    .join(", "),
+                p.connections.len(),
+                p.start_time,
+                p.stop_time,
+                p.step
+            );
+            Ok(())
+        }
+        Command::ReferenceFmu {
+            scenario,
+            out,
+            runtime,
+        } => {
+            let runtime = fmu::runtime::locate_runtime(runtime.as_deref())?;
+            let text = scenario_text(&scenario)?;
+            let (path, spec) = models::reference::export(&text, &runtime, &out)
+                .map_err(|e| format!("{}: {e}", scenario.display()))?;
+            report(&path, &spec.info.guid());
+            Ok(())
         }
         Command::Paper {
             dist,
@@ -301,15 +427,35 @@ fn run(cli: Cli) -> Result<(), String> {
             scenario,
             out,
             output_interval,
+            ssp_out,
             quiet,
-        } => cosim::paper(
-            &dist,
-            &controllers,
-            &scenario,
-            &out,
-            run_options(output_interval),
-            quiet,
-        ),
+        } => {
+            cosim::paper(
+                &dist,
+                &controllers,
+                &scenario,
+                &out,
+                run_options(output_interval),
+                quiet,
+            )?;
+            if let Some(dir) = ssp_out {
+                let runtime = fmu::runtime::locate_runtime(None)?;
+                let text = scenario_text(&scenario)?;
+                let name = cluster_lpv::cosim::Scenario::parse(&text)?.name;
+                for c in &controllers {
+                    let artifact = find_artifact(c)?;
+                    let out = dir.join(format!("{name}_{}.ssp", c.to_lowercase()));
+                    cluster_lpv::ssp_export::export_loop(
+                        &read_text(&artifact)?,
+                        &text,
+                        &runtime,
+                        &out,
+                    )?;
+                    println!("wrote {}", out.display());
+                }
+            }
+            Ok(())
+        }
         Command::CrossCheck { out, dist, refs } => cross_check(&out, &dist, &refs),
         Command::Info { fmu } => {
             let md = cluster_lpv::cosim::ModelDescription::read_from_fmu(&fmu)?;
@@ -323,6 +469,9 @@ fn run(cli: Cli) -> Result<(), String> {
                 let spec = models::controller::ControllerSpec::from_artifact_text(&read_text(&a)?)
                     .map_err(|e| format!("{}: {e}", a.display()))?;
                 infos.push(spec.info);
+            }
+            for (_, text) in cluster_lpv::cosim::scenario::SHIPPED {
+                infos.push(models::reference::ReferenceSpec::from_scenario_text(text)?.info);
             }
             for info in &infos {
                 let p = out.join(format!("{}.xml", info.model_identifier));

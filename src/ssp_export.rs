@@ -1,0 +1,113 @@
+//! The closed loop as one standard artifact: a controller artifact, the plant and a scenario
+//! become an SSP 1.0 package ([`crate::cosim::ssp`]) holding the controller FMU, the plant FMU
+//! and the scenario's reference FMU ([`crate::models::reference`]), connected as our master
+//! connects them (outputs to inputs of the same name: the reference's `c_ref.*`, the plant's
+//! `c.*` and `v.*` to the controller, its `v_cmd.*` to the plant; the scenario's explicit
+//! connections too), with the scenario's parameters bound to the components that have them and
+//! its start, stop and step as the default experiment. Components are named by model
+//! identifier, as our master names them, so the scenario's qualified names keep their meaning.
+
+use crate::cosim::plan::{plan, Member, Setting};
+use crate::cosim::scenario::Scenario;
+use crate::cosim::ssp::{self, SspComponent, SspPackage};
+use crate::cosim::ModelDescription;
+use crate::fmu;
+use crate::models;
+use std::path::{Path, PathBuf};
+
+/// Writes `out` (an `.ssp`) for the controller artifact `artifact_text` and the scenario (its
+/// exact text, which the reference FMU carries), with the FMU runtime `runtime`.
+pub fn export_loop(
+    artifact_text: &str,
+    scenario_text: &str,
+    runtime: &Path,
+    out: &Path,
+) -> Result<SspPackage, String> {
+    let scenario = Scenario::parse(scenario_text)?;
+    let dir = tempfile::Builder::new()
+        .prefix("cluster-lpv-ssp-fmus-")
+        .tempdir()
+        .map_err(|e| format!("temporary folder: {e}"))?;
+    let (ctrl, _) = models::controller::export(artifact_text, runtime, dir.path())?;
+    let plant = fmu::write_fmu(
+        &fmu::FmuContents {
+            info: models::plant::info(),
+            binary: runtime,
+            resources: vec![],
+        },
+        dir.path(),
+    )?;
+    let (reference, _) = models::reference::export(scenario_text, runtime, dir.path())?;
+    let fmus: Vec<PathBuf> = vec![reference, ctrl, plant];
+    let descriptions: Vec<ModelDescription> = fmus
+        .iter()
+        .map(|f| ModelDescription::read_from_fmu(f))
+        .collect::<Result<_, _>>()?;
+    let names: Vec<String> = descriptions
+        .iter()
+        .map(|d| d.model_identifier().unwrap_or_default().to_string())
+        .collect();
+    let members: Vec<Member> = names
+        .iter()
+        .zip(&descriptions)
+        .map(|(n, d)| Member {
+            name: n,
+            description: d,
+        })
+        .collect();
+    // the reference FMU now drives what the master's signals drove
+    let mut system = scenario.clone();
+    system.signals.clear();
+    let p = plan(&members, &system)?;
+    let mut connections = Vec::new();
+    for l in &p.links {
+        for (x, y) in &l.variables {
+            connections.push((
+                (names[l.from].clone(), x.clone()),
+                (names[l.to].clone(), y.clone()),
+            ));
+        }
+    }
+    let mut components: Vec<SspComponent> = fmus
+        .iter()
+        .zip(descriptions)
+        .zip(&names)
+        .map(|((f, d), n)| SspComponent {
+            name: n.clone(),
+            fmu: f.clone(),
+            description: d,
+            parameters: Vec::new(),
+        })
+        .collect();
+    for prm in &p.params {
+        components[prm.participant]
+            .parameters
+            .push((prm.variable.clone(), prm.value.clone()));
+    }
+    // the signals' fields, bound too, so that a user edits the references in the package's
+    // .ssv like any other parameter
+    let reference = &mut components[0];
+    for v in &reference.description.model_variables.vars {
+        if v.causality == "parameter" {
+            let start = v
+                .type_xml()
+                .and_then(|t| t.start.as_deref())
+                .and_then(|x| x.parse::<f64>().ok())
+                .ok_or_else(|| format!("{}.{} has no Real start value", reference.name, v.name))?;
+            reference
+                .parameters
+                .push((v.name.clone(), Setting::Real(start)));
+        }
+    }
+    let package = SspPackage {
+        system_name: scenario.name.clone(),
+        description: scenario.description.clone(),
+        components,
+        connections,
+        start_time: scenario.start_time,
+        stop_time: scenario.stop_time,
+        step: scenario.step,
+    };
+    ssp::write(&package, out)?;
+    Ok(package)
+}
