@@ -126,7 +126,14 @@ def _cosim(args) -> int:
     from .traces import write_trace
 
     t0 = time.perf_counter()
-    r = run(args.fmu, args.scenario, progress=not args.quiet, output_interval=args.output_interval)
+    if args.ssp:
+        if args.fmu or args.scenario:
+            raise ValueError("--ssp brings its own FMUs and experiment: give no --fmu or --scenario with it")
+        r = run(args.ssp, progress=not args.quiet, output_interval=args.output_interval)
+    else:
+        if not args.fmu:
+            raise ValueError("give --fmu (repeatable) or --ssp")
+        r = run(args.fmu, args.scenario or "paper", progress=not args.quiet, output_interval=args.output_interval)
     Path(args.out).parent.mkdir(parents=True, exist_ok=True)
     write_trace(r.trace, args.out)
     print("connections:\n  " + "\n  ".join(r.connections))
@@ -159,8 +166,9 @@ def main(argv: list[str] | None = None) -> int:
     inf = sub.add_parser("info", help="list the FMUs in the dist folder and validate them")
     inf.add_argument("--dist", help=dist_help)
     co = sub.add_parser("cosim", help="co-simulate FMUs over a scenario through fmpy and write the trace (CSV)")
-    co.add_argument("--fmu", action="append", required=True, help="an FMU of the run (repeatable)")
-    co.add_argument("--scenario", default="paper", help=scen_help)
+    co.add_argument("--fmu", action="append", help="an FMU of the run (repeatable)")
+    co.add_argument("--ssp", help="run an SSP package (its components, connections, parameters and experiment) instead of --fmu/--scenario")
+    co.add_argument("--scenario", default=None, help=scen_help)
     co.add_argument("--out", default="out/trace_fmpy.csv")
     co.add_argument("--output-interval", type=_positive_int, default=1, help=interval_help)
     co.add_argument("--quiet", action="store_true", help="no progress bar")

@@ -107,10 +107,11 @@ def _base_type(v) -> str:
     return v.type if v.type in ("Real", "Integer", "Boolean", "String") else "Integer"
 
 
-def load(paths, logging_on: bool = False) -> list[Participant]:
-    """Extracts, describes and instantiates each FMU."""
+def load(paths, logging_on: bool = False, names=None) -> list[Participant]:
+    """Extracts and describes each FMU; each is named by ``names`` (an SSP component's name) or
+    by its model identifier."""
     ps: list[Participant] = []
-    for p in paths:
+    for n, p in enumerate(paths):
         p = Path(p)
         if not p.is_file():
             raise FileNotFoundError(f"no FMU at {p}")
@@ -121,9 +122,10 @@ def load(paths, logging_on: bool = False) -> list[Participant]:
         if md.fmiVersion != "2.0" or md.coSimulation is None:
             raise HarnessError(f"{p}: not an FMI 2.0 co-simulation FMU")
         ident = md.coSimulation.modelIdentifier
-        name, k = ident, 2
+        base = names[n] if names is not None else ident
+        name, k = base, 2
         while any(q.name == name for q in ps):
-            name, k = f"{ident}_{k}", k + 1
+            name, k = f"{base}_{k}", k + 1
         unzipdir = extract(str(p), unzipdir=tempfile.mkdtemp(prefix="clpv-harness-"))
         slave = FMU2Slave(guid=md.guid, unzipDirectory=unzipdir, modelIdentifier=ident, instanceName=name)
         ps.append(Participant(name, p, md, unzipdir, slave, {v.name: v for v in md.modelVariables}))
@@ -237,17 +239,21 @@ def _plan(ps: list[Participant], sc: Scenario):
         names.append(f"{ps[a].name}.{va.name} -> {ps[b].name}.{vb.name}")
     params = []
     for name, value in sc.parameters.items():
-        found = False
+        # "FMU.name" on that FMU, a bare name on every FMU that has it
+        targets = []
         for i, p in enumerate(ps):
-            v = p.variables.get(name)
-            if v is None:
-                continue
-            if v.causality != "parameter":
-                raise HarnessError(f'parameters."{name}": {p.name}.{name} is not a parameter (causality {v.causality})')
-            params.append((i, v.valueReference, v.type, _setting(name, value, p.name, v)))
-            found = True
-        if not found:
+            if name.startswith(p.name + ".") and name[len(p.name) + 1 :] in p.variables:
+                targets = [(i, p.variables[name[len(p.name) + 1 :]])]
+                break
+        if not targets:
+            targets = [(i, p.variables[name]) for i, p in enumerate(ps) if name in p.variables]
+        if not targets:
             raise HarnessError(f'parameters."{name}": no FMU of this run has a parameter of that name')
+        for i, v in targets:
+            p = ps[i]
+            if v.causality != "parameter":
+                raise HarnessError(f'parameters."{name}": {p.name}.{v.name} is not a parameter (causality {v.causality})')
+            params.append((i, v.valueReference, v.type, _setting(name, value, p.name, v)))
     count = {}
     for p in ps:
         for v in p.md.modelVariables:
@@ -348,17 +354,34 @@ _CTYPE = {"Real": fmi2Real, "Integer": fmi2Integer, "Boolean": fmi2Boolean}
 
 def run(
     paths,
-    scenario: Scenario | str | Path,
+    scenario: Scenario | str | Path | None = None,
     progress: bool = False,
     logging_on: bool = False,
     output_interval: int = 1,
 ) -> RunResult:
     """Co-simulates the FMUs at `paths` over `scenario` (a Scenario, a TOML path or the name of a
-    shipped scenario), recording every `output_interval`-th communication point and the last."""
+    shipped scenario), recording every `output_interval`-th communication point and the last.
+    `paths` may instead be one SSP package (``run("loop.ssp")``): its components, connections,
+    parameters and default experiment."""
     if not (isinstance(output_interval, int) and output_interval >= 1):
         raise HarnessError(f"output_interval = {output_interval!r}: record every k-th point with k >= 1")
-    sc = scenario if isinstance(scenario, Scenario) else load_scenario(scenario)
-    ps = load(paths)
+    names = None
+    ssp = None
+    if isinstance(paths, (str, Path)):
+        # an SSP package: its components, connections, parameters and default experiment
+        if scenario is not None:
+            raise HarnessError("an SSP package brings its own experiment: give no scenario with it")
+        from .ssp import read_ssp
+
+        ssp = read_ssp(paths)
+        names = [n for n, _ in ssp.components]
+        paths = [p for _, p in ssp.components]
+        sc = ssp.scenario
+    else:
+        if scenario is None:
+            raise HarnessError("run(fmus, scenario): a scenario (a Scenario, a path or a shipped name) is needed")
+        sc = scenario if isinstance(scenario, Scenario) else load_scenario(scenario)
+    ps = load(paths, names=names)
     messages: list[Message] = []
     clock = [sc.start_time]
     keep = []  # the callback structures must outlive the instances
