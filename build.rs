@@ -10,10 +10,13 @@ fn main() {
     println!("cargo:rerun-if-env-changed=CLUSTER_LPV_BLAS_LIB");
     println!("cargo:rerun-if-env-changed=CLUSTER_LPV_EMBED_RUNTIME");
     println!("cargo::rustc-check-cfg=cfg(cluster_lpv_embedded_runtime)");
-    cc::Build::new()
-        .file("src/cosim/logger_shim.c")
-        .warnings(true)
-        .compile("clpv_logger_shim");
+    if std::env::var_os("CARGO_FEATURE_HOST").is_some() {
+        // the importer's logger (not part of an FMU)
+        cc::Build::new()
+            .file("src/cosim/logger_shim.c")
+            .warnings(true)
+            .compile("clpv_logger_shim");
+    }
     if std::env::var_os("CARGO_FEATURE_SYNTH").is_none() {
         return;
     }

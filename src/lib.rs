@@ -4,13 +4,19 @@
 //! Numerical core: [`cluster`] (kinematics), [`plant`] (rover dynamics). FMI layer: [`fmi`]
 //! (C ABI, state machine), [`fmu`] (model description, packaging). [`models`] bridges the two.
 //! [`cosim`] imports FMUs (ours or anyone's) and co-simulates them.
+//!
+//! Features: `host` (default) is everything that runs outside an FMU (the importer, masters,
+//! FMU and SSP packaging); `synth` (default) adds the LMI synthesis with BLAS/LAPACK. The FMU
+//! runtime (the cdylib inside every FMU) is built with neither.
 
 pub mod cluster;
 pub mod cosim;
 pub mod fmi;
+#[cfg(feature = "host")]
 pub mod fmu;
 pub mod lpv;
 pub mod models;
 pub mod plant;
+#[cfg(feature = "host")]
 pub mod ssp_export;
 pub mod text;

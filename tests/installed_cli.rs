@@ -105,3 +105,21 @@ fn output_into_a_closed_pipe_ends_quietly() {
         out.status
     );
 }
+
+#[test]
+fn synth_prints_every_solve_into_a_log() {
+    // stdout is a pipe here, not a terminal: the progress bar is hidden, the lines must not be
+    let dir = tempfile::tempdir().unwrap();
+    let out = Command::new(env!("CARGO_BIN_EXE_cluster-lpv"))
+        .args(["synth", "--quick", "--design"])
+        .arg(concat!(env!("CARGO_MANIFEST_DIR"), "/designs/lpv1.toml"))
+        .arg("--out")
+        .arg(dir.path().join("l1.json"))
+        .output()
+        .unwrap();
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let text = String::from_utf8_lossy(&out.stdout);
+    for needle in ["min-gamma (centre)", "min-gamma (shape)", "back-off (shape)", "... min-gamma (shape): round 0", "gamma_opt"] {
+        assert!(text.contains(needle), "'{needle}' missing from the logged output:\n{text}");
+    }
+}

@@ -248,3 +248,34 @@ fn what_this_master_cannot_honour_is_named() {
         assert_eq!(e.lines().count(), 1, "{e}");
     }
 }
+
+#[test]
+fn boolean_and_integer_parameters_travel_in_the_ssv() {
+    let dir = tempfile::tempdir().unwrap();
+    let runtime = cluster_lpv::fmu::runtime::locate_runtime(None).unwrap();
+    let artifact = std::fs::read_to_string(common::artifact_path("lpv2")).unwrap();
+    let text = format!(
+        "{}\n\"strict_scheduling\" = true\n\"friction_compensation\" = false\n",
+        cluster_lpv::cosim::scenario::SHIPPED[0].1.trim_end()
+    );
+    let p = dir.path().join("strict.ssp");
+    cluster_lpv::ssp_export::export_loop(&artifact, &text, &runtime, &p).unwrap();
+    let mut ssv = String::new();
+    std::io::Read::read_to_string(
+        &mut zip::ZipArchive::new(std::fs::File::open(&p).unwrap())
+            .unwrap()
+            .by_name("resources/ClusterLpv_LPV2.ssv")
+            .unwrap(),
+        &mut ssv,
+    )
+    .unwrap();
+    assert!(
+        ssv.contains("<ssv:Parameter name=\"strict_scheduling\"><ssv:Boolean value=\"true\"/>"),
+        "{ssv}"
+    );
+    let sys = ssp::read(&p).unwrap();
+    use cluster_lpv::cosim::scenario::ParamValue;
+    assert_eq!(sys.scenario.parameters["ClusterLpv_LPV2.strict_scheduling"], ParamValue::Boolean(true));
+    assert_eq!(sys.scenario.parameters["TwoRoverPlant.friction_compensation"], ParamValue::Boolean(false));
+    assert_eq!(sys.scenario.parameters["TwoRoverPlant.c0.d"], ParamValue::Real(1.0));
+}

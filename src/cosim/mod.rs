@@ -2,17 +2,28 @@
 //! the importer, scenario files, the plan of a run (connections, order, parameters), the
 //! fixed-step master that executes it, traces and step-response metrics.
 
+#[cfg(feature = "host")]
 pub mod description;
+#[cfg(feature = "host")]
 pub mod importer;
+#[cfg(feature = "host")]
 pub mod master;
+#[cfg(feature = "host")]
 pub mod metrics;
+#[cfg(feature = "host")]
 pub mod plan;
 pub mod scenario;
+#[cfg(feature = "host")]
 pub mod ssp;
+#[cfg(feature = "host")]
 pub mod trace;
 
+#[cfg(feature = "host")]
 pub use description::ModelDescription;
+#[cfg(feature = "host")]
 pub use importer::{CallError, Fmu, ImportError, LogRecord, Slave};
+#[cfg(feature = "host")]
 pub use master::{RunOptions, RunResult};
 pub use scenario::Scenario;
+#[cfg(feature = "host")]
 pub use trace::Trace;

@@ -975,6 +975,7 @@ impl ModelFactory for ControllerFactory {
     }
 }
 
+#[cfg(feature = "host")]
 /// Packages the controller FMU of an artifact (its exact text goes into `resources/`) into
 /// `out_dir/ClusterLpv_<name>.fmu`, with the FMU runtime `runtime`.
 pub fn export(

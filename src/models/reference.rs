@@ -358,6 +358,7 @@ impl ModelFactory for ReferenceFactory {
     }
 }
 
+#[cfg(feature = "host")]
 /// Packages the reference FMU of a scenario (its exact text goes into `resources/`) into
 /// `out_dir/Reference_<name>.fmu`.
 pub fn export(
