@@ -4,6 +4,9 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
 bash scripts/build.sh
+echo "== cargo clippy and cargo doc, warnings denied"
+cargo clippy --release --all-targets --quiet -- -D warnings
+RUSTDOCFLAGS="-D warnings" cargo doc --release --no-deps --quiet
 echo "== cargo test"
 cargo test --release
 echo "== valgrind memcheck: paper co-simulations, 1000 instantiate/free cycles, FMU-state cycles"

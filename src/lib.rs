@@ -9,6 +9,11 @@
 //! FMU and SSP packaging); `synth` (default) adds the LMI synthesis with BLAS/LAPACK. The FMU
 //! runtime (the cdylib inside every FMU) is built with neither.
 
+// Index loops over the fixed six channels mirror the equations' indices.
+#![allow(clippy::needless_range_loop)]
+// `!(x > 0.0)` is meant: it refuses NaN too, which `x <= 0.0` would let through.
+#![allow(clippy::neg_cmp_op_on_partial_ord)]
+
 pub mod cluster;
 pub mod cosim;
 pub mod fmi;

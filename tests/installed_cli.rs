@@ -117,9 +117,22 @@ fn synth_prints_every_solve_into_a_log() {
         .arg(dir.path().join("l1.json"))
         .output()
         .unwrap();
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     let text = String::from_utf8_lossy(&out.stdout);
-    for needle in ["min-gamma (centre)", "min-gamma (shape)", "back-off (shape)", "... min-gamma (shape): round 0", "gamma_opt"] {
-        assert!(text.contains(needle), "'{needle}' missing from the logged output:\n{text}");
+    for needle in [
+        "min-gamma (centre)",
+        "min-gamma (shape)",
+        "back-off (shape)",
+        "... min-gamma (shape): round 0",
+        "gamma_opt",
+    ] {
+        assert!(
+            text.contains(needle),
+            "'{needle}' missing from the logged output:\n{text}"
+        );
     }
 }

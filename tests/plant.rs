@@ -1,4 +1,5 @@
 //! The rover plant's exact step (NOTES: inner loop Gamma = b v + A K (v_cmd - v)).
+#![allow(clippy::needless_range_loop)] // per-channel loops as in the equations
 
 use cluster_lpv::plant::{step, PlantParams, PlantState};
 use proptest::prelude::*;

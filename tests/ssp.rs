@@ -275,7 +275,16 @@ fn boolean_and_integer_parameters_travel_in_the_ssv() {
     );
     let sys = ssp::read(&p).unwrap();
     use cluster_lpv::cosim::scenario::ParamValue;
-    assert_eq!(sys.scenario.parameters["ClusterLpv_LPV2.strict_scheduling"], ParamValue::Boolean(true));
-    assert_eq!(sys.scenario.parameters["TwoRoverPlant.friction_compensation"], ParamValue::Boolean(false));
-    assert_eq!(sys.scenario.parameters["TwoRoverPlant.c0.d"], ParamValue::Real(1.0));
+    assert_eq!(
+        sys.scenario.parameters["ClusterLpv_LPV2.strict_scheduling"],
+        ParamValue::Boolean(true)
+    );
+    assert_eq!(
+        sys.scenario.parameters["TwoRoverPlant.friction_compensation"],
+        ParamValue::Boolean(false)
+    );
+    assert_eq!(
+        sys.scenario.parameters["TwoRoverPlant.c0.d"],
+        ParamValue::Real(1.0)
+    );
 }

@@ -1,5 +1,5 @@
 //! A fixed-step co-simulation master for any FMI 2.0 co-simulation FMUs, on the importer; it
-//! executes a [`Plan`](super::plan::Plan).
+//! executes a [`Plan`].
 //!
 //! Each communication point `t_k = t0 + k h`: the scenario's signals are set, the connections
 //! are propagated (output -> input) in the plan's feedthrough order, one row is recorded (every

@@ -145,8 +145,7 @@ pub fn scenario_metrics(trace: &Trace, scenario: &Scenario) -> Result<Vec<StepMe
             let t_last = t
                 .iter()
                 .copied()
-                .filter(|&x| x < t_end - 1e-12)
-                .last()
+                .rfind(|&x| x < t_end - 1e-12)
                 .unwrap_or(t_end);
             let y_seg: Vec<f64> = if angle {
                 unwrap_from(&y, from)

@@ -116,7 +116,7 @@ fn qualified_outputs(ps: &[Member]) -> Vec<(usize, ScalarVariableXml, String)> {
 
 fn split_end<'a>(end: &'a str, ps: &[Member]) -> Result<(usize, &'a str), String> {
     for (i, p) in ps.iter().enumerate() {
-        if let Some(rest) = end.strip_prefix(&p.name).and_then(|r| r.strip_prefix('.')) {
+        if let Some(rest) = end.strip_prefix(p.name).and_then(|r| r.strip_prefix('.')) {
             return Ok((i, rest));
         }
     }
@@ -173,7 +173,7 @@ pub fn plan(ps: &[Member], scenario: &Scenario) -> Result<Plan, String> {
     let mut drives = Vec::new();
     for (k, sig) in scenario.signals.keys().enumerate() {
         let qualified = ps.iter().enumerate().find_map(|(i, p)| {
-            sig.strip_prefix(&p.name)
+            sig.strip_prefix(p.name)
                 .and_then(|r| r.strip_prefix('.'))
                 .and_then(|r| p.description.variable(r).map(|v| (i, v)))
         });

@@ -357,14 +357,14 @@ impl VariableTable {
                     }
                 )));
             }
-            let type_ok = match (&v.start, v.vtype) {
-                (None, _) => true,
-                (Some(Start::Real(_)), VarType::Real)
-                | (Some(Start::Integer(_)), VarType::Integer)
-                | (Some(Start::Boolean(_)), VarType::Boolean)
-                | (Some(Start::String(_)), VarType::String) => true,
-                _ => false,
-            };
+            let type_ok = matches!(
+                (&v.start, v.vtype),
+                (None, _)
+                    | (Some(Start::Real(_)), VarType::Real)
+                    | (Some(Start::Integer(_)), VarType::Integer)
+                    | (Some(Start::Boolean(_)), VarType::Boolean)
+                    | (Some(Start::String(_)), VarType::String)
+            );
             if !type_ok {
                 return Err(TableError(format!(
                     "variable '{}': start of the wrong type",

@@ -77,6 +77,8 @@ pub struct PiData {
     pub tuning: String,
 }
 
+// One per artifact, read once: the LPV variant's size does not matter.
+#[allow(clippy::large_enum_variant)]
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(tag = "kind", rename_all = "lowercase")]
 pub enum ControllerData {

@@ -47,6 +47,8 @@ const PADE13: [f64; 14] = [
     182.0,
     1.0,
 ];
+// Higham (2005), Table 2.3, as printed (more digits than an f64 holds).
+#[allow(clippy::excessive_precision)]
 const THETA: [(usize, f64); 4] = [
     (3, 1.495585217958292e-2),
     (5, 2.539398330063230e-1),

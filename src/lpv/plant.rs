@@ -7,7 +7,7 @@
 //! State `x = [c (6), v (6), x_W1 (6), x_W2 (6)]` (24 states).
 //!
 //! The plant's integrators (`c' = J v`, six poles at 0) are neither shifted nor hidden: they are
-//! stabilisable through `v` and detectable through `e`, which [`GenPlant::regularity`] checks by
+//! stabilisable through `v` and detectable through `e`, which [`DesignModel::regularity`] checks by
 //! the PBH test at `s = 0`. The H-infinity LMI conditions need exactly that (not a stable `A`),
 //! and `W1`'s pole at `-0.01` (not 0) keeps every weight state stable, so no mode of the
 //! augmented plant on the imaginary axis is uncontrollable or unobservable.
@@ -181,9 +181,9 @@ pub fn scaling_inverse() -> DMatrix<f64> {
     let mut row = 0;
     for sub in [Subsystem::Centre, Subsystem::Shape] {
         let m = sub.size();
-        for block in 0..4 {
+        for scale in STATE_SCALING {
             for _ in 0..m {
-                t[(row, row)] = 1.0 / STATE_SCALING[block];
+                t[(row, row)] = 1.0 / scale;
                 row += 1;
             }
         }

@@ -580,6 +580,8 @@ struct Measurement {
     jinv: Option<nalgebra::Matrix6<f64>>,
 }
 
+// One per instance: the LPV variant's size does not matter.
+#[allow(clippy::large_enum_variant)]
 #[derive(Debug, Clone)]
 enum Core {
     Lpv(SampledLpv),

@@ -1,7 +1,7 @@
 //! SSP 1.0 (System Structure and Parameterization, Modelica Association): a closed loop of FMUs
 //! as one standard package (`.ssp`, a zip with `SystemStructure.ssd`, the FMUs under
-//! `resources/` and parameter values). [`write`] makes one from our FMUs and a scenario;
-//! [`read`] turns any SSD within what this master can run into the same system description a
+//! `resources/` and parameter values). [`write()`] makes one from our FMUs and a scenario;
+//! [`read()`] turns any SSD within what this master can run into the same system description a
 //! scenario file gives (components, explicit connections, parameters by component, default
 //! experiment). What an SSD says that we cannot honour is an error naming the element;
 //! graphical information and foreign annotations are ignored, as SSP allows.
