@@ -1,7 +1,13 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="TwoRoverPlant" guid="{ca1419e4-740c-d66a-c6ac-388df6ceecb1}" description="Two planar rovers (rigid bodies, A_i = diag(m_i, m_i, I_i)) with their inner velocity loops v/v_cmd = K/(s+K); outputs the robot-space pose and the cluster-space variables" generationTool="cluster-lpv 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="TwoRoverPlant" guid="{32feb201-c2fa-3869-0c44-708304b227a0}" description="Two planar rovers (rigid bodies, A_i = diag(m_i, m_i, I_i)) with their inner velocity loops v/v_cmd = K/(s+K); outputs the robot-space pose and the cluster-space variables" generationTool="cluster-lpv 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="TwoRoverPlant" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
+    <Unit name="m/s2">
+      <BaseUnit m="1" s="-2"/>
+    </Unit>
+    <Unit name="rad/s2">
+      <BaseUnit s="-2" rad="1"/>
+    </Unit>
     <Unit name="m">
       <BaseUnit m="1"/>
     </Unit>
@@ -81,119 +87,164 @@
     <ScalarVariable name="c0.phi2" valueReference="12" description="initial rover 2 heading relative to the cluster, theta2 - theta_c, in (-pi, pi]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="v_cmd.x1" valueReference="13" description="commanded velocity: rover 1 x position rate" causality="input" variability="continuous">
+    <ScalarVariable name="inner_loop_nominal" valueReference="1" description="if true, the inner loop is tuned for the nominal body m1_nom, m2_nom, I1_nom, I2_nom, b_nom, b_theta_nom instead of the true one (false: the paper's law, which knows m, I and b)" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="m1_nom" valueReference="13" description="mass of rover 1 the inner loop is tuned for (the true one is m1)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="m2_nom" valueReference="14" description="mass of rover 2 the inner loop is tuned for (the true one is m2)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="I1_nom" valueReference="15" description="yaw inertia of rover 1 the inner loop is tuned for (the true one is I1)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" start="0.1"/>
+    </ScalarVariable>
+    <ScalarVariable name="I2_nom" valueReference="16" description="yaw inertia of rover 2 the inner loop is tuned for (the true one is I2)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" start="0.1"/>
+    </ScalarVariable>
+    <ScalarVariable name="b_nom" valueReference="17" description="translational friction the inner loop compensates (the true one is b)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="b_theta_nom" valueReference="18" description="rotational friction the inner loop compensates (the true one is b_theta)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m.s/rad" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="v_max_translation" valueReference="19" description="limit of the commanded x and y velocities of each rover (0: none)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="v_cmd.y1" valueReference="14" description="commanded velocity: rover 1 y position rate" causality="input" variability="continuous">
-      <Real unit="m/s" start="0"/>
-    </ScalarVariable>
-    <ScalarVariable name="v_cmd.theta1" valueReference="15" description="commanded velocity: rover 1 heading rate" causality="input" variability="continuous">
+    <ScalarVariable name="v_max_rotation" valueReference="20" description="limit of the commanded heading rate of each rover (0: none)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="v_cmd.x2" valueReference="16" description="commanded velocity: rover 2 x position rate" causality="input" variability="continuous">
+    <ScalarVariable name="a_max_translation" valueReference="21" description="limit of the x and y accelerations of each rover (0: none)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s2" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="a_max_rotation" valueReference="22" description="limit of the angular acceleration of each rover (0: none)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s2" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="noise_position" valueReference="23" description="standard deviation of the Gaussian noise on each measured position x, y (r.* and c.*; 0: none)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="noise_heading" valueReference="24" description="standard deviation of the Gaussian noise on each measured heading (0: none)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="noise_seed" valueReference="0" description="seed of the measurement noise: the same seed gives the same noise" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="delay_steps" valueReference="1" description="the measured outputs (r.*, v.*, c.*) are those of this many communication steps ago (0: none)" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="v_cmd.x1" valueReference="25" description="commanded velocity: rover 1 x position rate" causality="input" variability="continuous">
       <Real unit="m/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="v_cmd.y2" valueReference="17" description="commanded velocity: rover 2 y position rate" causality="input" variability="continuous">
+    <ScalarVariable name="v_cmd.y1" valueReference="26" description="commanded velocity: rover 1 y position rate" causality="input" variability="continuous">
       <Real unit="m/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="v_cmd.theta2" valueReference="18" description="commanded velocity: rover 2 heading rate" causality="input" variability="continuous">
+    <ScalarVariable name="v_cmd.theta1" valueReference="27" description="commanded velocity: rover 1 heading rate" causality="input" variability="continuous">
       <Real unit="rad/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="r.x1" valueReference="19" description="rover 1 x position" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="v_cmd.x2" valueReference="28" description="commanded velocity: rover 2 x position rate" causality="input" variability="continuous">
+      <Real unit="m/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="v_cmd.y2" valueReference="29" description="commanded velocity: rover 2 y position rate" causality="input" variability="continuous">
+      <Real unit="m/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="v_cmd.theta2" valueReference="30" description="commanded velocity: rover 2 heading rate" causality="input" variability="continuous">
+      <Real unit="rad/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="r.x1" valueReference="31" description="rover 1 x position" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="r.y1" valueReference="20" description="rover 1 y position" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="r.y1" valueReference="32" description="rover 1 y position" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="r.theta1" valueReference="21" description="rover 1 heading" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="r.theta1" valueReference="33" description="rover 1 heading" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="r.x2" valueReference="22" description="rover 2 x position" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="r.x2" valueReference="34" description="rover 2 x position" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="r.y2" valueReference="23" description="rover 2 y position" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="r.y2" valueReference="35" description="rover 2 y position" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="r.theta2" valueReference="24" description="rover 2 heading" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="r.theta2" valueReference="36" description="rover 2 heading" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="v.x1" valueReference="25" description="rover 1 x position rate" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="v.x1" valueReference="37" description="rover 1 x position rate" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="v.y1" valueReference="26" description="rover 1 y position rate" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="v.y1" valueReference="38" description="rover 1 y position rate" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="v.theta1" valueReference="27" description="rover 1 heading rate" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="v.theta1" valueReference="39" description="rover 1 heading rate" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="v.x2" valueReference="28" description="rover 2 x position rate" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="v.x2" valueReference="40" description="rover 2 x position rate" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="v.y2" valueReference="29" description="rover 2 y position rate" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="v.y2" valueReference="41" description="rover 2 y position rate" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="v.theta2" valueReference="30" description="rover 2 heading rate" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="v.theta2" valueReference="42" description="rover 2 heading rate" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="c.xc" valueReference="31" description="cluster centre x = (x1 + x2)/2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="c.xc" valueReference="43" description="cluster centre x = (x1 + x2)/2" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="c.yc" valueReference="32" description="cluster centre y = (y1 + y2)/2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="c.yc" valueReference="44" description="cluster centre y = (y1 + y2)/2" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="c.theta_c" valueReference="33" description="cluster heading atan2(y1 - y2, x1 - x2), in (-pi, pi]" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="c.theta_c" valueReference="45" description="cluster heading atan2(y1 - y2, x1 - x2), in (-pi, pi]" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="c.d" valueReference="34" description="HALF the rover-to-rover distance" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="c.d" valueReference="46" description="HALF the rover-to-rover distance" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="c.phi1" valueReference="35" description="rover 1 heading relative to the cluster, theta1 - theta_c, in (-pi, pi]" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="c.phi1" valueReference="47" description="rover 1 heading relative to the cluster, theta1 - theta_c, in (-pi, pi]" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="c.phi2" valueReference="36" description="rover 2 heading relative to the cluster, theta2 - theta_c, in (-pi, pi]" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="c.phi2" valueReference="48" description="rover 2 heading relative to the cluster, theta2 - theta_c, in (-pi, pi]" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="21" dependencies=""/>
-      <Unknown index="22" dependencies=""/>
-      <Unknown index="23" dependencies=""/>
-      <Unknown index="24" dependencies=""/>
-      <Unknown index="25" dependencies=""/>
-      <Unknown index="26" dependencies=""/>
-      <Unknown index="27" dependencies=""/>
-      <Unknown index="28" dependencies=""/>
-      <Unknown index="29" dependencies=""/>
-      <Unknown index="30" dependencies=""/>
-      <Unknown index="31" dependencies=""/>
-      <Unknown index="32" dependencies=""/>
-      <Unknown index="33" dependencies=""/>
-      <Unknown index="34" dependencies=""/>
-      <Unknown index="35" dependencies=""/>
       <Unknown index="36" dependencies=""/>
       <Unknown index="37" dependencies=""/>
       <Unknown index="38" dependencies=""/>
+      <Unknown index="39" dependencies=""/>
+      <Unknown index="40" dependencies=""/>
+      <Unknown index="41" dependencies=""/>
+      <Unknown index="42" dependencies=""/>
+      <Unknown index="43" dependencies=""/>
+      <Unknown index="44" dependencies=""/>
+      <Unknown index="45" dependencies=""/>
+      <Unknown index="46" dependencies=""/>
+      <Unknown index="47" dependencies=""/>
+      <Unknown index="48" dependencies=""/>
+      <Unknown index="49" dependencies=""/>
+      <Unknown index="50" dependencies=""/>
+      <Unknown index="51" dependencies=""/>
+      <Unknown index="52" dependencies=""/>
+      <Unknown index="53" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="21" dependencies="9 10 11 12 13 14"/>
-      <Unknown index="22" dependencies="9 10 11 12 13 14"/>
-      <Unknown index="23" dependencies="9 10 11 12 13 14"/>
-      <Unknown index="24" dependencies="9 10 11 12 13 14"/>
-      <Unknown index="25" dependencies="9 10 11 12 13 14"/>
-      <Unknown index="26" dependencies="9 10 11 12 13 14"/>
-      <Unknown index="27" dependencies=""/>
-      <Unknown index="28" dependencies=""/>
-      <Unknown index="29" dependencies=""/>
-      <Unknown index="30" dependencies=""/>
-      <Unknown index="31" dependencies=""/>
-      <Unknown index="32" dependencies=""/>
-      <Unknown index="33" dependencies="9 10 11 12 13 14"/>
-      <Unknown index="34" dependencies="9 10 11 12 13 14"/>
-      <Unknown index="35" dependencies="9 10 11 12 13 14"/>
       <Unknown index="36" dependencies="9 10 11 12 13 14"/>
       <Unknown index="37" dependencies="9 10 11 12 13 14"/>
       <Unknown index="38" dependencies="9 10 11 12 13 14"/>
+      <Unknown index="39" dependencies="9 10 11 12 13 14"/>
+      <Unknown index="40" dependencies="9 10 11 12 13 14"/>
+      <Unknown index="41" dependencies="9 10 11 12 13 14"/>
+      <Unknown index="42" dependencies=""/>
+      <Unknown index="43" dependencies=""/>
+      <Unknown index="44" dependencies=""/>
+      <Unknown index="45" dependencies=""/>
+      <Unknown index="46" dependencies=""/>
+      <Unknown index="47" dependencies=""/>
+      <Unknown index="48" dependencies="9 10 11 12 13 14"/>
+      <Unknown index="49" dependencies="9 10 11 12 13 14"/>
+      <Unknown index="50" dependencies="9 10 11 12 13 14"/>
+      <Unknown index="51" dependencies="9 10 11 12 13 14"/>
+      <Unknown index="52" dependencies="9 10 11 12 13 14"/>
+      <Unknown index="53" dependencies="9 10 11 12 13 14"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -136,3 +136,30 @@ fn synth_prints_every_solve_into_a_log() {
         );
     }
 }
+
+#[test]
+fn cosim_names_the_controller_in_its_table() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = Command::new(env!("CARGO_BIN_EXE_cluster-lpv"))
+        .arg("cosim")
+        .arg("--fmu")
+        .arg(common::controller_fmu("pi"))
+        .arg("--fmu")
+        .arg(common::plant_fmu())
+        .args(["--scenario", "paper", "--quiet", "--out"])
+        .arg(dir.path().join("t.csv"))
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let text = String::from_utf8_lossy(&out.stdout);
+    let rows: Vec<&str> = text
+        .lines()
+        .filter(|l| l.contains("c_ref.theta_c"))
+        .collect();
+    assert_eq!(rows.len(), 4, "{text}");
+    assert!(rows.iter().all(|l| l.starts_with("PI ")), "{text}");
+}

@@ -30,6 +30,7 @@ fn params() -> impl Strategy<Value = PlantParams> {
             b_theta: bt,
             k,
             friction_compensation: comp,
+            ..PlantParams::default()
         })
 }
 

@@ -117,6 +117,20 @@ impl Variable {
         }
     }
 
+    pub fn integer_parameter(name: &str, start: i32, desc: &str) -> Self {
+        Variable {
+            initial: Some(Initial::Exact),
+            start: Some(Start::Integer(start)),
+            description: desc.to_string(),
+            ..Self::base(
+                name,
+                VarType::Integer,
+                Causality::Parameter,
+                Variability::Fixed,
+            )
+        }
+    }
+
     /// A continuous Real input (inputs carry a start value, FMI 2.0 section 2.2.7).
     pub fn real_input(name: &str, start: f64, unit: Option<&'static str>, desc: &str) -> Self {
         Variable {
@@ -200,6 +214,20 @@ pub struct UnitDef {
 
 /// The units our models use.
 pub const UNITS: &[UnitDef] = &[
+    UnitDef {
+        name: "m/s2",
+        kg: 0,
+        m: 1,
+        s: -2,
+        rad: 0,
+    },
+    UnitDef {
+        name: "rad/s2",
+        kg: 0,
+        m: 0,
+        s: -2,
+        rad: 1,
+    },
     UnitDef {
         name: "m",
         kg: 0,

@@ -46,6 +46,17 @@ pub const CLUSTER: [(&str, &str, &str); 6] = [
 
 /// Value references, resolved once from the table by name.
 struct Vrs {
+    m_nom: [usize; 2],
+    inertia_nom: [usize; 2],
+    b_nom: usize,
+    b_theta_nom: usize,
+    v_max: [usize; 2],
+    a_max: [usize; 2],
+    noise: [usize; 2],
+    /// Integer parameters.
+    seed: usize,
+    delay: usize,
+    nominal: usize,
     m: [usize; 2],
     inertia: [usize; 2],
     b: usize,
@@ -92,6 +103,25 @@ fn build_info() -> PlantInfo {
         }
         vars.push(p);
     }
+    // realism, off by default: the inner loop's nominal body, actuator limits, sensor noise
+    // and delay (see crate::plant)
+    vars.extend([
+        Variable::boolean_parameter("inner_loop_nominal", false, "if true, the inner loop is tuned for the nominal body m1_nom, m2_nom, I1_nom, I2_nom, b_nom, b_theta_nom instead of the true one (false: the paper's law, which knows m, I and b)"),
+        Variable::real_parameter("m1_nom", 1.0, Some("kg"), "mass of rover 1 the inner loop is tuned for (the true one is m1)"),
+        Variable::real_parameter("m2_nom", 1.0, Some("kg"), "mass of rover 2 the inner loop is tuned for (the true one is m2)"),
+        Variable::real_parameter("I1_nom", 0.1, Some("kg.m2"), "yaw inertia of rover 1 the inner loop is tuned for (the true one is I1)"),
+        Variable::real_parameter("I2_nom", 0.1, Some("kg.m2"), "yaw inertia of rover 2 the inner loop is tuned for (the true one is I2)"),
+        Variable::real_parameter("b_nom", 0.0, Some("N.s/m"), "translational friction the inner loop compensates (the true one is b)"),
+        Variable::real_parameter("b_theta_nom", 0.0, Some("N.m.s/rad"), "rotational friction the inner loop compensates (the true one is b_theta)"),
+        Variable::real_parameter("v_max_translation", 0.0, Some("m/s"), "limit of the commanded x and y velocities of each rover (0: none)"),
+        Variable::real_parameter("v_max_rotation", 0.0, Some("rad/s"), "limit of the commanded heading rate of each rover (0: none)"),
+        Variable::real_parameter("a_max_translation", 0.0, Some("m/s2"), "limit of the x and y accelerations of each rover (0: none)"),
+        Variable::real_parameter("a_max_rotation", 0.0, Some("rad/s2"), "limit of the angular acceleration of each rover (0: none)"),
+        Variable::real_parameter("noise_position", 0.0, Some("m"), "standard deviation of the Gaussian noise on each measured position x, y (r.* and c.*; 0: none)"),
+        Variable::real_parameter("noise_heading", 0.0, Some("rad"), "standard deviation of the Gaussian noise on each measured heading (0: none)"),
+        Variable::integer_parameter("noise_seed", 1, "seed of the measurement noise: the same seed gives the same noise"),
+        Variable::integer_parameter("delay_steps", 0, "the measured outputs (r.*, v.*, c.*) are those of this many communication steps ago (0: none)"),
+    ]);
     for (n, _, vu, d) in ROBOT {
         vars.push(Variable::real_input(
             &format!("v_cmd.{n}"),
@@ -137,7 +167,18 @@ fn build_info() -> PlantInfo {
         }
         a
     };
+    let ivr = |n: &str| table.vr_of(n).unwrap_or_else(|| panic!("no variable {n}")) as usize;
     let vrs = Vrs {
+        m_nom: [vr("m1_nom"), vr("m2_nom")],
+        inertia_nom: [vr("I1_nom"), vr("I2_nom")],
+        b_nom: vr("b_nom"),
+        b_theta_nom: vr("b_theta_nom"),
+        v_max: [vr("v_max_translation"), vr("v_max_rotation")],
+        a_max: [vr("a_max_translation"), vr("a_max_rotation")],
+        noise: [vr("noise_position"), vr("noise_heading")],
+        seed: ivr("noise_seed"),
+        delay: ivr("delay_steps"),
+        nominal: ivr("inner_loop_nominal"),
         m: [vr("m1"), vr("m2")],
         inertia: [vr("I1"), vr("I2")],
         b: vr("b"),
@@ -191,10 +232,56 @@ One step of h equals n steps of h/n to rounding.</p>
 <code>theta_c = atan2(y1-y2, x1-x2)</code>, <code>d = |p1 - p2|/2</code> (HALF the distance),
 <code>phi_i = theta_i - theta_c</code> wrapped to (-pi, pi]. When the rovers coincide (d below 1e-9 m) the
 heading is undefined: the FMU holds the last heading, reports d, and returns fmi2Warning.</p>
+<h2>Realism (off by default)</h2>
+<p>With <code>inner_loop_nominal</code> the inner loop is tuned for a nominal body (<code>m1_nom, m2_nom, I1_nom,
+I2_nom, b_nom, b_theta_nom</code>) instead of knowing the true one: <code>Gamma = b_c v + A_nom K (v_cmd - v)</code> with <code>b_c = b_nom</code>
+when compensating, so each channel is <code>v' = -a v + k u</code>, <code>k = K M_nom/M</code>,
+<code>a = K M_nom/M + (b - b_c)/M</code> (a loop tuned for 1 kg driving 2 kg behaves as K/2). The command is limited
+to <code>v_max_translation</code> / <code>v_max_rotation</code> and the acceleration to <code>a_max_translation</code> /
+<code>a_max_rotation</code> (0: no limit); both are still advanced exactly (at the acceleration limit until
+<code>|k u - a v|</code> falls to it, a time found in closed form, exponentially after). With a matched loop the
+velocity then stays within the command limit. The measured pose carries Gaussian noise of standard deviation
+<code>noise_position</code> (x, y) and <code>noise_heading</code> (headings), reproducible from
+<code>noise_seed</code> (counter-based, so an FMU state restored continues the same noise); <code>c.*</code> is computed
+from the noisy pose, <code>v.*</code> is not noisy. With <code>delay_steps = n</code> every output is the measurement of
+n communication steps before (the initial one until then). The true state is never noisy or delayed.</p>
 <p>The initial pose is given in cluster space (parameters <code>c0.*</code>, default d = 1 m,
 theta_c = 0, centred at the origin) and mapped to robot space by the closed-form inverse kinematics.
 The rovers start at rest.</p>
 "#;
+
+/// The longest measurement delay accepted (communication steps).
+pub const MAX_DELAY_STEPS: i32 = 100_000;
+
+/// The measurement: Gaussian noise on the pose (positions and headings), a delay of whole
+/// communication steps.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Sensor {
+    sigma: [f64; 2],
+    seed: u64,
+    delay: usize,
+}
+
+/// One measured sample: `[r (6), v (6), c (6)]`.
+type Sample = [f64; 18];
+
+/// SplitMix64 (Steele, Lea and Flood 2014): a counter-based source, so that the noise of step
+/// `n` and channel `j` depends only on `(seed, n, j)` and survives FMU-state save and restore.
+fn splitmix64(mut z: u64) -> u64 {
+    z = z.wrapping_add(0x9e37_79b9_7f4a_7c15);
+    z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
+    z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
+    z ^ (z >> 31)
+}
+
+/// A standard normal variate for `(seed, n, j)` (Box-Muller on two counter-based uniforms).
+fn gaussian(seed: u64, n: u64, j: u64) -> f64 {
+    let z1 = splitmix64(seed ^ splitmix64(n.wrapping_mul(8).wrapping_add(j)));
+    let z2 = splitmix64(z1);
+    let u1 = ((z1 >> 11) as f64 + 1.0) / (1u64 << 53) as f64; // (0, 1]
+    let u2 = (z2 >> 11) as f64 / (1u64 << 53) as f64; // [0, 1)
+    (-2.0 * u1.ln()).sqrt() * (2.0 * std::f64::consts::PI * u2).cos()
+}
 
 #[derive(Clone)]
 pub struct TwoRoverPlant {
@@ -203,6 +290,11 @@ pub struct TwoRoverPlant {
     state: PlantState,
     coeffs: Option<StepCoefficients>,
     last_theta_c: f64,
+    sensor: Sensor,
+    /// Measurements taken so far (the sample of initialisation is number 0).
+    samples: u64,
+    /// The last `delay + 1` samples, oldest first: the outputs show the oldest.
+    history: std::collections::VecDeque<Sample>,
 }
 
 impl TwoRoverPlant {
@@ -216,6 +308,13 @@ impl TwoRoverPlant {
             },
             coeffs: None,
             last_theta_c: 0.0,
+            sensor: Sensor {
+                sigma: [0.0; 2],
+                seed: 1,
+                delay: 0,
+            },
+            samples: 0,
+            history: std::collections::VecDeque::new(),
         }
     }
 
@@ -229,23 +328,61 @@ impl TwoRoverPlant {
             b_theta: x[v.b_theta],
             k: x[v.k],
             friction_compensation: self.values.boolean[v.comp],
+            nominal_tuning: self.values.boolean[v.nominal],
+            m_nom: [x[v.m_nom[0]], x[v.m_nom[1]]],
+            inertia_nom: [x[v.inertia_nom[0]], x[v.inertia_nom[1]]],
+            b_nom: x[v.b_nom],
+            b_theta_nom: x[v.b_theta_nom],
+            v_max: [x[v.v_max[0]], x[v.v_max[1]]],
+            a_max: [x[v.a_max[0]], x[v.a_max[1]]],
         }
     }
 
-    /// Writes r, v and c; returns a warning text when the formation is singular.
-    fn write_outputs(&mut self) -> Option<String> {
-        let vrs = &plant_info().vrs;
-        for k in 0..6 {
-            self.values.real[vrs.r[k]] = self.state.r[k];
-            self.values.real[vrs.v[k]] = self.state.v[k];
+    /// The sensor settings: noise standard deviations (position, heading), seed, delay.
+    fn read_sensor(&self) -> Result<Sensor, String> {
+        let v = &plant_info().vrs;
+        let x = &self.values.real;
+        let sigma = [x[v.noise[0]], x[v.noise[1]]];
+        for (name, s) in [("noise_position", sigma[0]), ("noise_heading", sigma[1])] {
+            if !(s.is_finite() && s >= 0.0) {
+                return Err(format!(
+                    "parameter {name} = {s} must be finite and >= 0 (0: none)"
+                ));
+            }
         }
-        let (c, warn) = match cluster::forward(&self.state.r) {
+        let delay = self.values.integer[v.delay];
+        if !(0..=MAX_DELAY_STEPS).contains(&delay) {
+            return Err(format!(
+                "parameter delay_steps = {delay} must be in 0..={MAX_DELAY_STEPS} communication steps"
+            ));
+        }
+        Ok(Sensor {
+            sigma,
+            seed: self.values.integer[v.seed] as u32 as u64,
+            delay: delay as usize,
+        })
+    }
+
+    /// Measures (noise on the pose), records the sample and writes the outputs (the sample of
+    /// `delay` steps ago); returns a warning text when the measured formation is singular.
+    fn write_outputs(&mut self) -> Option<String> {
+        let mut r = self.state.r;
+        let sn = self.sensor;
+        if sn.sigma.iter().any(|&x| x > 0.0) {
+            for (j, x) in r.iter_mut().enumerate() {
+                let sigma = sn.sigma[(j % 3 == 2) as usize];
+                if sigma > 0.0 {
+                    *x += sigma * gaussian(sn.seed, self.samples, j as u64);
+                }
+            }
+        }
+        self.samples += 1;
+        let (c, warn) = match cluster::forward(&r) {
             Ok(c) => {
                 self.last_theta_c = c[cluster::idx::THETA_C];
                 (c, None)
             }
             Err(KinematicsError::Singular { d }) => {
-                let r = &self.state.r;
                 let thc = self.last_theta_c;
                 let c = [
                     0.5 * (r[0] + r[3]),
@@ -262,8 +399,20 @@ impl TwoRoverPlant {
                 Some(format!("cluster variables not updated: {e}")),
             ),
         };
+        let mut sample = [0.0; 18];
+        sample[..6].copy_from_slice(&r);
+        sample[6..12].copy_from_slice(&self.state.v);
+        sample[12..].copy_from_slice(&c);
+        self.history.push_back(sample);
+        while self.history.len() > sn.delay + 1 {
+            self.history.pop_front();
+        }
+        let shown = *self.history.front().expect("just pushed");
+        let vrs = &plant_info().vrs;
         for k in 0..6 {
-            self.values.real[vrs.c[k]] = c[k];
+            self.values.real[vrs.r[k]] = shown[k];
+            self.values.real[vrs.v[k]] = shown[6 + k];
+            self.values.real[vrs.c[k]] = shown[12 + k];
         }
         warn
     }
@@ -309,6 +458,9 @@ impl Model for TwoRoverPlant {
             ));
         }
         let r0 = cluster::inverse(&c0).map_err(|e| format!("initial pose c0: {e}"))?;
+        self.sensor = self.read_sensor()?;
+        self.samples = 0;
+        self.history.clear();
         self.params = params;
         self.state = PlantState { r: r0, v: [0.0; 6] };
         self.coeffs = None;
@@ -349,24 +501,53 @@ impl Model for TwoRoverPlant {
     }
 
     fn internal_state(&self) -> Vec<f64> {
-        let mut s = Vec::with_capacity(13);
+        let mut s = Vec::with_capacity(14 + 18 * self.history.len());
         s.extend_from_slice(&self.state.r);
         s.extend_from_slice(&self.state.v);
         s.push(self.last_theta_c);
+        s.push(self.samples as f64); // exact below 2^53 samples
+        for h in &self.history {
+            s.extend_from_slice(h);
+        }
         s
     }
 
     fn set_internal_state(&mut self, s: &[f64]) -> Result<(), String> {
-        if s.len() != 13 {
+        if s.len() < 14 || (s.len() - 14) % 18 != 0 {
             return Err(format!(
-                "plant internal state has 13 values, got {}",
+                "plant internal state has 14 + 18 n values (n recorded samples), got {}",
                 s.len()
+            ));
+        }
+        let samples = s[13];
+        if !(samples >= 0.0 && samples.fract() == 0.0 && samples < 9.0e15) {
+            return Err(format!(
+                "plant internal state: sample count {samples} is not a whole number"
+            ));
+        }
+        // Parameters are part of the values; re-derive them so the restored state is whole.
+        let sensor = self.read_sensor()?;
+        let history: std::collections::VecDeque<Sample> = s[14..]
+            .chunks(18)
+            .map(|c| {
+                let mut a = [0.0; 18];
+                a.copy_from_slice(c);
+                a
+            })
+            .collect();
+        if history.len() > sensor.delay + 1 {
+            return Err(format!(
+                "plant internal state holds {} samples, more than delay_steps + 1 = {}",
+                history.len(),
+                sensor.delay + 1
             ));
         }
         self.state.r.copy_from_slice(&s[0..6]);
         self.state.v.copy_from_slice(&s[6..12]);
         self.last_theta_c = s[12];
-        // Parameters are part of the values; re-derive them so the restored state is whole.
+        self.samples = samples as u64;
+        self.history = history;
+        self.sensor = sensor;
         self.params = self.read_params();
         self.coeffs = None;
         Ok(())

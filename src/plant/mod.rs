@@ -11,6 +11,21 @@
 //! ```
 //!
 //! which is linear, so a communication step with `v_cmd` held is advanced exactly.
+//!
+//! Realism, off by default (the paper's plant): with `nominal_tuning` the inner loop is tuned
+//! for **nominal** parameters `M_nom`, `b_nom` that may differ from the true body's (without it,
+//! the paper's law, it knows the true ones), `Gamma = b_c v + A_nom K
+//! (v_cmd - v)` with `b_c = b_nom` when compensating, so that each channel becomes
+//!
+//! ```text
+//! v' = -a v + k u,   k = K M_nom / M,   a = K M_nom / M + (b - b_c) / M
+//! ```
+//!
+//! (an inner loop tuned for 1 kg driving 2 kg behaves as `K/2`); the command may be limited to a
+//! speed (`u = clamp(v_cmd, +-v_max)`) and the acceleration to `|v'| <= a_max`. All of it is
+//! still advanced exactly: with the acceleration limit, a channel moves at `+-a_max` until
+//! `|k u - a v|` falls to `a_max` (a time found in closed form) and exponentially after, where
+//! `|v'|` only decreases.
 
 /// Physical and inner-loop parameters of the formation.
 #[derive(Debug, Clone, PartialEq)]
@@ -27,6 +42,18 @@ pub struct PlantParams {
     pub k: f64,
     /// Whether the inner loop cancels the friction (docs/conventions.md: `Gamma = b v + A K (v_cmd - v)`).
     pub friction_compensation: bool,
+    /// Whether the inner loop is tuned for the nominal body below instead of knowing the true
+    /// one (the paper's law: false).
+    pub nominal_tuning: bool,
+    /// What the inner loop is tuned for when `nominal_tuning`: masses, inertias, friction.
+    pub m_nom: [f64; 2],
+    pub inertia_nom: [f64; 2],
+    pub b_nom: f64,
+    pub b_theta_nom: f64,
+    /// Command limit per channel (m/s for x, y; rad/s for theta); 0 = none.
+    pub v_max: [f64; 2],
+    /// Acceleration limit per channel (m/s^2 for x, y; rad/s^2 for theta); 0 = none.
+    pub a_max: [f64; 2],
 }
 
 impl Default for PlantParams {
@@ -39,6 +66,13 @@ impl Default for PlantParams {
             b_theta: 0.0,
             k: 20.0,
             friction_compensation: true,
+            nominal_tuning: false,
+            m_nom: [1.0, 1.0],
+            inertia_nom: [0.1, 0.1],
+            b_nom: 0.0,
+            b_theta_nom: 0.0,
+            v_max: [0.0, 0.0],
+            a_max: [0.0, 0.0],
         }
     }
 }
@@ -58,28 +92,92 @@ impl PlantParams {
                 return Err(format!("parameter {name} = {x} must be finite and > 0"));
             }
         }
-        for (name, x) in [("b", self.b), ("b_theta", self.b_theta)] {
-            if !(x.is_finite() && x >= 0.0) {
-                return Err(format!("parameter {name} = {x} must be finite and >= 0"));
+        let nominal = [
+            ("m1_nom", self.m_nom[0]),
+            ("m2_nom", self.m_nom[1]),
+            ("I1_nom", self.inertia_nom[0]),
+            ("I2_nom", self.inertia_nom[1]),
+        ];
+        for (name, x) in nominal {
+            if !(x.is_finite() && x > 0.0) {
+                return Err(format!("parameter {name} = {x} must be finite and > 0"));
             }
+        }
+        for (name, x) in [
+            ("b", self.b),
+            ("b_theta", self.b_theta),
+            ("b_nom", self.b_nom),
+            ("b_theta_nom", self.b_theta_nom),
+            ("v_max_translation", self.v_max[0]),
+            ("v_max_rotation", self.v_max[1]),
+            ("a_max_translation", self.a_max[0]),
+            ("a_max_rotation", self.a_max[1]),
+        ] {
+            if !(x.is_finite() && x >= 0.0) {
+                return Err(format!(
+                    "parameter {name} = {x} must be finite and >= 0 (0: none)"
+                ));
+            }
+        }
+        let (a, _) = self.channel_dynamics();
+        if let Some(i) = (0..6).find(|&i| !(a[i] > 0.0)) {
+            return Err(format!(
+                "the inner loop of channel {} is not stable (pole {}): the nominal friction b_nom / b_theta_nom over-compensates the true one by more than K M_nom",
+                ["x1", "y1", "theta1", "x2", "y2", "theta2"][i],
+                -a[i]
+            ));
         }
         Ok(())
     }
 
+    /// Each channel's `(a, k)` in `v' = -a v + k u`: the inner loop tuned for the nominal body,
+    /// acting on the true one.
+    pub fn channel_dynamics(&self) -> ([f64; 6], [f64; 6]) {
+        let (mut a, mut k) = ([0.0; 6], [0.0; 6]);
+        for i in 0..2 {
+            let nominal = |truth: f64, nom: f64| if self.nominal_tuning { nom } else { truth };
+            let (m, mn) = (self.m[i], nominal(self.m[i], self.m_nom[i]));
+            let (inertia, inertia_n) = (
+                self.inertia[i],
+                nominal(self.inertia[i], self.inertia_nom[i]),
+            );
+            let bn = nominal(self.b, self.b_nom);
+            let btn = nominal(self.b_theta, self.b_theta_nom);
+            for (j, (m, mn, b, bn)) in [
+                (m, mn, self.b, bn),
+                (m, mn, self.b, bn),
+                (inertia, inertia_n, self.b_theta, btn),
+            ]
+            .into_iter()
+            .enumerate()
+            {
+                let bc = if self.friction_compensation { bn } else { 0.0 };
+                // the ratio exactly 1 when the loop is tuned for the true body, so that the
+                // paper's plant is computed exactly as before
+                let ratio = if mn == m { 1.0 } else { mn / m };
+                let gain = self.k * ratio;
+                k[3 * i + j] = gain;
+                a[3 * i + j] = if b == bc { gain } else { gain + (b - bc) / m };
+            }
+        }
+        (a, k)
+    }
+
+    /// The limits `(v_max, a_max)` of channel `i` (`f64::INFINITY`: none).
+    fn limits(&self, i: usize) -> (f64, f64) {
+        let rot = i % 3 == 2;
+        let lim = |x: f64| if x > 0.0 { x } else { f64::INFINITY };
+        (lim(self.v_max[rot as usize]), lim(self.a_max[rot as usize]))
+    }
+
+    /// Whether an acceleration limit is set (then steps are computed piecewise).
+    pub fn limits_acceleration(&self) -> bool {
+        self.a_max.iter().any(|&x| x > 0.0)
+    }
+
     /// Closed inner-loop pole `a` of each robot-space channel `[x1, y1, th1, x2, y2, th2]`.
     pub fn channel_poles(&self) -> [f64; 6] {
-        let mut a = [0.0; 6];
-        for i in 0..2 {
-            let (bt, br) = if self.friction_compensation {
-                (0.0, 0.0)
-            } else {
-                (self.b, self.b_theta)
-            };
-            a[3 * i] = self.k + bt / self.m[i];
-            a[3 * i + 1] = self.k + bt / self.m[i];
-            a[3 * i + 2] = self.k + br / self.inertia[i];
-        }
-        a
+        self.channel_dynamics().0
     }
 }
 
@@ -108,6 +206,9 @@ fn phi12(x: f64) -> (f64, f64) {
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct StepCoefficients {
     pub h: f64,
+    /// Each channel's pole `a` and gain `k` ([`PlantParams::channel_dynamics`]).
+    pub a: [f64; 6],
+    pub k: [f64; 6],
     pub e: [f64; 6],
     pub g1: [f64; 6],
     pub g2: [f64; 6],
@@ -115,9 +216,11 @@ pub struct StepCoefficients {
 
 impl StepCoefficients {
     pub fn new(params: &PlantParams, h: f64) -> Self {
-        let a = params.channel_poles();
+        let (a, kk) = params.channel_dynamics();
         let mut s = StepCoefficients {
             h,
+            a,
+            k: kk,
             e: [0.0; 6],
             g1: [0.0; 6],
             g2: [0.0; 6],
@@ -133,7 +236,8 @@ impl StepCoefficients {
     }
 }
 
-/// Advances the state exactly over one step with `v_cmd` held (zero-order hold).
+/// Advances the state exactly over one step with `v_cmd` held (zero-order hold), the command
+/// clamped to the speed limit.
 pub fn step_with(
     params: &PlantParams,
     coeffs: &StepCoefficients,
@@ -142,11 +246,44 @@ pub fn step_with(
 ) -> PlantState {
     let mut next = *state;
     for k in 0..6 {
-        let ku = params.k * v_cmd[k];
-        next.v[k] = coeffs.e[k] * state.v[k] + coeffs.g1[k] * ku;
-        next.r[k] = state.r[k] + coeffs.g1[k] * state.v[k] + coeffs.g2[k] * ku;
+        let (vmax, amax) = params.limits(k);
+        let ku = coeffs.k[k] * v_cmd[k].clamp(-vmax, vmax);
+        if amax.is_finite() {
+            let (r, v) = limited_channel(coeffs.a[k], ku, amax, state.r[k], state.v[k], coeffs.h);
+            next.r[k] = r;
+            next.v[k] = v;
+        } else {
+            next.v[k] = coeffs.e[k] * state.v[k] + coeffs.g1[k] * ku;
+            next.r[k] = state.r[k] + coeffs.g1[k] * state.v[k] + coeffs.g2[k] * ku;
+        }
     }
     next
+}
+
+/// One channel `v' = clamp(c - a v, -amax, amax)`, `r' = v` over `h`, exactly: at `+-amax`
+/// while `|c - a v| > amax` (until the time `t1` where it falls to `amax`), then the linear
+/// response, along which `|c - a v|` decays.
+fn limited_channel(a: f64, c: f64, amax: f64, r0: f64, v0: f64, h: f64) -> (f64, f64) {
+    let lin = |r: f64, v: f64, tau: f64| -> (f64, f64) {
+        let x = -a * tau;
+        let (p1, p2) = phi12(x);
+        let g1 = tau * p1;
+        let g2 = tau * tau * p2;
+        (r + g1 * v + g2 * c, x.exp() * v + g1 * c)
+    };
+    let f0 = c - a * v0;
+    if f0.abs() <= amax {
+        return lin(r0, v0, h);
+    }
+    let s = f0.signum();
+    // v(t) = v0 + s amax t reaches (c - s amax)/a at t1 (> 0 since a > 0)
+    let t1 = ((c - s * amax) / a - v0) / (s * amax);
+    if t1 >= h {
+        return (r0 + v0 * h + 0.5 * s * amax * h * h, v0 + s * amax * h);
+    }
+    let v1 = v0 + s * amax * t1;
+    let r1 = r0 + v0 * t1 + 0.5 * s * amax * t1 * t1;
+    lin(r1, v1, h - t1)
 }
 
 /// Convenience form of [`step_with`] that computes the coefficients for `h`.
