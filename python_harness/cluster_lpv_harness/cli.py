@@ -146,6 +146,20 @@ def _cosim(args) -> int:
     return 0
 
 
+def _sweep(args) -> int:
+    from .sweep import run_study
+
+    df = run_study(args.study, dist=args.dist, out=args.out, scheduler=args.scheduler, workers=args.workers, serial=args.serial, progress=not args.quiet, tool=args.tool)
+    out = args.out or str(Path(args.study).with_suffix(".sweep"))
+    n = len(df)
+    if n:
+        ok = df["ok"] & ~df["diverged"]
+        print(f"{n} cases in {out}/results (Parquet): {int(ok.sum())} stable, {int(df['diverged'].sum())} diverged, {int((~df['ok']).sum())} failed")
+        summary = df.groupby("controller").agg(cases=("case", "size"), stable=("diverged", lambda d: int((~d).sum())), rise_max=("rise_max", "max"), peak_v_cmd=("peak_v_cmd", "max"), out_of_design_s=("time_out_of_design", "max"))
+        print(summary.to_string())
+    return 0
+
+
 def _positive_int(text: str) -> int:
     try:
         k = int(text)
@@ -188,8 +202,17 @@ def main(argv: list[str] | None = None) -> int:
         default=FIGURE_CONTROLLERS,
         help=f"controllers to draw, the first is the baseline of the comparisons (default: {FIGURE_CONTROLLERS}, those with traces)",
     )
+    sw = sub.add_parser("sweep", help="run (or resume) a sweep / Monte Carlo study on Dask: results as Parquet")
+    sw.add_argument("study", help="the study file (TOML)")
+    sw.add_argument("--dist", help=dist_help)
+    sw.add_argument("--out", help="the study's folder (default: <study>.sweep beside the study file)")
+    sw.add_argument("--scheduler", help="address of an existing Dask scheduler (default: an embedded LocalCluster)")
+    sw.add_argument("--workers", type=_positive_int, help="worker processes of the embedded cluster (default: one per core)")
+    sw.add_argument("--serial", action="store_true", help="no Dask: run the cases one chunk after another in this process")
+    sw.add_argument("--tool", help="the native cluster-lpv (default: $CLUSTER_LPV_BIN, else on PATH)")
+    sw.add_argument("--quiet", action="store_true", help="no progress bar")
     args = parser.parse_args(argv)
-    commands = {"info": _info, "cosim": _cosim, "paper": _paper, "figures": _figures}
+    commands = {"info": _info, "cosim": _cosim, "paper": _paper, "figures": _figures, "sweep": _sweep}
     try:
         return commands[args.command](args)
     except KeyboardInterrupt:

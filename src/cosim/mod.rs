@@ -3,6 +3,8 @@
 //! fixed-step master that executes it, traces and step-response metrics.
 
 #[cfg(feature = "host")]
+pub mod batch;
+#[cfg(feature = "host")]
 pub mod description;
 #[cfg(feature = "host")]
 pub mod importer;

@@ -112,6 +112,15 @@ enum Command {
         #[arg(long)]
         runtime: Option<PathBuf>,
     },
+    /// Run many co-simulations in one process (for sweeps): read cases, one JSON object per
+    /// line (`id`, `fmus`, `scenario` text, optional `output_interval` and `trace`), write one
+    /// JSON result per line as each case ends. `-` reads standard input / writes standard output.
+    Batch {
+        #[arg(long, default_value = "-")]
+        cases: PathBuf,
+        #[arg(long, default_value = "-")]
+        out: PathBuf,
+    },
     /// Write the FMU whose outputs are a scenario's signals (Reference_<scenario>.fmu), every
     /// field of every signal a parameter.
     ReferenceFmu {
@@ -184,6 +193,37 @@ fn run_options(output_interval: u64) -> cluster_lpv::cosim::RunOptions {
         output_interval: output_interval as usize,
         ..Default::default()
     }
+}
+
+fn batch(cases: &Path, out: &Path) -> Result<(), String> {
+    use std::io::{BufRead, Write};
+    let input: Box<dyn BufRead> = if cases == Path::new("-") {
+        Box::new(std::io::BufReader::new(std::io::stdin()))
+    } else {
+        Box::new(std::io::BufReader::new(
+            std::fs::File::open(cases).map_err(|e| format!("{}: {e}", cases.display()))?,
+        ))
+    };
+    let mut output: Box<dyn Write> = if out == Path::new("-") {
+        Box::new(std::io::stdout())
+    } else {
+        Box::new(std::fs::File::create(out).map_err(|e| format!("{}: {e}", out.display()))?)
+    };
+    for (i, line) in input.lines().enumerate() {
+        let line = line.map_err(|e| format!("{} line {}: {e}", cases.display(), i + 1))?;
+        if line.trim().is_empty() {
+            continue;
+        }
+        let case: cluster_lpv::cosim::batch::Case = serde_json::from_str(&line)
+            .map_err(|e| format!("{} line {}: {e}", cases.display(), i + 1))?;
+        let r = cluster_lpv::cosim::batch::run_case(&case);
+        let text = serde_json::to_string(&r).map_err(|e| e.to_string())?;
+        writeln!(output, "{text}").map_err(|e| format!("{}: {e}", out.display()))?;
+        output
+            .flush()
+            .map_err(|e| format!("{}: {e}", out.display()))?;
+    }
+    Ok(())
 }
 
 /// A scenario's exact text: a file, or a shipped scenario by name.
@@ -409,6 +449,7 @@ fn run(cli: Cli) -> Result<(), String> {
             );
             Ok(())
         }
+        Command::Batch { cases, out } => batch(&cases, &out),
         Command::ReferenceFmu {
             scenario,
             out,

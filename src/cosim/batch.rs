@@ -1,0 +1,152 @@
+//! Many co-simulations in one process, for parameter sweeps: each case is a scenario (its
+//! text) over a list of FMUs; each result is a one-screen summary of the run (stable or
+//! diverged, the worst step figures, peak command, time out of design, wall time). The process
+//! start and the plan are paid once per case batch, not per case; results are written one line
+//! per case as soon as the case ends, so a batch cut short loses no finished case.
+
+use super::master::{self, RunOptions};
+use super::metrics::{is_angle, scenario_metrics};
+use super::scenario::Scenario;
+use serde::{Deserialize, Serialize};
+use std::path::PathBuf;
+use std::time::Instant;
+
+/// One case of a sweep.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Case {
+    /// The case's identity (the sweep engine's hash of its inputs).
+    pub id: String,
+    pub fmus: Vec<PathBuf>,
+    /// The scenario file's text.
+    pub scenario: String,
+    #[serde(default = "one")]
+    pub output_interval: usize,
+    /// Where to write the (decimated) trace, if wanted.
+    #[serde(default)]
+    pub trace: Option<PathBuf>,
+}
+
+fn one() -> usize {
+    1
+}
+
+/// What a case gives. Figures are the worst over the case's reference steps; `None` where no
+/// step was measured or the response never reached the level.
+#[derive(Debug, Clone, Serialize, PartialEq)]
+pub struct CaseResult {
+    pub id: String,
+    /// The run finished (it may still have diverged).
+    pub ok: bool,
+    pub error: Option<String>,
+    /// Some step diverged, or a recorded output is not finite.
+    pub diverged: bool,
+    pub steps: usize,
+    pub rise_max: Option<f64>,
+    /// None when some step did not settle within its hold segment.
+    pub settling_max: Option<f64>,
+    pub overshoot_max_pct: Option<f64>,
+    /// Largest |end error| over the angle steps (rad) and the distance steps (m).
+    pub end_error_angle_max: Option<f64>,
+    pub end_error_distance_max: Option<f64>,
+    pub peak_v_cmd: Option<f64>,
+    /// Time with `out_of_design` raised (s), if the controller reports it.
+    pub time_out_of_design: Option<f64>,
+    /// An FMU ended the run early (its name).
+    pub terminated_by: Option<String>,
+    pub wall_s: f64,
+}
+
+fn max_opt(it: impl Iterator<Item = Option<f64>>) -> Option<f64> {
+    it.fold(None, |m, x| match (m, x) {
+        (None, x) => x,
+        (m, None) => m,
+        (Some(a), Some(b)) => Some(a.max(b)),
+    })
+}
+
+/// Runs one case.
+pub fn run_case(case: &Case) -> CaseResult {
+    let start = Instant::now();
+    let mut r = CaseResult {
+        id: case.id.clone(),
+        ok: false,
+        error: None,
+        diverged: false,
+        steps: 0,
+        rise_max: None,
+        settling_max: None,
+        overshoot_max_pct: None,
+        end_error_angle_max: None,
+        end_error_distance_max: None,
+        peak_v_cmd: None,
+        time_out_of_design: None,
+        terminated_by: None,
+        wall_s: 0.0,
+    };
+    let outcome = (|| -> Result<(), String> {
+        let sc = Scenario::parse(&case.scenario)?;
+        // every point is simulated and measured; the stored trace is decimated
+        let every = case.output_interval.max(1);
+        let run = master::simulate(&case.fmus, &sc, RunOptions::default(), None)?;
+        if let Some(p) = &case.trace {
+            // decimate the recorded trace for storage; the metrics use every point
+            let w = run.trace.columns.len();
+            let n = run.trace.rows();
+            let keep: Vec<usize> = (0..n).filter(|k| k % every == 0 || *k + 1 == n).collect();
+            let mut data = Vec::with_capacity(keep.len() * w);
+            for k in keep {
+                data.extend_from_slice(&run.trace.data[k * w..(k + 1) * w]);
+            }
+            super::trace::Trace {
+                columns: run.trace.columns.clone(),
+                data,
+            }
+            .write_csv(p)?;
+        }
+        let ms = scenario_metrics(&run.trace, &sc)?;
+        r.steps = ms.len();
+        r.diverged = ms.iter().any(|m| m.diverged) || run.trace.data.iter().any(|x| !x.is_finite());
+        // the step figures of a diverged run mean nothing: only the flag and the peaks are kept
+        let ms: Vec<_> = if r.diverged { Vec::new() } else { ms };
+        r.rise_max = max_opt(ms.iter().map(|m| m.rise_time));
+        r.settling_max = if ms.is_empty() || ms.iter().any(|m| m.settling_time.is_none()) {
+            None
+        } else {
+            max_opt(ms.iter().map(|m| m.settling_time))
+        };
+        r.overshoot_max_pct = max_opt(ms.iter().map(|m| Some(m.overshoot_pct)));
+        let angle = |m: &&super::metrics::StepMetrics| is_angle(m.output.trim_start_matches("c."));
+        r.end_error_angle_max = max_opt(ms.iter().filter(angle).map(|m| Some(m.final_error.abs())));
+        r.end_error_distance_max = max_opt(
+            ms.iter()
+                .filter(|m| !angle(m))
+                .map(|m| Some(m.final_error.abs())),
+        );
+        let v_cmd: Vec<usize> = (0..run.trace.columns.len())
+            .filter(|&j| run.trace.columns[j].starts_with("v_cmd."))
+            .collect();
+        let w = run.trace.columns.len();
+        if !v_cmd.is_empty() {
+            let mut peak: f64 = 0.0;
+            for row in run.trace.data.chunks(w) {
+                for &j in &v_cmd {
+                    peak = peak.max(row[j].abs());
+                }
+            }
+            r.peak_v_cmd = Some(peak);
+        }
+        if let Some(flag) = run.trace.column("out_of_design") {
+            r.time_out_of_design =
+                Some(flag.iter().filter(|&&x| x != 0.0).count() as f64 * sc.step);
+        }
+        r.terminated_by = run.terminated.map(|t| t.fmu);
+        Ok(())
+    })();
+    match outcome {
+        Ok(()) => r.ok = true,
+        Err(e) => r.error = Some(e),
+    }
+    r.wall_s = start.elapsed().as_secs_f64();
+    r
+}
