@@ -150,13 +150,35 @@ def _sweep(args) -> int:
     from .sweep import run_study
 
     df = run_study(args.study, dist=args.dist, out=args.out, scheduler=args.scheduler, workers=args.workers, serial=args.serial, progress=not args.quiet, tool=args.tool)
+    from .sweep_report import classify, summary_table
+
     out = args.out or str(Path(args.study).with_suffix(".sweep"))
     n = len(df)
     if n:
-        ok = df["ok"] & ~df["diverged"]
-        print(f"{n} cases in {out}/results (Parquet): {int(ok.sum())} stable, {int(df['diverged'].sum())} diverged, {int((~df['ok']).sum())} failed")
-        summary = df.groupby("controller").agg(cases=("case", "size"), stable=("diverged", lambda d: int((~d).sum())), rise_max=("rise_max", "max"), peak_v_cmd=("peak_v_cmd", "max"), out_of_design_s=("time_out_of_design", "max"))
-        print(summary.to_string())
+        c = classify(df)
+        print(f"{n} cases in {out}/results (Parquet): {int(c['stable'].sum())} stable, {int(c['tracks'].sum())} track, {int(df['diverged'].sum())} diverged, {int((~df['ok']).sum())} failed to run")
+        print(summary_table(df), end="")
+        errors = df.loc[~df["ok"], "error"].value_counts()
+        for e, k in errors.head(3).items():
+            print(f"  {k} cases failed: {e}", file=sys.stderr)
+    return 0
+
+
+def _report(args) -> int:
+    from .sweep import load_results
+    from .sweep_report import figures, summary_table, worst_cases
+
+    df = load_results(args.folder)
+    if df.empty:
+        raise FileNotFoundError(f"no results in {args.folder}/results")
+    out = Path(args.out or args.folder)
+    text = summary_table(df) + "\n" + worst_cases(df)
+    print(text, end="")
+    (out / "summary.txt").parent.mkdir(parents=True, exist_ok=True)
+    (out / "summary.txt").write_text(text)
+    for p in figures(df, out, traces_dir=Path(args.folder) / "traces"):
+        print(f"wrote {p}")
+    print(f"wrote {out / 'summary.txt'}")
     return 0
 
 
@@ -211,8 +233,11 @@ def main(argv: list[str] | None = None) -> int:
     sw.add_argument("--serial", action="store_true", help="no Dask: run the cases one chunk after another in this process")
     sw.add_argument("--tool", help="the native cluster-lpv (default: $CLUSTER_LPV_BIN, else on PATH)")
     sw.add_argument("--quiet", action="store_true", help="no progress bar")
+    rp = sub.add_parser("sweep-report", help="a study's table per controller, worst cases and figures (PNG)")
+    rp.add_argument("folder", help="the study's folder (<study>.sweep)")
+    rp.add_argument("--out", help="folder for the figures and summary.txt (default: the study's folder)")
     args = parser.parse_args(argv)
-    commands = {"info": _info, "cosim": _cosim, "paper": _paper, "figures": _figures, "sweep": _sweep}
+    commands = {"info": _info, "cosim": _cosim, "paper": _paper, "figures": _figures, "sweep": _sweep, "sweep-report": _report}
     try:
         return commands[args.command](args)
     except KeyboardInterrupt:

@@ -32,6 +32,10 @@ from pathlib import Path
 from .fmus import dist_dir, scenario_path
 
 
+# Changes when what a case's result means changes (then no earlier result is reused).
+RESULT_FORMAT = 2
+
+
 class StudyError(ValueError):
     """A study file that cannot be used, with the field named."""
 
@@ -43,7 +47,7 @@ DISTRIBUTIONS = {
     "integers": ("low", "high"),
     "choice": ("values",),
 }
-_TOP = {"name", "description", "scenario", "controllers", "grid", "random", "output_interval", "traces"}
+_TOP = {"name", "description", "scenario", "controllers", "grid", "random", "output_interval", "traces", "trace_columns"}
 
 
 @dataclass
@@ -58,6 +62,7 @@ class Study:
     output_interval: int = 10
     traces: bool = False
     description: str = ""
+    trace_columns: list[str] = field(default_factory=list)
 
 
 def _check_factor(key: str) -> None:
@@ -120,7 +125,10 @@ def load_study(path: str | Path) -> Study:
     oi = d.get("output_interval", 10)
     if not (isinstance(oi, int) and oi >= 1):
         raise StudyError(f"{at}: output_interval = {oi!r} must be a whole number >= 1")
-    study = Study(d["name"], text, ctrls, grid, rnd, n, int(seed), oi, bool(d.get("traces", False)), d.get("description", ""))
+    tc = d.get("trace_columns", [])
+    if not (isinstance(tc, list) and all(isinstance(c, str) for c in tc)):
+        raise StudyError(f"{at}: trace_columns = {tc!r} must be a list of column names")
+    study = Study(d["name"], text, ctrls, grid, rnd, n, int(seed), oi, bool(d.get("traces", False)), d.get("description", ""), tc)
     cases(study)  # every case must make a valid scenario: fail now, naming the factor
     return study
 
@@ -249,11 +257,12 @@ def plan(study: Study, dist=None, out_dir: Path | None = None) -> list[dict]:
                 raise FileNotFoundError(f"{f} does not exist: build the FMUs or point dist at their folder")
             if f not in hashes:
                 hashes[f] = _sha256(f)
-        key = json.dumps({"scenario": c["scenario"], "fmus": [hashes[fmu], hashes[plant]], "oi": study.output_interval, "traces": study.traces}, sort_keys=True)
+        key = json.dumps({"format": RESULT_FORMAT, "scenario": c["scenario"], "fmus": [hashes[fmu], hashes[plant]], "oi": study.output_interval, "traces": study.traces, "columns": study.trace_columns}, sort_keys=True)
         cid = hashlib.sha256(key.encode()).hexdigest()[:16]
         case = {"id": cid, "fmus": [str(fmu), str(plant)], "scenario": c["scenario"], "output_interval": study.output_interval}
         if study.traces and out_dir is not None:
             case["trace"] = str(out_dir / "traces" / f"{cid}.csv")
+            case["columns"] = study.trace_columns
         rows.append({"id": cid, "controller": c["controller"], "factors": c["factors"], "line": json.dumps(case)})
     return rows
 

@@ -92,3 +92,39 @@ def test_bad_study_files_name_the_field(tmp_path, text, needle):
     with pytest.raises((StudyError, FileNotFoundError)) as e:
         load_study(p)
     assert needle in str(e.value) and "\n" not in str(e.value), str(e.value)
+
+
+def test_a_worker_killed_mid_study_loses_and_duplicates_no_case(study, tmp_path, tool):
+    import signal
+    import threading
+    import time
+
+    from dask.distributed import Client, LocalCluster
+
+    serial = run_study(study, dist=os.environ.get("CLUSTER_LPV_DIST"), out=tmp_path / "serial", serial=True, progress=False, tool=tool)
+    cluster = LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None)
+    client = Client(cluster)
+    pids = list(client.run(os.getpid).values())
+    killed = []
+    results = tmp_path / "killed" / "results"
+
+    def killer():
+        deadline = time.time() + 60
+        while time.time() < deadline:
+            if results.is_dir() and len(list(results.glob("part-*.parquet"))) >= 2:
+                os.kill(pids[0], signal.SIGKILL)  # a worker dies with work in hand
+                killed.append(pids[0])
+                return
+            time.sleep(0.02)
+
+    t = threading.Thread(target=killer)
+    t.start()
+    try:
+        df = run_study(study, dist=os.environ.get("CLUSTER_LPV_DIST"), out=tmp_path / "killed", scheduler=cluster.scheduler_address, chunk=1, progress=False, tool=tool)
+    finally:
+        t.join()
+        client.close()
+        cluster.close()
+    assert killed, "the study ended before a worker could be killed"
+    assert len(df) == 16 and df["case"].is_unique
+    assert _comparable(df).equals(_comparable(serial))

@@ -25,7 +25,15 @@ pub struct Case {
     /// Where to write the (decimated) trace, if wanted.
     #[serde(default)]
     pub trace: Option<PathBuf>,
+    /// The trace's columns besides `time` (empty: all).
+    #[serde(default)]
+    pub columns: Vec<String>,
 }
+
+/// A command beyond this (m/s or rad/s) is windup, not control: the case is called diverged
+/// even if speed limits keep the plant's outputs bounded (three orders above the largest
+/// command of any stable run of the shipped controllers, about 21).
+pub const DIVERGED_COMMAND: f64 = 1e3;
 
 fn one() -> usize {
     1
@@ -93,13 +101,23 @@ pub fn run_case(case: &Case) -> CaseResult {
             // decimate the recorded trace for storage; the metrics use every point
             let w = run.trace.columns.len();
             let n = run.trace.rows();
-            let keep: Vec<usize> = (0..n).filter(|k| k % every == 0 || *k + 1 == n).collect();
-            let mut data = Vec::with_capacity(keep.len() * w);
-            for k in keep {
-                data.extend_from_slice(&run.trace.data[k * w..(k + 1) * w]);
+            let mut cols = vec![0];
+            for c in &case.columns {
+                cols.push(
+                    run.trace
+                        .column_index(c)
+                        .ok_or_else(|| format!("trace column '{c}' is not recorded in this run"))?,
+                );
+            }
+            if case.columns.is_empty() {
+                cols = (0..w).collect();
+            }
+            let mut data = Vec::new();
+            for k in (0..n).filter(|k| k % every == 0 || *k + 1 == n) {
+                data.extend(cols.iter().map(|&j| run.trace.data[k * w + j]));
             }
             super::trace::Trace {
-                columns: run.trace.columns.clone(),
+                columns: cols.iter().map(|&j| run.trace.columns[j].clone()).collect(),
                 data,
             }
             .write_csv(p)?;
@@ -135,6 +153,14 @@ pub fn run_case(case: &Case) -> CaseResult {
                 }
             }
             r.peak_v_cmd = Some(peak);
+            if !(peak <= DIVERGED_COMMAND) {
+                r.diverged = true;
+                r.rise_max = None;
+                r.settling_max = None;
+                r.overshoot_max_pct = None;
+                r.end_error_angle_max = None;
+                r.end_error_distance_max = None;
+            }
         }
         if let Some(flag) = run.trace.column("out_of_design") {
             r.time_out_of_design =
