@@ -51,10 +51,18 @@ def main() -> int:
         t0 = time.perf_counter()
         run_study(study, dist=a.dist, out=Path(d) / "serial", serial=True, progress=False, tool=a.tool)
         serial = time.perf_counter() - t0
+        from dask.distributed import Client, LocalCluster
+
         t0 = time.perf_counter()
-        run_study(study, dist=a.dist, out=Path(d) / "dask", workers=2, progress=False, tool=a.tool)
+        cluster = LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None)
+        client = Client(cluster)
+        start = time.perf_counter() - t0
+        t0 = time.perf_counter()
+        run_study(study, dist=a.dist, out=Path(d) / "dask", scheduler=cluster.scheduler_address, progress=False, tool=a.tool)
         dask = time.perf_counter() - t0
-    print(f"96-case study: serial {serial:.2f} s, 2-worker LocalCluster {dask:.2f} s (incl. cluster start): {serial / dask:.2f}x the serial throughput")
+        client.close()
+        cluster.close()
+    print(f"96-case study: serial {serial:.2f} s, on a running 2-worker LocalCluster {dask:.2f} s: {serial / dask:.2f}x the serial throughput (the cluster's start, {start:.2f} s, apart)")
     return 0
 
 
