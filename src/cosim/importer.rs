@@ -497,6 +497,7 @@ unsafe extern "C" fn log_sink(
     let _ = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
         let log = &*(user as *const Mutex<Vec<LogRecord>>);
         if let Ok(mut l) = log.lock() {
+            // debugging aid: every FMU log message also to stderr (docs/environment.md)
             if std::env::var_os("CLUSTER_LPV_ECHO_FMU_LOG").is_some() {
                 eprintln!(
                     "[{}] {} {}: {}",

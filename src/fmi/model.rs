@@ -419,11 +419,6 @@ impl VariableTable {
             .map(|&i| &self.vars[i])
     }
 
-    /// Index (0-based, table order) of a variable by name.
-    pub fn index_of(&self, name: &str) -> Option<usize> {
-        self.vars.iter().position(|v| v.name == name)
-    }
-
     /// Value reference of a variable by name.
     pub fn vr_of(&self, name: &str) -> Option<u32> {
         self.vars.iter().find(|v| v.name == name).map(|v| v.vr)

@@ -381,11 +381,6 @@ impl CentralController {
         out.dk.fill(0.0);
     }
 
-    /// The reference-point plant's `A` (the one [`Self::evaluate`] takes differences to).
-    pub fn reference_a(&self) -> &DMatrix<f64> {
-        &self.a0
-    }
-
     /// `(S, N, W)` of the closed-loop Lyapunov matrix `P = [S N; N' W]`.
     pub fn lyapunov_blocks(&self) -> (DMatrix<f64>, DMatrix<f64>, DMatrix<f64>) {
         let n = self.r.nrows();

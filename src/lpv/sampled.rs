@@ -211,11 +211,6 @@ impl SampledLpv {
         Ok(())
     }
 
-    /// The `rho` the matrices are evaluated at.
-    pub fn rho_in_use(&self) -> Option<(f64, f64)> {
-        self.rho_k
-    }
-
     /// How many times `K(rho)` was evaluated and how many subsystem exponentials were computed.
     pub fn counts(&self) -> (u64, u64) {
         (self.evaluations, self.discretisations)

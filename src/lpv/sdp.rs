@@ -96,7 +96,8 @@ pub fn settings(tol: f64) -> DefaultSettings<f64> {
         .iterative_refinement_enable(true)
         .presolve_enable(false)
         // faer's supernodal LDL factors the dense PSD scaling blocks at BLAS-like speed;
-        // the default QDLDL is 30x slower on these problems.
+        // the default QDLDL is 30x slower on these problems. CLUSTER_LPV_KKT=qdldl picks
+        // Clarabel's default instead (for comparing solvers; docs/environment.md).
         .direct_solve_method(
             std::env::var("CLUSTER_LPV_KKT").unwrap_or_else(|_| "faer".to_string()),
         )

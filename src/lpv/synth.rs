@@ -40,7 +40,7 @@ impl Default for SynthOptions {
 pub struct SolveRecord {
     pub phase: &'static str,
     pub active_points: usize,
-    pub status: String,
+    pub status: clarabel::solver::SolverStatus,
     pub value: f64,
     pub stats: sdp::SolveStats,
     pub worst_violation: f64,
@@ -226,7 +226,7 @@ fn record(phase: &'static str, active: usize, o: &SdpOutcome, worst: f64) -> Sol
     SolveRecord {
         phase,
         active_points: active,
-        status: format!("{:?}", o.status),
+        status: o.status,
         value: o.value,
         stats: o.stats,
         worst_violation: worst,

@@ -123,14 +123,18 @@ fn synth_lpv(
         Progress::Solved(r) => {
             say(format!(
                 "   {:<20} {:>3} points  {:<8} value {:>10.6}  {:>3} it  {:>6.2} s  res {:.1e}/{:.1e}  ({} vars, {} cones, {} rows)  worst off-set point {:+.2e}",
-                r.phase, r.active_points, r.status, r.value, r.stats.iterations, r.stats.solve_time, r.stats.r_prim, r.stats.r_dual, r.stats.n_vars, r.stats.n_cones, r.stats.n_rows, r.worst_violation
+                r.phase, r.active_points, format!("{:?}", r.status), r.value, r.stats.iterations, r.stats.solve_time, r.stats.r_prim, r.stats.r_dual, r.stats.n_vars, r.stats.n_cones, r.stats.n_rows, r.worst_violation
             ));
         }
     });
     bar.finish_and_clear();
     let res = res.map_err(|e| e.to_string())?;
     let synth_time = t0.elapsed().as_secs_f64();
-    if res.solves.iter().any(|r| r.status == "AlmostSolved") {
+    if res
+        .solves
+        .iter()
+        .any(|r| r.status == clarabel::solver::SolverStatus::AlmostSolved)
+    {
         println!("   note: a solve ended AlmostSolved (reduced accuracy); the result below rests on the independent checks, not on the solver");
     }
     let lpv = LpvData {
