@@ -147,8 +147,11 @@ def _cosim(args) -> int:
 
 
 def _sweep(args) -> int:
+    import resource
+
     from .sweep import run_study
 
+    t0 = time.perf_counter()
     df = run_study(args.study, dist=args.dist, out=args.out, scheduler=args.scheduler, workers=args.workers, serial=args.serial, progress=not args.quiet, tool=args.tool)
     from .sweep_report import classify, summary_table
 
@@ -158,6 +161,8 @@ def _sweep(args) -> int:
         c = classify(df)
         print(f"{n} cases in {out}/results (Parquet): {int(c['stable'].sum())} stable, {int(c['tracks'].sum())} track, {int(df['diverged'].sum())} diverged, {int((~df['ok']).sum())} failed to run")
         print(summary_table(df), end="")
+        peak = max(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss, resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss) / 1024
+        print(f"wall time {time.perf_counter() - t0:.1f} s; peak memory {peak:.0f} MB (the largest of this process and its waited-for children; Dask workers are their own processes)")
         errors = df.loc[~df["ok"], "error"].value_counts()
         for e, k in errors.head(3).items():
             print(f"  {k} cases failed: {e}", file=sys.stderr)
