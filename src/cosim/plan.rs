@@ -167,24 +167,30 @@ pub fn setting(
     })
 }
 
+/// The variables a scenario key names: `"FMU.var"` that FMU's `var`, else every FMU's
+/// variable of that (bare) name; `(member, variable)` pairs, none if nothing matches.
+fn named_variables<'a>(ps: &[Member<'a>], key: &str) -> Vec<(usize, &'a ScalarVariableXml)> {
+    let qualified = ps.iter().enumerate().find_map(|(i, p)| {
+        key.strip_prefix(p.name)
+            .and_then(|r| r.strip_prefix('.'))
+            .and_then(|r| p.description.variable(r).map(|v| (i, v)))
+    });
+    match qualified {
+        Some(t) => vec![t],
+        None => ps
+            .iter()
+            .enumerate()
+            .filter_map(|(i, p)| p.description.variable(key).map(|v| (i, v)))
+            .collect(),
+    }
+}
+
 /// Plans `scenario` over the loaded FMUs.
 pub fn plan(ps: &[Member], scenario: &Scenario) -> Result<Plan, String> {
     // --- signals: "FMU.input" drives that input; a bare name every input of that name
     let mut drives = Vec::new();
     for (k, sig) in scenario.signals.keys().enumerate() {
-        let qualified = ps.iter().enumerate().find_map(|(i, p)| {
-            sig.strip_prefix(p.name)
-                .and_then(|r| r.strip_prefix('.'))
-                .and_then(|r| p.description.variable(r).map(|v| (i, v)))
-        });
-        let targets: Vec<(usize, &ScalarVariableXml)> = match qualified {
-            Some(t) => vec![t],
-            None => ps
-                .iter()
-                .enumerate()
-                .filter_map(|(i, p)| p.description.variable(sig).map(|v| (i, v)))
-                .collect(),
-        };
+        let targets = named_variables(ps, sig);
         if targets.is_empty() {
             return Err(format!(
                 "signal '{sig}' drives no input of any FMU of this run"
@@ -334,19 +340,7 @@ pub fn plan(ps: &[Member], scenario: &Scenario) -> Result<Plan, String> {
     // a bare name on every FMU that has it
     let mut params = Vec::new();
     for (name, value) in &scenario.parameters {
-        let qualified = ps.iter().enumerate().find_map(|(i, p)| {
-            name.strip_prefix(p.name)
-                .and_then(|r| r.strip_prefix('.'))
-                .and_then(|r| p.description.variable(r).map(|v| (i, v)))
-        });
-        let targets: Vec<(usize, &ScalarVariableXml)> = match qualified {
-            Some(t) => vec![t],
-            None => ps
-                .iter()
-                .enumerate()
-                .filter_map(|(i, p)| p.description.variable(name).map(|v| (i, v)))
-                .collect(),
-        };
+        let targets = named_variables(ps, name);
         if targets.is_empty() {
             return Err(format!(
                 "parameters.\"{name}\": no FMU of this run has a parameter of that name"

@@ -937,29 +937,12 @@ impl ModelFactory for ControllerFactory {
         resources: Option<&Path>,
         _log: &Logger,
     ) -> Option<Result<Box<dyn Model>, String>> {
-        let path = resources?.join(ARTIFACT_RESOURCE);
-        let text = match std::fs::read(&path) {
-            Ok(b) => b,
-            Err(e) if e.kind() == std::io::ErrorKind::NotFound => return None,
-            Err(e) => {
-                return Some(Err(format!(
-                    "cannot read the controller artifact {}: {e}",
-                    path.display()
-                )))
-            }
-        };
+        let (path, text) =
+            super::resource_text(resources, ARTIFACT_RESOURCE, "controller artifact")?;
         Some((|| {
-            let text = String::from_utf8(text)
-                .map_err(|_| format!("{}: not UTF-8 text", path.display()))?;
-            let spec = ControllerSpec::from_artifact_text(&text)
+            let spec = ControllerSpec::from_artifact_text(&text?)
                 .map_err(|e| format!("{}: {e}", path.display()))?;
-            let own = spec.info.guid();
-            if own != guid {
-                return Err(format!(
-                    "the controller artifact {} does not belong to this FMU: it gives GUID {own}, the model description {guid} (were the resources changed after export?)",
-                    path.display()
-                ));
-            }
+            super::check_guid(&spec.info.guid(), guid, "controller artifact", &path)?;
             Ok(Box::new(ControllerModel::new(Arc::new(spec))?) as Box<dyn Model>)
         })())
     }

@@ -8,6 +8,38 @@ pub mod reference;
 pub mod terminating;
 
 use crate::fmi::ModelFactory;
+use std::path::Path;
+
+/// The text of a model's resource file, for a factory: `None` when the resource folder or the
+/// file is absent (the FMU is not this factory's), else the text or why it cannot be read.
+pub(crate) fn resource_text(
+    resources: Option<&Path>,
+    file: &str,
+    what: &str,
+) -> Option<(std::path::PathBuf, Result<String, String>)> {
+    let path = resources?.join(file);
+    let bytes = match std::fs::read(&path) {
+        Ok(b) => b,
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => return None,
+        Err(e) => {
+            let msg = format!("cannot read the {what} {}: {e}", path.display());
+            return Some((path, Err(msg)));
+        }
+    };
+    let text = String::from_utf8(bytes).map_err(|_| format!("{}: not UTF-8 text", path.display()));
+    Some((path, text))
+}
+
+/// Refuses a resource whose model has another GUID than the model description's.
+pub(crate) fn check_guid(own: &str, guid: &str, what: &str, path: &Path) -> Result<(), String> {
+    if own == guid {
+        return Ok(());
+    }
+    Err(format!(
+        "the {what} {} does not belong to this FMU: it gives GUID {own}, the model description {guid} (were the resources changed after export?)",
+        path.display()
+    ))
+}
 
 /// Every model this binary can instantiate.
 pub fn factories() -> &'static [&'static dyn ModelFactory] {

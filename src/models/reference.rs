@@ -324,29 +324,11 @@ impl ModelFactory for ReferenceFactory {
         resources: Option<&Path>,
         _log: &Logger,
     ) -> Option<Result<Box<dyn Model>, String>> {
-        let path = resources?.join(SCENARIO_RESOURCE);
-        let bytes = match std::fs::read(&path) {
-            Ok(b) => b,
-            Err(e) if e.kind() == std::io::ErrorKind::NotFound => return None,
-            Err(e) => {
-                return Some(Err(format!(
-                    "cannot read the scenario {}: {e}",
-                    path.display()
-                )))
-            }
-        };
+        let (path, text) = super::resource_text(resources, SCENARIO_RESOURCE, "scenario")?;
         Some((|| {
-            let text = String::from_utf8(bytes)
-                .map_err(|_| format!("{}: not UTF-8 text", path.display()))?;
-            let spec = ReferenceSpec::from_scenario_text(&text)
+            let spec = ReferenceSpec::from_scenario_text(&text?)
                 .map_err(|e| format!("{}: {e}", path.display()))?;
-            let own = spec.info.guid();
-            if own != guid {
-                return Err(format!(
-                    "the scenario {} does not belong to this FMU: it gives GUID {own}, the model description {guid} (were the resources changed after export?)",
-                    path.display()
-                ));
-            }
+            super::check_guid(&spec.info.guid(), guid, "scenario", &path)?;
             let spec = Arc::new(spec);
             let values = spec.info.variables.start_values();
             Ok(Box::new(ReferenceModel {
