@@ -1,6 +1,8 @@
 //! Golden test: the committed model descriptions equal what the generator writes now.
 //! Regenerate with `cargo run --release -- model-descriptions` after an intended change.
 
+mod common;
+
 use cluster_lpv::{fmu, models};
 
 #[test]
@@ -24,7 +26,7 @@ fn committed_plant_description_matches_generator() {
 fn committed_controller_descriptions_match_generator() {
     let root = env!("CARGO_MANIFEST_DIR");
     let mut n = 0;
-    for name in ["lpv1", "lpv2", "pi", "lpv1-any-heading", "lpv2-any-heading"] {
+    for name in common::PRESETS {
         let a = format!("{root}/controllers/{name}.controller.json");
         let text = std::fs::read_to_string(&a).unwrap_or_else(|e| panic!("{a}: {e}"));
         let spec = models::controller::ControllerSpec::from_artifact_text(&text)
@@ -113,4 +115,25 @@ fn committed_reference_descriptions_match_generator() {
             "{path} differs from the generator; run `cargo run --release -- model-descriptions` and review the diff"
         );
     }
+}
+
+/// The tests' preset list is the committed controllers/ folder: a new artifact there is checked
+/// everywhere the list is used, or this fails.
+#[test]
+fn the_preset_list_is_the_controllers_folder() {
+    let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/controllers");
+    let mut on_disk: Vec<String> = std::fs::read_dir(dir)
+        .unwrap()
+        .filter_map(|e| {
+            let n = e.unwrap().file_name().into_string().unwrap();
+            n.strip_suffix(".controller.json").map(str::to_string)
+        })
+        .collect();
+    on_disk.sort();
+    let mut listed: Vec<String> = common::PRESETS.iter().map(|s| s.to_string()).collect();
+    listed.sort();
+    assert_eq!(
+        listed, on_disk,
+        "tests/common/mod.rs PRESETS differs from controllers/"
+    );
 }

@@ -1,5 +1,7 @@
 //! Synthesis (issue: gridded LPV H-infinity with Clarabel) checked independently of the solver.
 
+mod common;
+
 use cluster_lpv::lpv::analysis::{closed_loop, eq27_max_eig, hinf_norm, spectral_abscissa};
 use cluster_lpv::lpv::artifact::{Artifact, ControllerData};
 use cluster_lpv::lpv::controller::{ControllerMatrices, LpvController};
@@ -369,7 +371,7 @@ fn pi_rise_time_matches_lpv1() {
 fn committed_preset_artifacts_verify_and_match_their_designs() {
     use cluster_lpv::lpv::artifact::{Artifact, ControllerData};
     use sha2::Digest;
-    for name in ["lpv1", "lpv2", "pi", "lpv1-any-heading", "lpv2-any-heading"] {
+    for name in common::PRESETS {
         let text =
             std::fs::read_to_string(root().join(format!("controllers/{name}.controller.json")))
                 .unwrap();
