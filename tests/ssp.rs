@@ -22,12 +22,7 @@ fn export(preset: &str, scenario: &str, out: &Path) {
 
 fn run_ssp(path: &Path, options: RunOptions) -> master::RunResult {
     let sys = ssp::read(path).unwrap_or_else(|e| panic!("{e}"));
-    let named: Vec<(Option<String>, &Path)> = sys
-        .components
-        .iter()
-        .map(|(n, p)| (Some(n.clone()), p.as_path()))
-        .collect();
-    let mut ps = master::load_named(&named).unwrap();
+    let mut ps = sys.participants().unwrap();
     master::run(&mut ps, &sys.scenario, options, None).unwrap()
 }
 

@@ -299,7 +299,8 @@ impl Signal {
         }
     }
 
-    fn validate(&self, name: &str) -> Result<(), String> {
+    /// Checks the signal's fields as the reader does (`name` names it in the message).
+    pub fn validate(&self, name: &str) -> Result<(), String> {
         let fin = |what: &str, x: f64| {
             if x.is_finite() {
                 Ok(())

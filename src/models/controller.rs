@@ -969,16 +969,12 @@ pub fn export(
     out_dir: &Path,
 ) -> Result<(std::path::PathBuf, ControllerSpec), String> {
     let spec = ControllerSpec::from_artifact_text(artifact_text)?;
-    let path = crate::fmu::write_fmu(
-        &crate::fmu::FmuContents {
-            info: &spec.info,
-            binary: runtime,
-            resources: vec![(
-                ARTIFACT_RESOURCE.to_string(),
-                artifact_text.as_bytes().to_vec(),
-            )],
-        },
+    let path = super::package_with_resource(
+        &spec.info,
+        runtime,
         out_dir,
+        ARTIFACT_RESOURCE,
+        artifact_text,
     )?;
     Ok((path, spec))
 }

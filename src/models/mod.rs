@@ -30,6 +30,26 @@ pub(crate) fn resource_text(
     Some((path, text))
 }
 
+/// Packages an FMU whose model is defined by one resource file (its exact bytes, which enter
+/// the GUID): the controller's artifact, the reference's scenario.
+#[cfg(feature = "host")]
+pub(crate) fn package_with_resource(
+    info: &crate::fmi::ModelInfo,
+    runtime: &Path,
+    out_dir: &Path,
+    file: &str,
+    text: &str,
+) -> Result<std::path::PathBuf, String> {
+    crate::fmu::write_fmu(
+        &crate::fmu::FmuContents {
+            info,
+            binary: runtime,
+            resources: vec![(file.to_string(), text.as_bytes().to_vec())],
+        },
+        out_dir,
+    )
+}
+
 /// Refuses a resource whose model has another GUID than the model description's.
 pub(crate) fn check_guid(own: &str, guid: &str, what: &str, path: &Path) -> Result<(), String> {
     if own == guid {

@@ -257,10 +257,7 @@ impl ReferenceModel {
                     to: p[3],
                 }),
             };
-            let mut sc = self.spec.scenario.clone();
-            sc.signals.clear();
-            sc.signals.insert(key.clone(), sig.clone());
-            sc.validate().map_err(|e| format!("parameters: {e}"))?;
+            sig.validate(key).map_err(|e| format!("parameters: {e}"))?;
             out.push(sig);
         }
         Ok(out)
@@ -349,16 +346,12 @@ pub fn export(
     out_dir: &Path,
 ) -> Result<(std::path::PathBuf, ReferenceSpec), String> {
     let spec = ReferenceSpec::from_scenario_text(scenario_text)?;
-    let path = crate::fmu::write_fmu(
-        &crate::fmu::FmuContents {
-            info: &spec.info,
-            binary: runtime,
-            resources: vec![(
-                SCENARIO_RESOURCE.to_string(),
-                scenario_text.as_bytes().to_vec(),
-            )],
-        },
+    let path = super::package_with_resource(
+        &spec.info,
+        runtime,
         out_dir,
+        SCENARIO_RESOURCE,
+        scenario_text,
     )?;
     Ok((path, spec))
 }

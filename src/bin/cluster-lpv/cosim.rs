@@ -28,17 +28,27 @@ pub fn run_one(
     label: &str,
     quiet: bool,
 ) -> Result<(master::RunResult, f64), String> {
+    with_progress(label, quiet, |cb| {
+        master::simulate(fmus, scenario, options, Some(cb))
+    })
+}
+
+/// Runs `f` with a progress bar (hidden when `quiet`); returns its result and the wall time (s).
+fn with_progress(
+    label: &str,
+    quiet: bool,
+    f: impl FnOnce(master::Progress) -> Result<master::RunResult, String>,
+) -> Result<(master::RunResult, f64), String> {
     let pb = bar(label, quiet);
     let start = Instant::now();
     let mut cb = |k: usize, n: usize| {
         pb.set_length(n as u64);
         pb.set_position(k as u64);
     };
-    let r = master::simulate(fmus, scenario, options, Some(&mut cb));
+    let r = f(&mut cb);
     let wall = start.elapsed().as_secs_f64();
     pb.finish_and_clear();
-    let r = r?;
-    Ok((r, wall))
+    Ok((r?, wall))
 }
 
 fn print_messages(label: &str, r: &master::RunResult) {
@@ -114,22 +124,10 @@ pub fn cosim(
 /// default experiment.
 pub fn cosim_ssp(ssp: &Path, out: &Path, options: RunOptions, quiet: bool) -> Result<(), String> {
     let sys = cluster_lpv::cosim::ssp::read(ssp)?;
-    let named: Vec<(Option<String>, &Path)> = sys
-        .components
-        .iter()
-        .map(|(n, p)| (Some(n.clone()), p.as_path()))
-        .collect();
-    let mut ps = master::load_named(&named)?;
-    let pb = bar(&sys.scenario.name, quiet);
-    let start = Instant::now();
-    let mut cb = |k: usize, n: usize| {
-        pb.set_length(n as u64);
-        pb.set_position(k as u64);
-    };
-    let r = master::run(&mut ps, &sys.scenario, options, Some(&mut cb));
-    pb.finish_and_clear();
-    let r = r?;
-    let wall = start.elapsed().as_secs_f64();
+    let mut ps = sys.participants()?;
+    let (r, wall) = with_progress(&sys.scenario.name, quiet, |cb| {
+        master::run(&mut ps, &sys.scenario, options, Some(cb))
+    })?;
     r.trace.write_csv(out)?;
     println!("connections:");
     for c in &r.connections {

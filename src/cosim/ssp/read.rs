@@ -18,6 +18,18 @@ pub struct SspSystem {
     _unpacked: Option<tempfile::TempDir>,
 }
 
+impl SspSystem {
+    /// Loads and instantiates the components' FMUs, each under its SSD name.
+    pub fn participants(&self) -> Result<Vec<crate::cosim::master::Participant>, String> {
+        let named: Vec<(Option<String>, &Path)> = self
+            .components
+            .iter()
+            .map(|(n, p)| (Some(n.clone()), p.as_path()))
+            .collect();
+        crate::cosim::master::load_named(&named)
+    }
+}
+
 fn unzip(ssp: &Path, dest: &Path) -> Result<(), String> {
     let f = std::fs::File::open(ssp).map_err(|e| format!("cannot open {}: {e}", ssp.display()))?;
     let mut zip = zip::ZipArchive::new(f).map_err(|e| {
