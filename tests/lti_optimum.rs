@@ -8,6 +8,10 @@
 //! square, so B1 (I - D21'D21) = 0, and no disturbance reaches the plant's integrators, which
 //! puts eigenvalues of the filter Hamiltonian at 0). Hence small sensor and process noise of
 //! weight eps = 1e-4 are added for the Riccati side only; they can only raise the optimum.
+//! There the LMI infimum needs an unbounded Lyapunov pair, so the bounded LMI stays 1.6e-3
+//! above (the documented integrator case). The 1e-3 check of the LMI assembly is posed on a
+//! variant whose optimum a bounded pair reaches (process noise and a penalty on the cluster and
+//! velocity states), against the Riccati optimum and against cvxpy with two solvers.
 
 use cluster_lpv::lpv::analysis::eigenvalues;
 use cluster_lpv::lpv::design::{self, Design};
@@ -258,14 +262,15 @@ fn one_point_lpv_gamma_equals_the_riccati_lti_optimum() {
         .gamma_opt;
     let rel = (lmi - gamma_ric).abs() / gamma_ric;
     println!("shape subsystem at d = {d}, theta_c = {th}: Riccati {gamma_ric:.6}, LMI {lmi:.6}, relative difference {rel:.2e}");
-    // KNOWN GAP (issue 3 asks for 1e-3): with R, S <= 1e5 I the LMI optimum sits about 1 %
-    // above the Riccati one (0.9836 vs 0.9733 here): the LMI infimum is approached only as the
-    // Lyapunov pair grows without bound (shown above). The 2 % tolerance still fails on any
-    // wrongly assembled LMI, which moves gamma by far more.
+    // KNOWN GAP, kept as the documented integrator case (the 1e-3 assembly check is posed on
+    // the attained-optimum variant below): with R, S <= 1e5 I the LMI optimum sits 1.6e-3 above
+    // the Riccati one (0.974868 vs 0.973342; the minimum-gamma objective alone, before the
+    // bisection, gave 0.9836, 1 %): the LMI infimum is approached only as the Lyapunov pair
+    // grows without bound (shown below).
     // The Riccati figure is attained: the DGKF central controller at 1.001 x gamma_ric (for
     // the plant with the small noise) gives the NOISE-FREE loop a norm below that level
-    // (measured 0.974316 against gamma_ric 0.973342), so the LTI optimum of this frozen plant
-    // is at most 0.9743 and the LMI's 0.9836 is 1 % above it.
+    // (measured 0.974314 against gamma_ric 0.973342), so the LTI optimum of this frozen plant
+    // is at most 0.9743 and the LMI's 0.9749 is 1.6e-3 above the Riccati level.
     {
         use cluster_lpv::lpv::analysis::{closed_loop, hinf_norm, spectral_abscissa};
         let level = gamma_ric * 1.001;
@@ -298,9 +303,148 @@ fn one_point_lpv_gamma_equals_the_riccati_lti_optimum() {
             "S of the LTI optimum is far beyond the bound"
         );
     }
-    assert!(rel < 2e-2, "Riccati {gamma_ric} vs LMI {lmi}");
+    assert!(rel < 5e-3, "Riccati {gamma_ric} vs LMI {lmi}");
     assert!(
         lmi >= gamma_ric * (1.0 - 1e-3),
         "the bounded LMI cannot beat the LTI optimum: {lmi} < {gamma_ric}"
     );
+}
+
+/// The plant with process noise of weight `eps` on the states `noisy` and a penalty of
+/// weight `eps` on the states `penalised`.
+fn regularised(g: &GenPlant, eps: f64, noisy: &[usize], penalised: &[usize]) -> GenPlant {
+    let (n, nw, nz, nu) = (g.a.nrows(), g.b1.ncols(), g.c1.nrows(), g.b2.ncols());
+    let (kn, kp) = (noisy.len(), penalised.len());
+    let mut b1 = DMatrix::zeros(n, nw + kn);
+    b1.view_mut((0, 0), (n, nw)).copy_from(&g.b1);
+    let mut d21 = DMatrix::zeros(g.d21.nrows(), nw + kn);
+    d21.view_mut((0, 0), (g.d21.nrows(), nw)).copy_from(&g.d21);
+    let mut c1 = DMatrix::zeros(nz + kp, n);
+    c1.view_mut((0, 0), (nz, n)).copy_from(&g.c1);
+    let mut d12 = DMatrix::zeros(nz + kp, nu);
+    d12.view_mut((0, 0), (nz, nu)).copy_from(&g.d12);
+    let mut d11 = DMatrix::zeros(nz + kp, nw + kn);
+    d11.view_mut((0, 0), (nz, nw)).copy_from(&g.d11);
+    for (k, &i) in noisy.iter().enumerate() {
+        b1[(i, nw + k)] = eps;
+    }
+    for (k, &i) in penalised.iter().enumerate() {
+        c1[(nz + k, i)] = eps;
+    }
+    GenPlant {
+        b1,
+        d21,
+        c1,
+        d12,
+        d11,
+        ..g.clone()
+    }
+}
+
+/// The attained-optimum variant: the LPV2 shape subsystem at (d, theta_c) = (2 m, 0.4 rad) with
+/// process noise and a penalty of weight `VARIANT_EPS` on its cluster and velocity states (the
+/// first 8 of the 16). The same variant is rebuilt independently in numpy for the cvxpy check
+/// (`python_harness/benchmarks/synth_cvxpy.py --variant 2 0.4 1`).
+const VARIANT_EPS: f64 = 1.0;
+const VARIANT_POINT: (f64, f64) = (2.0, 0.4);
+
+fn variant() -> GenPlant {
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/designs/lpv2.toml");
+    let Design::Lpv { model, .. } =
+        design::parse(&std::fs::read_to_string(path).unwrap(), path).unwrap()
+    else {
+        panic!()
+    };
+    let (d, th) = VARIANT_POINT;
+    let shape = model.subsystem_plant(Subsystem::Shape, d, th).unwrap();
+    let cv: Vec<usize> = (0..8).collect();
+    regularised(&shape, VARIANT_EPS, &cv, &cv)
+}
+
+/// The LMI-assembly check where the LTI optimum is reached with a bounded pair: one frozen
+/// plant, the LMI gamma (bisection, `R, S <= 1000 I`, the default bound) equal to the Riccati
+/// optimum to 1e-3, and never below it. A wrongly assembled LMI moves gamma by far more.
+#[test]
+fn lmi_gamma_equals_the_riccati_optimum_where_it_is_attained() {
+    let g = variant();
+    let gamma_ric = riccati_gamma(&g);
+    // the Riccati level is attained: the DGKF central controller just above it
+    {
+        use cluster_lpv::lpv::analysis::{closed_loop, hinf_norm, spectral_abscissa};
+        let level = gamma_ric * 1.001;
+        let k = dgkf_controller(&g, level).expect("central controller");
+        let cl = closed_loop(&g, &k);
+        let norm = hinf_norm(&cl, 1e-7).expect("norm");
+        println!("DGKF central controller at {level:.6}: ||T_zw|| = {norm:.6}");
+        assert!(spectral_abscissa(&cl.a) < 0.0 && norm <= level * (1.0 + 1e-6));
+    }
+    let mut last = f64::INFINITY;
+    for beta in [1e2, 1e3] {
+        let opts = SynthOptions {
+            beta,
+            ..SynthOptions::default()
+        };
+        let (upper, lower) = synth::min_gamma_of_plants(&[g.clone()], &opts).unwrap();
+        let rel = (upper - gamma_ric) / gamma_ric;
+        println!("R, S <= {beta:e} I: LMI bracket [{lower:.6}, {upper:.6}], Riccati {gamma_ric:.6}, relative {rel:.2e}");
+        assert!(lower <= upper && upper - lower <= 1e-4 * upper * (1.0 + 1e-9));
+        assert!(
+            upper >= gamma_ric * (1.0 - 1e-4),
+            "the LMI cannot beat the LTI optimum: {upper} < {gamma_ric}"
+        );
+        assert!(upper <= last, "a larger bound gave a larger gamma");
+        last = upper;
+    }
+    let rel = (last - gamma_ric) / gamma_ric;
+    assert!(rel < 1e-3, "LMI {last} vs Riccati {gamma_ric}: {rel:.2e}");
+}
+
+/// cvxpy (an independent modelling stack, its own numpy plant) on the same variant, with two
+/// solvers, agrees with ours to 1e-3 on the same SDP (same bound). Needs the project's venv with cvxpy (scripts/setup.sh).
+#[test]
+fn cvxpy_agrees_on_the_attained_optimum_variant() {
+    // SCS (first order) stops "inaccurate" 2e-3 away at R, S <= 1000 I; at 100 it is within 3e-4
+    let opts = SynthOptions {
+        beta: 1e2,
+        ..SynthOptions::default()
+    };
+    let (upper, _) = synth::min_gamma_of_plants(&[variant()], &opts).unwrap();
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
+    let py = root.join(".venv/bin/python");
+    let (d, th) = VARIANT_POINT;
+    for solver in ["CLARABEL", "SCS"] {
+        let out = std::process::Command::new(&py)
+            .arg(root.join("python_harness/benchmarks/synth_cvxpy.py"))
+            .args([
+                "--design",
+                "lpv2",
+                "--beta",
+                "1e2",
+                "--solver",
+                solver,
+                "--variant",
+            ])
+            .args([d.to_string(), th.to_string(), VARIANT_EPS.to_string()])
+            .output()
+            .unwrap_or_else(|e| {
+                panic!(
+                    "{} not runnable ({e}); scripts/setup.sh makes the venv",
+                    py.display()
+                )
+            });
+        let text = String::from_utf8_lossy(&out.stdout);
+        assert!(
+            out.status.success(),
+            "cvxpy/{solver}: {text}{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        let gamma: f64 = text
+            .lines()
+            .find_map(|l| l.strip_prefix("gamma "))
+            .and_then(|v| v.trim().parse().ok())
+            .unwrap_or_else(|| panic!("no gamma in {text}"));
+        let rel = (gamma - upper).abs() / upper;
+        println!("cvxpy/{solver} {gamma:.6}, ours {upper:.6}: relative {rel:.2e}");
+        assert!(rel < 1e-3, "cvxpy/{solver} {gamma} vs ours {upper}");
+    }
 }

@@ -116,7 +116,26 @@ def null(m: np.ndarray) -> np.ndarray:
     return vt[rank:].T
 
 
-def solve(design: str, n_points: int, solver: str, beta: float, shape_only: bool = False):
+def regularised(plant_data, eps: float, states):
+    """The plant with process noise of weight eps on `states` and a penalty of weight eps on
+    them (w -> [w; n], x' = ... + eps n, z -> [z; eps x_states]): the attained-optimum variant
+    of tests/lti_optimum.rs, built here from this file's own plant."""
+    A, B1, B2, C1, D12, C2, D21 = plant_data
+    n, k = A.shape[0], len(states)
+    E = np.zeros((n, k))
+    for j, i in enumerate(states):
+        E[i, j] = eps
+    B1 = np.hstack([B1, E])
+    D21 = np.hstack([D21, np.zeros((D21.shape[0], k))])
+    C1 = np.vstack([C1, E.T])
+    D12 = np.vstack([D12, np.zeros((k, D12.shape[1]))])
+    return A, B1, B2, C1, D12, C2, D21
+
+
+def solve(design: str, n_points: int, solver: str, beta: float, shape_only: bool = False,
+          variant: tuple[float, float, float] | None = None):
+    """cvxpy's minimum gamma on the first `n_points` of the design grid, or, with
+    `variant = (d, theta_c, eps)`, on the regularised shape subsystem at that one point."""
     import cvxpy as cp
 
     des = DESIGNS[design]
@@ -127,6 +146,11 @@ def solve(design: str, n_points: int, solver: str, beta: float, shape_only: bool
            (ds[0], ths[3]), (ds[-1], ths[3]), (ds[5], ths[3]), (ds[2], ths[1]), (ds[7], ths[5])][:n_points]
     n = 16 if shape_only else 24
     build = shape_plant if shape_only else plant
+    if variant is not None:
+        d_v, th_v, eps_v = variant
+        pts, n = [(d_v, th_v)], 16
+        # noise and penalty on the cluster and velocity states (the first 8 shape states)
+        build = lambda des, d, th: regularised(shape_plant(des, d, th), eps_v, range(8))  # noqa: E731
     R = cp.Variable((n, n), symmetric=True)
     S = cp.Variable((n, n), symmetric=True)
     g = cp.Variable()
@@ -158,6 +182,10 @@ def solve(design: str, n_points: int, solver: str, beta: float, shape_only: bool
     prob = cp.Problem(cp.Minimize(g), cons)
     t0 = time.perf_counter()
     opts = {"eps": 1e-7, "max_iters": 200000} if solver == "SCS" else {}
+    if solver == "SCS" and variant is not None:
+        # measured on the variant: this reaches 2e-4 of the interior-point answer in 15 s,
+        # where the settings above stop "inaccurate" after 200000 iterations
+        opts = {"eps_abs": 1e-9, "eps_rel": 1e-9, "max_iters": 20000}
     prob.solve(solver=solver, **opts)
     return prob.status, g.value, time.perf_counter() - t0, len(pts)
 
@@ -170,12 +198,20 @@ def main(argv=None) -> int:
     ap.add_argument("--beta", type=float, default=1e3, help="bound R, S <= beta I; 0: none")
     ap.add_argument("--shape", action="store_true",
                     help="pose only the decoupled, scaled formation-shape subsystem (as the Rust synthesis does)")
+    ap.add_argument("--variant", type=float, nargs=3, metavar=("D", "THETA_C", "EPS"),
+                    help="the attained-optimum variant: the shape subsystem at one point with noise and "
+                         "penalty EPS on its cluster and velocity states; prints only 'gamma <value>'")
     args = ap.parse_args(argv)
     try:
         import cvxpy  # noqa: F401
     except ImportError:
         print("cvxpy is not installed: .venv/bin/pip install cvxpy", file=sys.stderr)
         return 2
+    if args.variant:
+        status, gamma, secs, _ = solve(args.design, 1, args.solver, args.beta, variant=tuple(args.variant))
+        print(f"status {status}")
+        print(f"gamma {float(gamma)!r}")
+        return 0 if status in ("optimal", "optimal_inaccurate") else 1
     try:
         status, gamma, secs, npts = solve(args.design, args.points, args.solver, args.beta, args.shape)
     except Exception as e:  # a solver failure is reported as such

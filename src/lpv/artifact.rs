@@ -51,7 +51,18 @@ pub struct VerificationSummary {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct LpvData {
     pub model: DesignModel,
+    /// Minimum gamma over constant pairs with `R, S <= beta I`: the upper end of the bisection
+    /// bracket (a level with a pair checked on every grid point).
     pub gamma_opt: f64,
+    /// The bracket's lower end (infeasible on a subset of the grid); absent in older artifacts.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub gamma_opt_lower: Option<f64>,
+    /// The bound on the pair in the search for `gamma_opt`; absent in older artifacts (1000).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub beta: Option<f64>,
+    /// The bound on the shipped (back-off) pair; absent in older artifacts (1000).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub backoff_beta: Option<f64>,
     pub gamma: f64,
     pub backoff: f64,
     pub pairs: Vec<PairData>,

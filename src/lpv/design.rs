@@ -52,6 +52,8 @@ struct SolverToml {
     backoff: Option<f64>,
     eps: Option<f64>,
     beta: Option<f64>,
+    backoff_beta: Option<f64>,
+    gamma_tol: Option<f64>,
 }
 
 #[derive(Debug, Clone, Deserialize)]
@@ -205,6 +207,20 @@ pub fn parse(text: &str, source: &str) -> Result<Design, String> {
                     return Err(format!("{source}: solver.beta = {x} must be > 1"));
                 }
                 options.beta = x;
+            }
+            if let Some(x) = t.solver.backoff_beta {
+                if !(x > 1.0 && x.is_finite()) {
+                    return Err(format!("{source}: solver.backoff_beta = {x} must be > 1"));
+                }
+                options.backoff_beta = x;
+            }
+            if let Some(x) = t.solver.gamma_tol {
+                if !(x >= 1e-6 && x <= 1e-2) {
+                    return Err(format!(
+                        "{source}: solver.gamma_tol = {x} must be in [1e-6, 1e-2] (relative bracket width)"
+                    ));
+                }
+                options.gamma_tol = x;
             }
             Ok(Design::Lpv {
                 name: t.name,

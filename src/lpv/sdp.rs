@@ -22,6 +22,13 @@ pub enum Mode {
     /// margin that survives the congruence back to eq. (27), and `I - S R` stays well
     /// conditioned for the controller formula.
     Backoff { gamma: f64, eps: f64, beta: f64 },
+    /// The feasibility test of the bisection on gamma: the problem of `Backoff`, solved to
+    /// 1e-8 without Ruiz equilibration. Measured on LPV1 (7 points, `beta` = 100): with
+    /// equilibration the maximal margin comes out up to 4e-4 below a margin the minimum-gamma
+    /// pair attains, while the duality gap reads 1e-6 (the equilibrated residuals hide it);
+    /// without, the margin is concave in gamma as it must be, and 3e-6 at the minimum-gamma
+    /// level.
+    Margin { gamma: f64, eps: f64, beta: f64 },
 }
 
 /// Size and effort of one conic solve.
@@ -44,6 +51,10 @@ pub struct SdpOutcome {
     pub s: DMatrix<f64>,
     /// gamma (MinGamma) or t (Backoff).
     pub value: f64,
+    /// The dual objective turned into a bound on `value` (weak duality, up to the dual
+    /// residual): a lower bound on gamma (MinGamma) or an upper bound on t (Backoff), valid for
+    /// the LMIs posed. A negative t bound certifies that no pair meets the LMIs with margin eps.
+    pub dual_bound: f64,
     pub stats: SolveStats,
 }
 
@@ -80,8 +91,9 @@ fn sv(a: usize, b: usize) -> usize {
 /// Solver settings that proved robust on these problems: tight tolerances, equilibration,
 /// more iterations than the default, and reduced-accuracy fallbacks reported as such.
 /// `tol` is the gap/feasibility tolerance: 1e-7 for the minimum-gamma solve; the back-off solve
-/// only needs a centred feasible point (checked afterwards on every grid point), so 1e-6.
-pub fn settings(tol: f64) -> DefaultSettings<f64> {
+/// only needs a centred feasible point (checked afterwards on every grid point), so 1e-6;
+/// the bisection's margin test 1e-8 and no equilibration ([`Mode::Margin`]).
+pub fn settings(tol: f64, equilibrate: bool) -> DefaultSettings<f64> {
     DefaultSettingsBuilder::default()
         .verbose(false)
         .max_iter(300)
@@ -90,7 +102,7 @@ pub fn settings(tol: f64) -> DefaultSettings<f64> {
         .tol_feas(tol)
         .tol_infeas_abs(1e-8)
         .tol_infeas_rel(1e-8)
-        .equilibrate_enable(true)
+        .equilibrate_enable(equilibrate)
         .equilibrate_max_iter(20)
         .static_regularization_enable(true)
         .iterative_refinement_enable(true)
@@ -112,7 +124,7 @@ pub fn solve(lmis: &[(&ProjectedLmi, &ProjectedLmi)], n: usize, mode: Mode) -> S
     let n_vars = 2 * nv + 1;
     let (eps, gamma_fixed) = match mode {
         Mode::MinGamma { eps, .. } => (eps, None),
-        Mode::Backoff { gamma, eps, .. } => (eps, Some(gamma)),
+        Mode::Backoff { gamma, eps, .. } | Mode::Margin { gamma, eps, .. } => (eps, Some(gamma)),
     };
     // Cone layout.
     let mut cones: Vec<SupportedConeT<f64>> = Vec::new();
@@ -133,7 +145,9 @@ pub fn solve(lmis: &[(&ProjectedLmi, &ProjectedLmi)], n: usize, mode: Mode) -> S
     cones.push(SupportedConeT::PSDTriangleConeT(n));
     rows += 2 * tri(n);
     let beta = match mode {
-        Mode::MinGamma { beta, .. } | Mode::Backoff { beta, .. } => beta,
+        Mode::MinGamma { beta, .. } | Mode::Backoff { beta, .. } | Mode::Margin { beta, .. } => {
+            beta
+        }
     };
     let r2 = std::f64::consts::SQRT_2;
 
@@ -213,7 +227,7 @@ pub fn solve(lmis: &[(&ProjectedLmi, &ProjectedLmi)], n: usize, mode: Mode) -> S
                 push(&mut rowval, &mut nzval, row, scale * l.lg[(a, bb)])
             });
         }
-        Mode::Backoff { .. } => {
+        Mode::Backoff { .. } | Mode::Margin { .. } => {
             for (k, (x, y)) in lmis.iter().enumerate() {
                 for (w, l) in [x, y].into_iter().enumerate() {
                     let off = offsets[2 * k + w];
@@ -234,13 +248,14 @@ pub fn solve(lmis: &[(&ProjectedLmi, &ProjectedLmi)], n: usize, mode: Mode) -> S
     let mut q = vec![0.0; n_vars];
     q[n_vars - 1] = match mode {
         Mode::MinGamma { .. } => 1.0,
-        Mode::Backoff { .. } => -1.0,
+        Mode::Backoff { .. } | Mode::Margin { .. } => -1.0,
     };
-    let tol = match mode {
-        Mode::MinGamma { .. } => 1e-7,
-        Mode::Backoff { .. } => 1e-6,
+    let (tol, equilibrate) = match mode {
+        Mode::MinGamma { .. } => (1e-7, true),
+        Mode::Backoff { .. } => (1e-6, true),
+        Mode::Margin { .. } => (1e-8, false),
     };
-    let mut solver = DefaultSolver::new(&p, &q, &a, &b, &cones, settings(tol))
+    let mut solver = DefaultSolver::new(&p, &q, &a, &b, &cones, settings(tol, equilibrate))
         .expect("well-formed conic problem");
     solver.solve();
     let sol = &solver.solution;
@@ -252,6 +267,10 @@ pub fn solve(lmis: &[(&ProjectedLmi, &ProjectedLmi)], n: usize, mode: Mode) -> S
         r,
         s,
         value: x[n_vars - 1],
+        dual_bound: match mode {
+            Mode::MinGamma { .. } => sol.obj_val_dual,
+            Mode::Backoff { .. } | Mode::Margin { .. } => -sol.obj_val_dual,
+        },
         stats: SolveStats {
             iterations: sol.iterations,
             solve_time: sol.solve_time,

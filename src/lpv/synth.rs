@@ -3,22 +3,39 @@
 //! 1. Minimum gamma: the LMIs of [`super::lmi`] on an active subset of the grid; every grid
 //!    point is then checked, the violated ones join the subset, and the SDP is solved again
 //!    until no point of the grid is violated (the final answer holds on ALL points).
-//! 2. Back-off: at `gamma = backoff * gamma_opt` (default 1.2, as LPV toolboxes do) the pair
-//!    `(R, S)` is re-solved to be centred (`[R I; I S] >= t I`, `t` maximal, `R, S <= beta I`),
-//!    so that the explicit controller formula is well conditioned; again on all points.
+//! 2. Bisection: the minimum-gamma objective is nearly flat at its infimum (approached as the
+//!    Lyapunov pair grows towards the bound `R, S <= beta I`), so its last digits depend on the
+//!    solver path and need not fall when `beta` grows. `gamma_opt` is therefore fixed by
+//!    bisection on feasibility problems (maximal margin `t` at fixed gamma): the upper end is a
+//!    level with a pair checked by eigenvalues on every grid point, the lower end a level where
+//!    the LMIs of a subset of the points already have no solution (a subset's infeasibility is
+//!    the grid's). The answer is the upper end, within `gamma_tol` of the lower; it cannot rise
+//!    when the feasible set grows (larger `beta`) beyond that width.
+//! 3. Back-off: at `gamma = backoff * gamma_opt` (default 1.2, as LPV toolboxes do) the pair
+//!    `(R, S)` is re-solved to be centred (`[R I; I S] >= t I`, `t` maximal,
+//!    `R, S <= backoff_beta I`), so that the explicit controller formula is well conditioned;
+//!    again on all points. Its bound is separate from the search bound: the infimum may need a
+//!    large pair, the shipped controller does not (docs/synthesis.md, 'The bound').
 
 use super::grid::{Grid, GridPoint};
 use super::lmi::{self, ProjectedLmi};
-use super::plant::{DesignModel, Subsystem};
+use super::plant::{DesignModel, GenPlant, Subsystem};
 use super::sdp::{self, Mode, SdpOutcome};
 use clarabel::solver::SolverStatus;
 use nalgebra::DMatrix;
 
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct SynthOptions {
+    /// `gamma = backoff * gamma_opt` for the shipped controller.
     pub backoff: f64,
+    /// Margin of every LMI: `L <= -eps I`.
     pub eps: f64,
+    /// Bound `R, S <= beta I` (scaled coordinates) in the search for `gamma_opt`.
     pub beta: f64,
+    /// Bound `R, S <= backoff_beta I` on the shipped (back-off) pair.
+    pub backoff_beta: f64,
+    /// Relative width of the final bisection bracket on `gamma_opt`.
+    pub gamma_tol: f64,
     pub max_rounds: usize,
     pub add_per_round: usize,
 }
@@ -29,6 +46,8 @@ impl Default for SynthOptions {
             backoff: 1.2,
             eps: 1e-7,
             beta: 1e3,
+            backoff_beta: 1e3,
+            gamma_tol: 1e-4,
             max_rounds: 30,
             add_per_round: 4,
         }
@@ -41,14 +60,22 @@ pub struct SolveRecord {
     pub phase: &'static str,
     pub active_points: usize,
     pub status: clarabel::solver::SolverStatus,
+    /// The level solved at (the minimum found, for the minimum-gamma solves).
+    pub gamma: f64,
+    /// gamma (minimum-gamma solves) or the margin t (bisection and back-off).
     pub value: f64,
+    /// The solver's dual bound on `value` ([`sdp::SdpOutcome::dual_bound`]).
+    pub dual_bound: f64,
     pub stats: sdp::SolveStats,
     pub worst_violation: f64,
 }
 
 #[derive(Debug, Clone)]
 pub struct SynthResult {
+    /// The grid's minimum gamma: the largest of the subsystems' (upper end of the bracket).
     pub gamma_opt: f64,
+    /// Lower end of the bracket: no pair within the search bound meets the LMIs below it.
+    pub gamma_opt_lower: f64,
     pub gamma: f64,
     pub subs: Vec<SubsystemSolution>,
     pub solves: Vec<SolveRecord>,
@@ -222,12 +249,20 @@ fn initial_subset(grid: &Grid, pts: &[PointLmis]) -> Vec<usize> {
     idx
 }
 
-fn record(phase: &'static str, active: usize, o: &SdpOutcome, worst: f64) -> SolveRecord {
+fn record(
+    phase: &'static str,
+    active: usize,
+    gamma: f64,
+    o: &SdpOutcome,
+    worst: f64,
+) -> SolveRecord {
     SolveRecord {
         phase,
         active_points: active,
         status: o.status,
+        gamma,
         value: o.value,
+        dual_bound: o.dual_bound,
         stats: o.stats,
         worst_violation: worst,
     }
@@ -256,8 +291,9 @@ fn active_set_phase(
         let pairs: Vec<(&ProjectedLmi, &ProjectedLmi)> =
             active.iter().map(|&i| (&pts[i].x, &pts[i].y)).collect();
         let o = sdp::solve(&pairs, n, mode_of());
+        let level = gamma_of(&o);
         if status_infeasible(o.status) {
-            solves.push(record(phase, active.len(), &o, f64::NAN));
+            solves.push(record(phase, active.len(), level, &o, f64::NAN));
             return Err(SynthError::Infeasible {
                 reason: format!(
                     "Clarabel proves the LMIs infeasible ({:?}) on {} of the grid points",
@@ -267,14 +303,14 @@ fn active_set_phase(
             });
         }
         if !status_ok(o.status) {
-            solves.push(record(phase, active.len(), &o, f64::NAN));
+            solves.push(record(phase, active.len(), level, &o, f64::NAN));
             return Err(SynthError::Solver {
                 phase,
                 status: format!("{:?}", o.status),
                 iterations: o.stats.iterations,
             });
         }
-        let gamma = gamma_of(&o);
+        let gamma = level;
         let mut viol: Vec<(usize, f64)> = pts
             .iter()
             .enumerate()
@@ -284,7 +320,7 @@ fn active_set_phase(
             .collect();
         viol.sort_by(|a, b| b.1.partial_cmp(&a.1).unwrap());
         let worst = viol.first().map(|v| v.1).unwrap_or(0.0);
-        let rec = record(phase, active.len(), &o, worst);
+        let rec = record(phase, active.len(), gamma, &o, worst);
         progress(Progress::Solved(&rec));
         solves.push(rec);
         if viol.is_empty() {
@@ -300,12 +336,218 @@ fn active_set_phase(
     })
 }
 
+/// The answer of [`feasible_at`].
+enum Feasibility {
+    /// A pair meeting the LMIs with margin `eps` on every grid point (checked by eigenvalues).
+    Feasible(SdpOutcome),
+    /// The LMIs of the active subset have no such pair: the solver's maximal margin is negative.
+    Infeasible,
+}
+
+/// Is `gamma` feasible on the whole grid? Maximises the margin `t` on the active subset (the
+/// back-off problem with the search bound); a negative optimum ends it (infeasible on a subset,
+/// so on the grid); otherwise every grid point is checked and violated ones join the subset.
+#[allow(clippy::too_many_arguments)]
+fn feasible_at(
+    phase: &'static str,
+    n: usize,
+    gamma: f64,
+    pts: &[PointLmis],
+    active: &mut Vec<usize>,
+    opts: &SynthOptions,
+    solves: &mut Vec<SolveRecord>,
+    progress: &mut dyn FnMut(Progress),
+) -> Result<Feasibility, SynthError> {
+    let mode = Mode::Margin {
+        gamma,
+        eps: opts.eps,
+        beta: opts.beta,
+    };
+    for round in 0..opts.max_rounds {
+        progress(Progress::Solving {
+            phase,
+            round,
+            active: active.len(),
+            total: pts.len(),
+        });
+        let pairs: Vec<(&ProjectedLmi, &ProjectedLmi)> =
+            active.iter().map(|&i| (&pts[i].x, &pts[i].y)).collect();
+        let o = sdp::solve(&pairs, n, mode);
+        if !status_ok(o.status) {
+            solves.push(record(phase, active.len(), gamma, &o, f64::NAN));
+            return Err(SynthError::Solver {
+                phase,
+                status: format!("{:?}", o.status),
+                iterations: o.stats.iterations,
+            });
+        }
+        if o.value < 0.0 {
+            let rec = record(phase, active.len(), gamma, &o, f64::NAN);
+            progress(Progress::Solved(&rec));
+            solves.push(rec);
+            return Ok(Feasibility::Infeasible);
+        }
+        let mut viol: Vec<(usize, f64)> = pts
+            .iter()
+            .enumerate()
+            .map(|(i, p)| (i, violation(p, &o.r, &o.s, gamma)))
+            .filter(|(_, v)| *v > 0.0)
+            .collect();
+        viol.sort_by(|a, b| b.1.partial_cmp(&a.1).unwrap());
+        let worst = viol.first().map(|v| v.1).unwrap_or(0.0);
+        let rec = record(phase, active.len(), gamma, &o, worst);
+        progress(Progress::Solved(&rec));
+        solves.push(rec);
+        let new: Vec<usize> = viol
+            .iter()
+            .map(|v| v.0)
+            .filter(|i| !active.contains(i))
+            .take(opts.add_per_round)
+            .collect();
+        if viol.is_empty() {
+            return Ok(Feasibility::Feasible(o));
+        }
+        if new.is_empty() {
+            // only posed points fail their own eigenvalue check: the margin is lost in rounding
+            return Ok(Feasibility::Infeasible);
+        }
+        active.extend(new);
+    }
+    Err(SynthError::NotConverged {
+        rounds: opts.max_rounds,
+        worst: f64::NAN,
+    })
+}
+
+/// Brackets the subsystem's minimum gamma below the minimum-gamma solve's answer `gamma0`
+/// (feasible on every point, with its pair) and bisects to the relative width `gamma_tol`.
+/// Returns `(upper, pair at upper, lower)`.
+#[allow(clippy::too_many_arguments)]
+fn bisect_gamma(
+    phase: &'static str,
+    n: usize,
+    gamma0: f64,
+    pair0: SdpOutcome,
+    pts: &[PointLmis],
+    active: &mut Vec<usize>,
+    opts: &SynthOptions,
+    solves: &mut Vec<SolveRecord>,
+    progress: &mut dyn FnMut(Progress),
+) -> Result<(f64, SdpOutcome, f64), SynthError> {
+    let (mut hi, mut best) = (gamma0, pair0);
+    let mut step = 1e-3_f64.max(2.0 * opts.gamma_tol);
+    let mut lo = loop {
+        let g = hi * (1.0 - step);
+        match feasible_at(phase, n, g, pts, active, opts, solves, progress)? {
+            Feasibility::Infeasible => break g,
+            Feasibility::Feasible(o) => {
+                hi = g;
+                best = o;
+                step *= 2.0;
+                if step > 0.5 {
+                    return Err(SynthError::Solver {
+                        phase,
+                        status: format!("the minimum-gamma solve ended at {gamma0}, far above a feasible level {hi}"),
+                        iterations: 0,
+                    });
+                }
+            }
+        }
+    };
+    while hi - lo > opts.gamma_tol * hi {
+        let mid = 0.5 * (lo + hi);
+        match feasible_at(phase, n, mid, pts, active, opts, solves, progress)? {
+            Feasibility::Infeasible => lo = mid,
+            Feasibility::Feasible(o) => {
+                hi = mid;
+                best = o;
+            }
+        }
+    }
+    Ok((hi, best, lo))
+}
+
+/// The minimum gamma of the points `pts` with one constant pair: the minimum-gamma solve
+/// (active-set loop), then the bisection. Returns the bracket `(upper, lower)`.
+fn minimum(
+    (min_phase, bisect_phase): (&'static str, &'static str),
+    n: usize,
+    pts: &[PointLmis],
+    active: &mut Vec<usize>,
+    opts: &SynthOptions,
+    solves: &mut Vec<SolveRecord>,
+    progress: &mut dyn FnMut(Progress),
+) -> Result<(f64, f64), SynthError> {
+    let (eps, beta) = (opts.eps, opts.beta);
+    let min = active_set_phase(
+        min_phase,
+        n,
+        &|| Mode::MinGamma { eps, beta },
+        &|o| o.value,
+        pts,
+        active,
+        opts,
+        solves,
+        progress,
+    )?;
+    let gamma0 = min.value;
+    let (hi, _, lo) = bisect_gamma(
+        bisect_phase,
+        n,
+        gamma0,
+        min,
+        pts,
+        active,
+        opts,
+        solves,
+        progress,
+    )?;
+    Ok((hi, lo))
+}
+
+/// The minimum gamma of a set of frozen plants (same state, input and output sizes) with one
+/// constant Lyapunov pair, as [`synthesize`] finds it for a subsystem: the bracket
+/// `(upper, lower)`. For checks of the LMIs against other methods on plants no design file
+/// describes (e.g. a regularised variant of a subsystem plant).
+pub fn min_gamma_of_plants(
+    plants: &[GenPlant],
+    opts: &SynthOptions,
+) -> Result<(f64, f64), SynthError> {
+    let Some(first) = plants.first() else {
+        return Err(SynthError::Design("no plants".into()));
+    };
+    let pts: Vec<PointLmis> = plants
+        .iter()
+        .map(|g| PointLmis {
+            point: GridPoint {
+                d: f64::NAN,
+                theta_c: f64::NAN,
+            },
+            x: lmi::x_lmi(g),
+            y: lmi::y_lmi(g),
+        })
+        .collect();
+    let mut active: Vec<usize> = (0..pts.len()).collect();
+    let mut solves = Vec::new();
+    minimum(
+        ("min-gamma", "bisection"),
+        first.a.nrows(),
+        &pts,
+        &mut active,
+        opts,
+        &mut solves,
+        &mut |_| {},
+    )
+}
+
 /// The Lyapunov pair of one subsystem.
 #[derive(Debug, Clone)]
 pub struct SubsystemSolution {
     pub subsystem: Subsystem,
-    /// The subsystem's own minimum gamma.
+    /// The subsystem's own minimum gamma (upper end of its bisection bracket).
     pub gamma_opt: f64,
+    /// Lower end of the bracket.
+    pub gamma_lower: f64,
     pub r: DMatrix<f64>,
     pub s: DMatrix<f64>,
     /// Grid points whose LMIs were posed in the final solve (all others checked after it).
@@ -360,20 +602,13 @@ pub fn synthesize(
         if active.is_empty() {
             active.push(0);
         }
-        let eps = opts.eps;
-        let phase = match sub {
-            Subsystem::Centre => "min-gamma (centre)",
-            Subsystem::Shape => "min-gamma (shape)",
+        let phases = match sub {
+            Subsystem::Centre => ("min-gamma (centre)", "bisection (centre)"),
+            Subsystem::Shape => ("min-gamma (shape)", "bisection (shape)"),
         };
-        let n = sub.size() * 4;
-        let min = active_set_phase(
-            phase,
-            n,
-            &|| Mode::MinGamma {
-                eps,
-                beta: opts.beta,
-            },
-            &|o| o.value,
+        let (hi, lo) = minimum(
+            phases,
+            sub.size() * 4,
             &pts,
             &mut active,
             opts,
@@ -386,16 +621,17 @@ pub fn synthesize(
             },
             (e, _) => e,
         })?;
-        per_sub.push((sub, pts, active, min.value));
+        per_sub.push((sub, pts, active, hi, lo));
     }
     let gamma_opt = per_sub.iter().map(|p| p.3).fold(0.0, f64::max);
+    let gamma_opt_lower = per_sub.iter().map(|p| p.4).fold(0.0, f64::max);
     let gamma = opts.backoff * gamma_opt;
-    let beta = opts.beta;
+    let beta = opts.backoff_beta;
     let eps = opts.eps;
     let mut subs = Vec::new();
     let mut worst = f64::NEG_INFINITY;
     let mut cmin = f64::INFINITY;
-    for (sub, pts, mut active, g_sub) in per_sub {
+    for (sub, pts, mut active, g_sub, g_lower) in per_sub {
         let phase = match sub {
             Subsystem::Centre => "back-off (centre)",
             Subsystem::Shape => "back-off (shape)",
@@ -412,6 +648,15 @@ pub fn synthesize(
             &mut solves,
             progress,
         )?;
+        if back.value < 0.0 {
+            return Err(SynthError::Infeasible {
+                reason: format!(
+                    "the {phase} solve finds no pair with R, S <= {beta} I at gamma = {gamma:.6} \
+                     ({} x gamma_opt, margin t = {:.3e}): raise solver.backoff_beta or solver.backoff",
+                    opts.backoff, back.value
+                ),
+            });
+        }
         worst = worst.max(
             pts.iter()
                 .map(|p| violation(p, &back.r, &back.s, gamma))
@@ -421,6 +666,7 @@ pub fn synthesize(
         subs.push(SubsystemSolution {
             subsystem: sub,
             gamma_opt: g_sub,
+            gamma_lower: g_lower,
             r: back.r,
             s: back.s,
             active: active.iter().map(|&i| pts[i].point).collect(),
@@ -429,6 +675,7 @@ pub fn synthesize(
     }
     Ok(SynthResult {
         gamma_opt,
+        gamma_opt_lower,
         gamma,
         subs,
         solves,

@@ -122,8 +122,8 @@ fn synth_lpv(
         }
         Progress::Solved(r) => {
             say(format!(
-                "   {:<20} {:>3} points  {:<8} value {:>10.6}  {:>3} it  {:>6.2} s  res {:.1e}/{:.1e}  ({} vars, {} cones, {} rows)  worst off-set point {:+.2e}",
-                r.phase, r.active_points, format!("{:?}", r.status), r.value, r.stats.iterations, r.stats.solve_time, r.stats.r_prim, r.stats.r_dual, r.stats.n_vars, r.stats.n_cones, r.stats.n_rows, r.worst_violation
+                "   {:<20} {:>3} points  {:<8} gamma {:>10.6}  value {:>10.6} (dual {:>10.6})  {:>3} it  {:>6.2} s  res {:.1e}/{:.1e}  ({} vars, {} cones, {} rows)  worst off-set point {:+.2e}",
+                r.phase, r.active_points, format!("{:?}", r.status), r.gamma, r.value, r.dual_bound, r.stats.iterations, r.stats.solve_time, r.stats.r_prim, r.stats.r_dual, r.stats.n_vars, r.stats.n_cones, r.stats.n_rows, r.worst_violation
             ));
         }
     });
@@ -140,6 +140,9 @@ fn synth_lpv(
     let lpv = LpvData {
         model: model.clone(),
         gamma_opt: res.gamma_opt,
+        gamma_opt_lower: Some(res.gamma_opt_lower),
+        beta: Some(options.beta),
+        backoff_beta: Some(options.backoff_beta),
         gamma: res.gamma,
         backoff: options.backoff,
         pairs: res
@@ -231,7 +234,10 @@ fn synth_lpv(
         }
     };
     println!("   scheduled on           ({s1}, {s2})   ({covers})");
-    println!("   gamma_opt              {:.6}   (minimum over constant Lyapunov pairs with R, S <= {} I)", res.gamma_opt, options.beta);
+    println!(
+        "   gamma_opt              {:.6}   (minimum over constant Lyapunov pairs with R, S <= {:e} I; bisection bracket [{:.6}, {:.6}])",
+        res.gamma_opt, options.beta, res.gamma_opt_lower, res.gamma_opt
+    );
     for s in &res.subs {
         println!(
             "     {:<8} subsystem   {:.6}   ({} grid points, {} posed in the final solve)",
@@ -242,8 +248,8 @@ fn synth_lpv(
         );
     }
     println!(
-        "   gamma (controller)     {:.6}   (back-off {} x gamma_opt)",
-        res.gamma, options.backoff
+        "   gamma (controller)     {:.6}   (back-off {} x gamma_opt; pair centred with R, S <= {:e} I)",
+        res.gamma, options.backoff, options.backoff_beta
     );
     println!("   synthesis LMIs         worst eigenvalue over all {} grid points {:+.3e}; coupling min eig {:.3e}", grid.len(), res.worst_synthesis_eig, res.coupling_min_eig);
     println!(
