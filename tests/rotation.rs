@@ -226,7 +226,7 @@ fn any_heading_design_is_feasible_and_verified() {
     );
     assert!(
         r.gamma_opt > 1.0 && r.gamma_opt < 9.0,
-        "gamma_opt = {} (measured 3.86)",
+        "gamma_opt = {} (measured 3.789)",
         r.gamma_opt
     );
 }
