@@ -384,7 +384,7 @@ fn lmi_gamma_equals_the_riccati_optimum_where_it_is_attained() {
             beta,
             ..SynthOptions::default()
         };
-        let (upper, lower) = synth::min_gamma_of_plants(&[g.clone()], &opts).unwrap();
+        let (upper, lower) = synth::min_gamma_of_plants(std::slice::from_ref(&g), &opts).unwrap();
         let rel = (upper - gamma_ric) / gamma_ric;
         println!("R, S <= {beta:e} I: LMI bracket [{lower:.6}, {upper:.6}], Riccati {gamma_ric:.6}, relative {rel:.2e}");
         assert!(lower <= upper && upper - lower <= 1e-4 * upper * (1.0 + 1e-9));

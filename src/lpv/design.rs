@@ -215,7 +215,7 @@ pub fn parse(text: &str, source: &str) -> Result<Design, String> {
                 options.backoff_beta = x;
             }
             if let Some(x) = t.solver.gamma_tol {
-                if !(x >= 1e-6 && x <= 1e-2) {
+                if !(1e-6..=1e-2).contains(&x) {
                     return Err(format!(
                         "{source}: solver.gamma_tol = {x} must be in [1e-6, 1e-2] (relative bracket width)"
                     ));
