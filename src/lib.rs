@@ -25,3 +25,10 @@ pub mod plant;
 #[cfg(feature = "host")]
 pub mod ssp_export;
 pub mod text;
+
+/// The export point: every model the FMU runtime offers. The FMI layer ([`fmi`]) reads this
+/// list and names nothing else above it; a new model is one factory added here (in
+/// [`models::factories`]).
+pub fn exported_models() -> &'static [&'static dyn fmi::ModelFactory] {
+    models::factories()
+}

@@ -44,7 +44,7 @@ pub fn instantiate_model(
     resources: Option<&Path>,
     log: &Logger,
 ) -> Result<Box<dyn Model>, String> {
-    let factories = crate::models::factories();
+    let factories = crate::exported_models();
     for f in factories {
         if let Some(r) = f.try_instantiate(guid, resources, log) {
             return r;

@@ -9,6 +9,7 @@ pub mod controller;
 pub mod cpu;
 pub mod expm;
 pub mod grid;
+pub mod law;
 pub mod lmi;
 pub mod pi;
 pub mod plant;

@@ -211,6 +211,20 @@ impl SampledLpv {
         Ok(())
     }
 
+    /// Forgets the scheduled `rho`: the next [`Self::schedule`] evaluates `K(rho)` as a fresh
+    /// controller would (the evaluation is a function of `rho` alone, so the numbers are the
+    /// same), without rebuilding the controller from its artifact.
+    pub fn forget_schedule(&mut self) {
+        self.rho_k = None;
+        self.zoh_h = None;
+    }
+
+    /// The relative change of `rho` below which `K` is kept.
+    pub fn set_tolerance(&mut self, tolerance: f64) {
+        self.tolerance = tolerance;
+        self.forget_schedule();
+    }
+
     /// How many times `K(rho)` was evaluated and how many subsystem exponentials were computed.
     pub fn counts(&self) -> (u64, u64) {
         (self.evaluations, self.discretisations)

@@ -1,0 +1,373 @@
+//! The run-time control laws behind one seam, [`ControlLaw`]: what a controller FMU runs at
+//! every communication step, and nothing of FMI. A law measures (schedules on the design box
+//! and computes the error and the Jacobian once), gives the world-frame robot command for its
+//! state, and advances its state over a step with the error held. Each kind of controller is one
+//! implementation: [`LpvLaw`] (the gridded LPV controller, world or rotating frame: the frame is
+//! handled here and nowhere else) and [`PiControlLaw`] (the paper's cluster-space PI).
+//! [`law_for`] builds the one an artifact describes; a new controller type is one more
+//! implementation and one more artifact variant.
+
+use super::artifact::{Artifact, ControllerData, SchedulingBox};
+use super::pi::PiLaw;
+use super::plant::Frame;
+use super::rotating;
+use super::sampled::{SampledLpv, DEFAULT_RHO_TOLERANCE};
+use crate::cluster;
+use nalgebra::{Matrix6, Vector6};
+use std::f64::consts::PI;
+
+/// `J^-1` of the PI (and the heading-rate measurement) is evaluated at `d` floored to this (m):
+/// a collapsed formation must not make the measurement fail.
+pub const PI_D_MIN: f64 = 1e-3;
+
+/// Measurements outside the box by at most this fraction of the box's side are clamped
+/// without raising `out_of_design` (the paper's scenario starts on the box's corner, and
+/// transients dip micrometres below it).
+pub const DEFAULT_BOX_TOLERANCE: f64 = 1e-3;
+
+/// The scheduling values in use and whether the measurement was outside the box.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Schedule {
+    pub d: f64,
+    /// The second scheduling value: `theta_c` (world frame) or `omega` (rotating frame).
+    pub rho2: f64,
+    pub outside: bool,
+    /// The measured `(d, rho2)` before clamping (for the messages).
+    pub measured: (f64, f64),
+}
+
+/// The heading clamped into `[lo, hi]` (angles wrap), and how far outside it was.
+fn clamp_heading(theta: f64, lo: f64, hi: f64) -> (f64, f64) {
+    if hi - lo >= 2.0 * PI - 1e-12 {
+        return (theta, 0.0);
+    }
+    let x = (theta - lo).rem_euclid(2.0 * PI); // 0 .. 2pi from lo
+    let width = hi - lo;
+    if x <= width {
+        return (lo + x, 0.0);
+    }
+    let above = x - width; // past hi
+    let below = 2.0 * PI - x; // short of lo
+    if above <= below {
+        (hi, above)
+    } else {
+        (lo, below)
+    }
+}
+
+/// `d` clamped into the box, and whether it was further out than `tol` times the box's side
+/// (`d_min` for a box open above).
+fn schedule_d(b: &SchedulingBox, d: f64, tol: f64) -> (f64, bool) {
+    let dd = d.clamp(b.d_min, b.d_max);
+    let side = if b.d_max.is_finite() {
+        b.d_max - b.d_min
+    } else {
+        b.d_min
+    };
+    (dd, (dd - d).abs() > tol * side)
+}
+
+/// Clamps the measured `(d, theta_c)` into the box; `outside` when it was further out than
+/// `tol` times the box's side in either parameter.
+pub fn schedule(b: &SchedulingBox, d: f64, theta_c: f64, tol: f64) -> Schedule {
+    let (dd, d_out) = schedule_d(b, d, tol);
+    let (t, t_out) = clamp_heading(theta_c, b.theta_c_min, b.theta_c_max);
+    let t_side = (b.theta_c_max - b.theta_c_min).max(0.0);
+    Schedule {
+        d: dd,
+        rho2: t,
+        outside: d_out || t_out > tol * t_side,
+        measured: (d, theta_c),
+    }
+}
+
+/// [`schedule`] for a rotating-frame design: `(d, omega)`, both clamped into their intervals.
+pub fn schedule_rate(b: &SchedulingBox, d: f64, omega: f64, tol: f64) -> Schedule {
+    let (dd, d_out) = schedule_d(b, d, tol);
+    let w = omega.clamp(b.theta_c_min, b.theta_c_max);
+    let w_side = (b.theta_c_max - b.theta_c_min).max(0.0);
+    Schedule {
+        d: dd,
+        rho2: w,
+        outside: d_out || (w - omega).abs() > tol * w_side,
+        measured: (d, omega),
+    }
+}
+
+/// What a controller reads at a communication point (cluster order for `r` and `c`, robot
+/// order for `v`, the robot velocities, which only a rotating-frame law uses).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Inputs {
+    pub r: [f64; 6],
+    pub c: [f64; 6],
+    pub v: [f64; 6],
+}
+
+/// Everything the outputs and the step need from one set of inputs, computed once
+/// ([`ControlLaw::measure`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Measurement {
+    pub schedule: Schedule,
+    /// The wrapped cluster error `r - c`.
+    pub e: [f64; 6],
+    /// `J` at the heading in use (for the cluster-space command).
+    pub j: Matrix6<f64>,
+    /// The error the law's state equation takes (rotating frame: turned by `-theta_c`).
+    e_law: [f64; 6],
+    /// The measured heading.
+    theta_c: f64,
+    /// The PI's `J^-1`.
+    jinv: Option<Matrix6<f64>>,
+}
+
+/// How much work a law did (for the tests that count it).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct LawCounts {
+    /// Evaluations of the scheduled matrices (`K(rho)`).
+    pub evaluations: u64,
+    /// Discretisations over a step (matrix exponentials per subsystem).
+    pub discretisations: u64,
+}
+
+/// One run-time control law. Errors are one-line messages naming the value and the reason.
+pub trait ControlLaw: Send {
+    /// `(d, theta_c)` or `(d, omega)`: the second scheduling value's name and unit.
+    fn second_scheduling_value(&self) -> (&'static str, &'static str);
+    /// The box the guarantee covers.
+    fn scheduling_box(&self) -> &SchedulingBox;
+    /// Checks nothing about finiteness (the caller has): schedules on the design box with
+    /// tolerance `box_tolerance` (re-evaluating the law's matrices if `rho` moved), computes
+    /// the error and the Jacobian.
+    fn measure(&mut self, inputs: &Inputs, box_tolerance: f64) -> Result<Measurement, String>;
+    /// The world-frame robot command of the current state for that measurement.
+    fn command(&self, m: &Measurement) -> [f64; 6];
+    /// Advances the state over `h` with the measurement's error held. On `Err` the state is
+    /// unchanged.
+    fn step(&mut self, m: &Measurement, h: f64) -> Result<(), String>;
+    /// Takes back the last [`Self::step`].
+    fn undo_step(&mut self);
+    fn state(&self) -> Vec<f64>;
+    /// Sets the state and forgets the scheduled matrices (the next measurement re-evaluates
+    /// them, as a fresh law would): the FMU-state restore swaps the state, not the law.
+    fn set_state(&mut self, x: &[f64]) -> Result<(), String>;
+    /// The relative change of `rho` below which the matrices are kept (LPV only).
+    fn set_rho_tolerance(&mut self, _tolerance: f64) {}
+    fn counts(&self) -> LawCounts {
+        LawCounts::default()
+    }
+    fn clone_law(&self) -> Box<dyn ControlLaw>;
+}
+
+/// The law an artifact describes.
+pub fn law_for(artifact: &Artifact) -> Result<Box<dyn ControlLaw>, String> {
+    Ok(match &artifact.controller {
+        ControllerData::Lpv(l) => Box::new(LpvLaw {
+            k: SampledLpv::new(l.controller()?, DEFAULT_RHO_TOLERANCE),
+            sbox: l.scheduling_box,
+            rotating: l.model.frame == Frame::Rotating,
+        }),
+        ControllerData::Pi(p) => Box::new(PiControlLaw {
+            pi: PiLaw::new(p.kp, p.ki),
+            sbox: PI_BOX,
+            old_q: None,
+        }),
+    })
+}
+
+/// The PI's "box": any heading, `d >= PI_D_MIN`.
+pub const PI_BOX: SchedulingBox = SchedulingBox {
+    d_min: PI_D_MIN,
+    d_max: f64::INFINITY,
+    theta_c_min: -PI,
+    theta_c_max: PI,
+};
+
+/// The gridded LPV controller sampled with exact ZOH steps ([`SampledLpv`]); in a rotating
+/// frame it schedules on the measured heading rate and turns the error by `-theta_c` in and
+/// the command by `+theta_c` out.
+#[derive(Debug, Clone)]
+pub struct LpvLaw {
+    k: SampledLpv,
+    sbox: SchedulingBox,
+    rotating: bool,
+}
+
+impl LpvLaw {
+    pub fn sampled(&self) -> &SampledLpv {
+        &self.k
+    }
+}
+
+impl ControlLaw for LpvLaw {
+    fn second_scheduling_value(&self) -> (&'static str, &'static str) {
+        if self.rotating {
+            ("omega", "rad/s")
+        } else {
+            ("theta_c", "rad")
+        }
+    }
+
+    fn scheduling_box(&self) -> &SchedulingBox {
+        &self.sbox
+    }
+
+    fn measure(&mut self, inp: &Inputs, box_tolerance: f64) -> Result<Measurement, String> {
+        let (d, theta_c) = (inp.c[cluster::idx::D], inp.c[cluster::idx::THETA_C]);
+        let schedule = if self.rotating {
+            let w = rotating::heading_rate(d.max(PI_D_MIN), theta_c, &inp.v)
+                .map_err(|e| format!("the heading rate cannot be measured: {e}"))?;
+            schedule_rate(&self.sbox, d, w, box_tolerance)
+        } else {
+            schedule(&self.sbox, d, theta_c, box_tolerance)
+        };
+        self.k
+            .schedule(schedule.d, schedule.rho2)
+            .map_err(|e| e.to_string())?;
+        let e = cluster::cluster_error(&inp.r, &inp.c);
+        // the Jacobian at the heading the law uses: measured (rotating) or scheduled (world)
+        let j_theta = if self.rotating {
+            theta_c
+        } else {
+            schedule.rho2
+        };
+        let j = cluster::jacobian_at(schedule.d, j_theta).map_err(|e| e.to_string())?;
+        Ok(Measurement {
+            schedule,
+            e,
+            j,
+            e_law: if self.rotating {
+                rotating::error_to_rotating(&e, theta_c)
+            } else {
+                e
+            },
+            theta_c,
+            jinv: None,
+        })
+    }
+
+    fn command(&self, m: &Measurement) -> [f64; 6] {
+        let mut v_cmd = [0.0; 6];
+        self.k.output(&mut v_cmd);
+        if self.rotating {
+            v_cmd = rotating::command_to_world(&v_cmd, m.theta_c);
+        }
+        v_cmd
+    }
+
+    fn step(&mut self, m: &Measurement, h: f64) -> Result<(), String> {
+        self.k.step(&m.e_law, h).map_err(|e| e.to_string())
+    }
+
+    fn undo_step(&mut self) {
+        self.k.undo_step();
+    }
+
+    fn state(&self) -> Vec<f64> {
+        self.k.state()
+    }
+
+    fn set_state(&mut self, x: &[f64]) -> Result<(), String> {
+        self.k.set_state(x)?;
+        self.k.forget_schedule();
+        Ok(())
+    }
+
+    fn set_rho_tolerance(&mut self, tolerance: f64) {
+        self.k.set_tolerance(tolerance);
+    }
+
+    fn counts(&self) -> LawCounts {
+        let (evaluations, discretisations) = self.k.counts();
+        LawCounts {
+            evaluations,
+            discretisations,
+        }
+    }
+
+    fn clone_law(&self) -> Box<dyn ControlLaw> {
+        Box::new(self.clone())
+    }
+}
+
+/// The paper's cluster-space PI: `v_cluster = Kp e + Ki q`, `q' = e`, `v_cmd = J^-1 v_cluster`
+/// with `J^-1` at the measured pose (`d` floored to [`PI_D_MIN`]).
+#[derive(Debug, Clone)]
+pub struct PiControlLaw {
+    pi: PiLaw,
+    sbox: SchedulingBox,
+    /// The integrator state before the last step (for [`ControlLaw::undo_step`]).
+    old_q: Option<[f64; 6]>,
+}
+
+impl ControlLaw for PiControlLaw {
+    fn second_scheduling_value(&self) -> (&'static str, &'static str) {
+        ("theta_c", "rad")
+    }
+
+    fn scheduling_box(&self) -> &SchedulingBox {
+        &self.sbox
+    }
+
+    fn measure(&mut self, inp: &Inputs, box_tolerance: f64) -> Result<Measurement, String> {
+        let (d, theta_c) = (inp.c[cluster::idx::D], inp.c[cluster::idx::THETA_C]);
+        let schedule = schedule(&self.sbox, d, theta_c, box_tolerance);
+        let e = cluster::cluster_error(&inp.r, &inp.c);
+        let jinv =
+            cluster::jacobian_inverse_at(schedule.d, schedule.rho2).map_err(|e| e.to_string())?;
+        let j = cluster::jacobian_at(schedule.d, schedule.rho2).map_err(|e| e.to_string())?;
+        Ok(Measurement {
+            schedule,
+            e,
+            j,
+            e_law: e,
+            theta_c,
+            jinv: Some(jinv),
+        })
+    }
+
+    fn command(&self, m: &Measurement) -> [f64; 6] {
+        let vc = self.pi.v_cluster(&m.e);
+        let jinv = m.jinv.as_ref().expect("the PI's measurement holds J^-1");
+        let v = jinv * Vector6::from_row_slice(&vc);
+        let mut v_cmd = [0.0; 6];
+        v_cmd.copy_from_slice(v.as_slice());
+        v_cmd
+    }
+
+    fn step(&mut self, m: &Measurement, h: f64) -> Result<(), String> {
+        let old = self.pi.q;
+        self.pi.step(&m.e_law, h);
+        if let Some(v) = self.pi.q.iter().copied().find(|v| !v.is_finite()) {
+            self.pi.q = old;
+            return Err(format!("the integrator state {v} left the finite range"));
+        }
+        self.old_q = Some(old);
+        Ok(())
+    }
+
+    fn undo_step(&mut self) {
+        if let Some(q) = self.old_q.take() {
+            self.pi.q = q;
+        }
+    }
+
+    fn state(&self) -> Vec<f64> {
+        self.pi.q.to_vec()
+    }
+
+    fn set_state(&mut self, x: &[f64]) -> Result<(), String> {
+        if x.len() != 6 {
+            return Err(format!("PI state has 6 values, got {}", x.len()));
+        }
+        if let Some(v) = x.iter().find(|v| !v.is_finite()) {
+            return Err(format!("{v} is not finite"));
+        }
+        self.pi.q.copy_from_slice(x);
+        self.old_q = None;
+        Ok(())
+    }
+
+    fn clone_law(&self) -> Box<dyn ControlLaw> {
+        Box::new(self.clone())
+    }
+}

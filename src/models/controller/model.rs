@@ -1,0 +1,259 @@
+//! The controller FMU's model: the FMI bridge around one run-time control law.
+
+use super::*;
+
+/// The controller FMU's model: the variables and the policy (strict scheduling, warnings,
+/// `out_of_design`) around one run-time [`ControlLaw`], built once per instance.
+pub struct ControllerModel {
+    spec: Arc<ControllerSpec>,
+    values: Values,
+    law: Box<dyn ControlLaw>,
+    /// The measurement of the current inputs, if it is still valid: taken when the instance
+    /// refreshes the outputs (a get after a set) and reused by the step that follows, so each
+    /// communication step measures once ([`Self::counts`]).
+    measurement: Option<Measurement>,
+    measurements: u64,
+    /// The previous step's measurement was outside the box (one warning per excursion).
+    outside: bool,
+}
+
+impl Clone for ControllerModel {
+    fn clone(&self) -> Self {
+        ControllerModel {
+            spec: self.spec.clone(),
+            values: self.values.clone(),
+            law: self.law.clone_law(),
+            measurement: self.measurement,
+            measurements: self.measurements,
+            outside: self.outside,
+        }
+    }
+}
+
+/// How much work a controller instance did: measurements of its inputs, and the law's
+/// evaluations of its matrices and discretisations.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct Counts {
+    pub measurements: u64,
+    pub law: LawCounts,
+}
+
+impl ControllerModel {
+    pub fn new(spec: Arc<ControllerSpec>) -> Result<Self, String> {
+        let law = law::law_for(&spec.artifact)?;
+        Ok(ControllerModel {
+            values: spec.info.variables.start_values(),
+            spec,
+            law,
+            measurement: None,
+            measurements: 0,
+            outside: false,
+        })
+    }
+
+    pub fn counts(&self) -> Counts {
+        Counts {
+            measurements: self.measurements,
+            law: self.law.counts(),
+        }
+    }
+
+    /// The measured robot velocities (rotating frame; zeros otherwise).
+    fn velocities(&self) -> Result<[f64; 6], String> {
+        let mut v = [0.0; 6];
+        if let Some(idx) = &self.spec.vrs.v {
+            for k in 0..6 {
+                v[k] = self.values.real[idx[k]];
+                if !v[k].is_finite() {
+                    return Err(format!("input v.{} = {} is not finite", ROBOT[k].0, v[k]));
+                }
+            }
+        }
+        Ok(v)
+    }
+
+    fn inputs(&self) -> Result<Inputs, String> {
+        let v = &self.spec.vrs;
+        let mut r = [0.0; 6];
+        let mut c = [0.0; 6];
+        for k in 0..6 {
+            r[k] = self.values.real[v.c_ref[k]];
+            c[k] = self.values.real[v.c[k]];
+        }
+        for (k, (n, ..)) in CLUSTER.iter().enumerate() {
+            if !r[k].is_finite() {
+                return Err(format!("input c_ref.{n} = {} is not finite", r[k]));
+            }
+            if !c[k].is_finite() {
+                return Err(format!("input c.{n} = {} is not finite", c[k]));
+            }
+        }
+        Ok(Inputs {
+            r,
+            c,
+            v: self.velocities()?,
+        })
+    }
+
+    /// Reads and checks the inputs and lets the law measure (it re-evaluates its matrices if
+    /// `rho` moved).
+    fn measure(&mut self) -> Result<Measurement, String> {
+        let inputs = self.inputs()?;
+        let tol = self.values.real[self.spec.vrs.box_tolerance];
+        self.measurements += 1;
+        self.law.measure(&inputs, tol)
+    }
+
+    /// Writes every output from a measurement and the law's current state.
+    fn write_outputs(&mut self, m: &Measurement) -> Result<(), String> {
+        let v_cmd = self.law.command(m);
+        let vcl = m.j * nalgebra::Vector6::from_row_slice(&v_cmd);
+        if !(v_cmd.iter().all(|x| x.is_finite()) && vcl.iter().all(|x| x.is_finite())) {
+            return Err("the controller output is not finite".into());
+        }
+        let vrs = &self.spec.vrs;
+        let x = &mut self.values.real;
+        for k in 0..6 {
+            x[vrs.v_cmd[k]] = v_cmd[k];
+            x[vrs.v_cmd_cluster[k]] = vcl[k];
+            x[vrs.e[k]] = m.e[k];
+        }
+        x[vrs.rho_d] = m.schedule.d;
+        x[vrs.rho_second] = m.schedule.rho2;
+        self.values.boolean[vrs.out_of_design] = m.schedule.outside;
+        Ok(())
+    }
+
+    /// Measures the current inputs, writes every output and keeps the measurement.
+    fn evaluate(&mut self) -> Result<Measurement, String> {
+        self.measurement = None;
+        let m = self.measure()?;
+        self.write_outputs(&m)?;
+        self.measurement = Some(m);
+        Ok(m)
+    }
+
+    fn strict(&self) -> bool {
+        self.values.boolean[self.spec.vrs.strict]
+    }
+
+    fn outside_message(&self, s: &Schedule) -> String {
+        let b = self.law.scheduling_box();
+        let (name, unit) = self.law.second_scheduling_value();
+        let (c_d, rho2) = s.measured;
+        format!(
+            "measured rho = (d = {c_d:.6} m, {name} = {rho2:.6} {unit}) is outside the box the design's guarantee covers (d in [{}, {}] m, {name} in [{:.4}, {:.4}] {unit})",
+            b.d_min, b.d_max, b.theta_c_min, b.theta_c_max
+        )
+    }
+}
+
+impl Model for ControllerModel {
+    fn info(&self) -> &ModelInfo {
+        &self.spec.info
+    }
+    fn values(&self) -> &Values {
+        &self.values
+    }
+    fn values_mut(&mut self) -> &mut Values {
+        // the instance sets a variable: the measurement no longer matches the inputs
+        self.measurement = None;
+        &mut self.values
+    }
+
+    fn initialize(&mut self, _start_time: f64, log: &Logger) -> Result<(), String> {
+        let vrs = &self.spec.vrs;
+        let x0: Vec<f64> = vrs.x0.iter().map(|&k| self.values.real[k]).collect();
+        if let Some(k) = vrs.tolerance {
+            let tol = self.values.real[k];
+            if !(0.0..=0.1).contains(&tol) {
+                return Err(format!(
+                    "parameter rho_tolerance = {tol} must be in [0, 0.1]"
+                ));
+            }
+            self.law.set_rho_tolerance(tol);
+        }
+        self.law
+            .set_state(&x0)
+            .map_err(|e| format!("parameters x0: {e}"))?;
+        let bt = self.values.real[vrs.box_tolerance];
+        if !(0.0..=1.0).contains(&bt) {
+            return Err(format!("parameter box_tolerance = {bt} must be in [0, 1]"));
+        }
+        self.outside = false;
+        let s = self.evaluate()?.schedule;
+        if s.outside {
+            let msg = self.outside_message(&s);
+            if self.strict() {
+                return Err(format!("{msg} (strict_scheduling)"));
+            }
+            log.warning(&format!(
+                "at initialisation: {msg}; clamped to (d = {}, {} = {})",
+                s.d,
+                self.law.second_scheduling_value().0,
+                s.rho2
+            ));
+            self.outside = true;
+        }
+        Ok(())
+    }
+
+    fn update_outputs(&mut self, _log: &Logger) -> Result<(), String> {
+        self.evaluate().map(|_| ())
+    }
+
+    fn do_step(&mut self, t: f64, h: f64, log: &Logger) -> Result<Status, String> {
+        // The instance refreshes the outputs of new inputs before the step, so the kept
+        // measurement is that of the current inputs; measured here only if none is kept (after
+        // an FMU-state restore). Nothing below changes the state until the step is known good.
+        let m = match self.measurement {
+            Some(m) => m,
+            None => self.evaluate()?,
+        };
+        let s = m.schedule;
+        let mut status = Status::Ok;
+        if s.outside {
+            let msg = self.outside_message(&s);
+            if self.strict() {
+                return Err(format!("{msg} (strict_scheduling)"));
+            }
+            if !self.outside {
+                log.warning(&format!("t = {t:.6}: {msg}; scheduling clamped to (d = {:.6}, {} = {:.6}) until it returns", s.d, self.law.second_scheduling_value().0, s.rho2));
+                status = Status::Warning;
+            }
+        }
+        self.law.step(&m, h)?;
+        // Outputs at t + h, with the inputs still those of the step (the importer's next
+        // set refreshes them): only the state moved, so the measurement is reused.
+        if let Err(err) = self.write_outputs(&m) {
+            self.law.undo_step();
+            let _ = self.write_outputs(&m);
+            return Err(err);
+        }
+        let was_outside = self.outside;
+        self.outside = s.outside;
+        if s.outside && !was_outside {
+            return Ok(Status::Warning);
+        }
+        Ok(status)
+    }
+
+    fn internal_state(&self) -> Vec<f64> {
+        let mut s = self.law.state();
+        s.push(if self.outside { 1.0 } else { 0.0 });
+        s
+    }
+
+    fn set_internal_state(&mut self, s: &[f64]) -> Result<(), String> {
+        let (flag, x) = s.split_last().ok_or("empty controller state")?;
+        // the state is swapped, not the law; its matrices are re-evaluated at the next call
+        self.law.set_state(x)?;
+        self.measurement = None;
+        self.outside = *flag != 0.0;
+        Ok(())
+    }
+
+    fn clone_box(&self) -> Box<dyn Model> {
+        Box::new(self.clone())
+    }
+}
