@@ -216,7 +216,9 @@ fn missing_corrupt_and_mismatched_artifacts_fail_instantiation_with_a_reason() {
     let e = attempt().expect("truncated artifact refused");
     assert!(e.contains("not valid JSON"), "{e}");
 
-    std::fs::write(&res, good.replace("\"version\": 1", "\"version\": 7")).unwrap();
+    let current = format!("\"version\": {}", cluster_lpv::lpv::artifact::VERSION);
+    assert!(good.contains(&current));
+    std::fs::write(&res, good.replace(&current, "\"version\": 7")).unwrap();
     let e = attempt().expect("wrong version refused");
     assert!(e.contains("version 7"), "{e}");
 

@@ -251,7 +251,7 @@ fn one_point_lpv_gamma_equals_the_riccati_lti_optimum() {
     };
     let grid = Grid {
         d: vec![d],
-        theta_c: vec![th],
+        rho2: vec![th],
     };
     let r = synth::synthesize(&model, &grid, &opts, &mut |_| {}).unwrap();
     let lmi = r

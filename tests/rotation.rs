@@ -121,7 +121,7 @@ fn rotating_design_files_parse_and_old_artifacts_stay_world_frame() {
         panic!()
     };
     assert_eq!(model.frame, Frame::Rotating);
-    assert_eq!(grid.theta_c, vec![-3.0, 3.0]);
+    assert_eq!(grid.rho2, vec![-3.0, 3.0]);
     let both = text.replace(
         "omega_max = 3.0\n",
         "omega_max = 3.0\ntheta_c_deg = [0.0, 15.0, 90.0]\n",
@@ -242,7 +242,7 @@ fn any_heading_presets_verify_in_the_world_frame_at_72_headings() {
     for name in ["lpv1-any-heading", "lpv2-any-heading"] {
         let l = common::lpv_artifact(name);
         let mut k = l.controller().unwrap();
-        let (w0, w1) = (l.scheduling_box.theta_c_min, l.scheduling_box.theta_c_max);
+        let (w0, w1) = (l.scheduling_box.rho2_min, l.scheduling_box.rho2_max);
         assert_eq!((w0, w1), (-5.0, 5.0), "{name}: omega_max");
         // d: the box ends and three values between design points
         let ds = [1.0, 1.37, 2.9, 6.1, 10.0];

@@ -107,7 +107,7 @@ fn subsystem_decomposition_is_exact() {
 fn regularity_conditions_hold() {
     let (m, g, _) = lpv("lpv1.toml");
     for p in g.points() {
-        let r = m.regularity(p.d, p.theta_c).unwrap();
+        let r = m.regularity(p.d, p.rho2).unwrap();
         assert!(r.ok(), "{r:?}");
     }
 }
@@ -137,12 +137,12 @@ fn antipodal_pair_alone_is_infeasible_but_a_window_is_not_flagged() {
     let (m, _, _) = lpv("lpv1.toml");
     let pair = Grid {
         d: vec![2.0],
-        theta_c: vec![0.3, 0.3 + std::f64::consts::PI],
+        rho2: vec![0.3, 0.3 + std::f64::consts::PI],
     };
     assert!(synth::antipodal_certificate(&m, &pair).is_some());
     let window = Grid {
         d: vec![2.0],
-        theta_c: vec![0.0, 1.0, 2.0],
+        rho2: vec![0.0, 1.0, 2.0],
     };
     assert!(synth::antipodal_certificate(&m, &window).is_none());
 }
@@ -168,7 +168,7 @@ fn lpv1_holds_eq27_on_and_off_the_grid() {
         .filter(|p| {
             !design
                 .iter()
-                .any(|q| (q.d - p.d).abs() < 1e-12 && (q.theta_c - p.theta_c).abs() < 1e-12)
+                .any(|q| (q.d - p.d).abs() < 1e-12 && (q.rho2 - p.rho2).abs() < 1e-12)
         })
         .count();
     assert!(novel > 400, "{novel}");
@@ -264,7 +264,9 @@ fn artifact_round_trip_and_rejections() {
     let mut km = ControllerMatrices::zeros();
     k.evaluate(3.0, 0.5, &mut km).unwrap();
     // rejections: version, format, dimensions, non-finite, garbage
-    let bad_version = text.replace("\"version\": 1", "\"version\": 99");
+    let current = format!("\"version\": {}", cluster_lpv::lpv::artifact::VERSION);
+    assert!(text.contains(&current));
+    let bad_version = text.replace(&current, "\"version\": 99");
     assert!(Artifact::from_json(&bad_version)
         .unwrap_err()
         .contains("version 99"));

@@ -97,7 +97,11 @@ class Lpv:
         self.w1, self.w2 = c["model"]["w1"], c["model"]["w2"]
         self.gamma = c["gamma"]
         self.scaling = np.array(c["state_scaling"], dtype=float)
-        self.box = c["scheduling_box"]
+        self.box = dict(c["scheduling_box"])
+        # version 1 artifacts named the second scheduling value's bounds theta_c_min/max
+        for new, old in (("rho2_min", "theta_c_min"), ("rho2_max", "theta_c_max")):
+            if new not in self.box:
+                self.box[new] = self.box[old]
         self.rotating = c["model"].get("frame", "world") == "rotating"
         self.parts = []
         for p in c["pairs"]:
@@ -112,8 +116,8 @@ class Lpv:
         dd = min(max(d, b["d_min"]), b["d_max"])
         if self.rotating:
             omega = float(jacobian(max(d, PI_D_MIN), thc)[2] @ np.asarray(v, dtype=float))
-            return dd, min(max(omega, b["theta_c_min"]), b["theta_c_max"])
-        return dd, clamp_heading(thc, b["theta_c_min"], b["theta_c_max"])
+            return dd, min(max(omega, b["rho2_min"]), b["rho2_max"])
+        return dd, clamp_heading(thc, b["rho2_min"], b["rho2_max"])
 
     def subsystem_plant(self, ch: list[int], d: float, thc: float):
         """The subsystem's augmented plant at (d, theta_c), or at (d, omega) if rotating."""

@@ -126,7 +126,7 @@ def test_any_heading_frozen_loops_meet_gamma_at_every_heading_and_steady_turn(na
     art = controller.load_artifact(artifact_path(name))
     ctl = controller.make(art)
     gamma = art["controller"]["gamma"]
-    wmax = art["controller"]["scheduling_box"]["theta_c_max"]
+    wmax = art["controller"]["scheduling_box"]["rho2_max"]
     norms = []
     for d in (1.0, 3.3, 10.0):
         for thc in np.radians([-135.0, -90.0, 0.0, 45.0, 180.0]):

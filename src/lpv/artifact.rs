@@ -8,17 +8,23 @@ use nalgebra::DMatrix;
 use serde::{Deserialize, Serialize};
 
 pub const FORMAT: &str = "cluster-lpv-controller";
-pub const VERSION: u32 = 1;
+pub const VERSION: u32 = 2;
+/// The oldest version this build reads: version 1 named the second scheduling value
+/// `theta_c` in `grid` and `scheduling_box` whatever the frame.
+pub const OLDEST_VERSION: u32 = 1;
 
-/// The box of scheduling values the guarantee covers. For a rotating-frame design
-/// ([`super::plant::Frame::Rotating`]) the second coordinate is the heading RATE `omega` (rad/s),
-/// kept in the `theta_c_*` fields for format stability, and every heading is covered.
+/// The box of scheduling values the guarantee covers: `d` and the second scheduling value
+/// `rho2` ([`super::grid`]: the heading `theta_c` of a world-frame design, the heading RATE
+/// `omega` of a rotating-frame one, which covers every heading). Version 1 artifacts named its
+/// bounds `theta_c_min/max` whatever the frame; they are still read.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct SchedulingBox {
     pub d_min: f64,
     pub d_max: f64,
-    pub theta_c_min: f64,
-    pub theta_c_max: f64,
+    #[serde(alias = "theta_c_min")]
+    pub rho2_min: f64,
+    #[serde(alias = "theta_c_max")]
+    pub rho2_max: f64,
 }
 
 /// One subsystem's Lyapunov pair, row-major.
@@ -133,9 +139,9 @@ impl Artifact {
             ));
         }
         let version = v.get("version").and_then(|f| f.as_u64()).unwrap_or(0);
-        if version != VERSION as u64 {
+        if !(OLDEST_VERSION as u64..=VERSION as u64).contains(&version) {
             return Err(format!(
-                "controller artifact version {version}; this build reads version {VERSION}"
+                "controller artifact version {version}; this build reads versions {OLDEST_VERSION} to {VERSION}"
             ));
         }
         let a: Artifact =
@@ -181,7 +187,7 @@ impl Artifact {
                     return Err(format!("gamma = {} must be finite and > 0", l.gamma));
                 }
                 let b = &l.scheduling_box;
-                if !(b.d_min > 0.0 && b.d_max >= b.d_min && b.theta_c_max >= b.theta_c_min) {
+                if !(b.d_min > 0.0 && b.d_max >= b.d_min && b.rho2_max >= b.rho2_min) {
                     return Err("scheduling box is empty or has d_min <= 0".into());
                 }
                 l.controller().map_err(|e| {

@@ -172,7 +172,7 @@ pub fn parse(text: &str, source: &str) -> Result<Design, String> {
             };
             let grid = Grid {
                 d: logspace(a, b, n),
-                theta_c: second,
+                rho2: second,
             };
             let model = DesignModel {
                 k: p.k,

@@ -1,4 +1,6 @@
-//! Parameter grids over `rho = (d, theta_c)` (section II.B).
+//! Parameter grids over `rho = (d, rho2)` (section II.B). `rho2`, the second scheduling value, is
+//! the heading `theta_c` (rad) of a world-frame design and the heading rate `omega` (rad/s) of a
+//! rotating-frame one: one name in the code and in the artifact (older artifacts say `theta_c`).
 
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
@@ -7,14 +9,16 @@ use std::f64::consts::PI;
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct GridPoint {
     pub d: f64,
-    pub theta_c: f64,
+    #[serde(alias = "theta_c")]
+    pub rho2: f64,
 }
 
-/// The Cartesian product of a `d` set and a `theta_c` set.
+/// The Cartesian product of a `d` set and a `rho2` set.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Grid {
     pub d: Vec<f64>,
-    pub theta_c: Vec<f64>,
+    #[serde(alias = "theta_c")]
+    pub rho2: Vec<f64>,
 }
 
 /// `logspace(a, b, n)` as in MATLAB: `10^linspace(a, b, n)`.
@@ -35,17 +39,17 @@ pub fn colon(from: f64, step: f64, to: f64) -> Vec<f64> {
 
 impl Grid {
     pub fn points(&self) -> Vec<GridPoint> {
-        let mut p = Vec::with_capacity(self.d.len() * self.theta_c.len());
+        let mut p = Vec::with_capacity(self.d.len() * self.rho2.len());
         for &d in &self.d {
-            for &t in &self.theta_c {
-                p.push(GridPoint { d, theta_c: t });
+            for &t in &self.rho2 {
+                p.push(GridPoint { d, rho2: t });
             }
         }
         p
     }
 
     pub fn len(&self) -> usize {
-        self.d.len() * self.theta_c.len()
+        self.d.len() * self.rho2.len()
     }
 
     pub fn is_empty(&self) -> bool {
@@ -59,13 +63,10 @@ impl Grid {
         )
     }
 
-    pub fn theta_range(&self) -> (f64, f64) {
+    pub fn rho2_range(&self) -> (f64, f64) {
         (
-            self.theta_c.iter().cloned().fold(f64::INFINITY, f64::min),
-            self.theta_c
-                .iter()
-                .cloned()
-                .fold(f64::NEG_INFINITY, f64::max),
+            self.rho2.iter().cloned().fold(f64::INFINITY, f64::min),
+            self.rho2.iter().cloned().fold(f64::NEG_INFINITY, f64::max),
         )
     }
 
@@ -73,9 +74,9 @@ impl Grid {
     /// logarithmically and `theta_c` linearly; it contains points between the design points.
     pub fn denser(&self, k: usize) -> Grid {
         let (d0, d1) = self.d_range();
-        let (t0, t1) = self.theta_range();
+        let (t0, t1) = self.rho2_range();
         let nd = k * (self.d.len().max(2) - 1) + 1;
-        let nt = k * (self.theta_c.len().max(2) - 1) + 1;
+        let nt = k * (self.rho2.len().max(2) - 1) + 1;
         let d = logspace(d0.log10(), d1.log10(), nd);
         let theta_c = if nt == 1 || t0 == t1 {
             vec![t0]
@@ -84,14 +85,14 @@ impl Grid {
                 .map(|i| t0 + (t1 - t0) * i as f64 / (nt - 1) as f64)
                 .collect()
         };
-        Grid { d, theta_c }
+        Grid { d, rho2: theta_c }
     }
 
     /// Pairs of grid headings that are antipodal (`theta_b = theta_a + pi` modulo `2 pi`).
     pub fn antipodal_pairs(&self) -> Vec<(f64, f64)> {
         let mut pairs = Vec::new();
-        for (i, &a) in self.theta_c.iter().enumerate() {
-            for &b in &self.theta_c[i + 1..] {
+        for (i, &a) in self.rho2.iter().enumerate() {
+            for &b in &self.rho2[i + 1..] {
                 let diff = crate::cluster::wrap_angle(b - a).abs();
                 if (diff - PI).abs() < 1e-9 {
                     pairs.push((a, b));

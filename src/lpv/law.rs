@@ -71,8 +71,8 @@ fn schedule_d(b: &SchedulingBox, d: f64, tol: f64) -> (f64, bool) {
 /// `tol` times the box's side in either parameter.
 pub fn schedule(b: &SchedulingBox, d: f64, theta_c: f64, tol: f64) -> Schedule {
     let (dd, d_out) = schedule_d(b, d, tol);
-    let (t, t_out) = clamp_heading(theta_c, b.theta_c_min, b.theta_c_max);
-    let t_side = (b.theta_c_max - b.theta_c_min).max(0.0);
+    let (t, t_out) = clamp_heading(theta_c, b.rho2_min, b.rho2_max);
+    let t_side = (b.rho2_max - b.rho2_min).max(0.0);
     Schedule {
         d: dd,
         rho2: t,
@@ -84,8 +84,8 @@ pub fn schedule(b: &SchedulingBox, d: f64, theta_c: f64, tol: f64) -> Schedule {
 /// [`schedule`] for a rotating-frame design: `(d, omega)`, both clamped into their intervals.
 pub fn schedule_rate(b: &SchedulingBox, d: f64, omega: f64, tol: f64) -> Schedule {
     let (dd, d_out) = schedule_d(b, d, tol);
-    let w = omega.clamp(b.theta_c_min, b.theta_c_max);
-    let w_side = (b.theta_c_max - b.theta_c_min).max(0.0);
+    let w = omega.clamp(b.rho2_min, b.rho2_max);
+    let w_side = (b.rho2_max - b.rho2_min).max(0.0);
     Schedule {
         d: dd,
         rho2: w,
@@ -178,8 +178,8 @@ pub fn law_for(artifact: &Artifact) -> Result<Box<dyn ControlLaw>, String> {
 pub const PI_BOX: SchedulingBox = SchedulingBox {
     d_min: PI_D_MIN,
     d_max: f64::INFINITY,
-    theta_c_min: -PI,
-    theta_c_max: PI,
+    rho2_min: -PI,
+    rho2_max: PI,
 };
 
 /// The gridded LPV controller sampled with exact ZOH steps ([`SampledLpv`]); in a rotating

@@ -186,8 +186,8 @@ pub fn antipodal_certificate(
                 continue;
             }
             let (Ok(gp), Ok(gq)) = (
-                model.subsystem_plant(Subsystem::Shape, p.d, p.theta_c),
-                model.subsystem_plant(Subsystem::Shape, q.d, q.theta_c),
+                model.subsystem_plant(Subsystem::Shape, p.d, p.rho2),
+                model.subsystem_plant(Subsystem::Shape, q.d, q.rho2),
             ) else {
                 continue;
             };
@@ -223,8 +223,8 @@ fn violation(p: &PointLmis, r: &DMatrix<f64>, s: &DMatrix<f64>, gamma: f64) -> f
 
 fn initial_subset(grid: &Grid, pts: &[PointLmis]) -> Vec<usize> {
     let (d0, d1) = grid.d_range();
-    let (t0, t1) = grid.theta_range();
-    let tm = grid.theta_c[grid.theta_c.len() / 2];
+    let (t0, t1) = grid.rho2_range();
+    let tm = grid.rho2[grid.rho2.len() / 2];
     let dm = grid.d[grid.d.len() / 2];
     let wanted = [
         (d0, t0),
@@ -237,10 +237,7 @@ fn initial_subset(grid: &Grid, pts: &[PointLmis]) -> Vec<usize> {
     ];
     let mut idx: Vec<usize> = Vec::new();
     for (d, t) in wanted {
-        if let Some(i) = pts
-            .iter()
-            .position(|p| p.point.d == d && p.point.theta_c == t)
-        {
+        if let Some(i) = pts.iter().position(|p| p.point.d == d && p.point.rho2 == t) {
             if !idx.contains(&i) {
                 idx.push(i);
             }
@@ -521,7 +518,7 @@ pub fn min_gamma_of_plants(
         .map(|g| PointLmis {
             point: GridPoint {
                 d: f64::NAN,
-                theta_c: f64::NAN,
+                rho2: f64::NAN,
             },
             x: lmi::x_lmi(g),
             y: lmi::y_lmi(g),
@@ -575,8 +572,8 @@ pub fn synthesize(
                 "{why} Certificate: at d = {:.3} m the {row} rows of the plant at theta_c = {:.0} deg and {:.0} deg are exact negatives, \
                  so the state-feedback LMI's {row} diagonal entries sum to zero for every Lyapunov matrix (checked without the solver).",
                 p.d,
-                p.theta_c.to_degrees(),
-                q.theta_c.to_degrees()
+                p.rho2.to_degrees(),
+                q.rho2.to_degrees()
             ),
         });
     }
@@ -590,7 +587,7 @@ pub fn synthesize(
                 continue;
             }
             let g = model
-                .subsystem_plant(sub, p.d, p.theta_c)
+                .subsystem_plant(sub, p.d, p.rho2)
                 .map_err(|e| SynthError::Design(format!("grid point d = {}: {e}", p.d)))?;
             pts.push(PointLmis {
                 point: p,

@@ -53,8 +53,8 @@ pub fn check_point(
     lyap: &nalgebra::DMatrix<f64>,
     km: &mut ControllerMatrices,
 ) -> Result<PointCheck, String> {
-    let g = k.model().plant(p.d, p.theta_c).map_err(|e| e.to_string())?;
-    k.evaluate(p.d, p.theta_c, km).map_err(|e| e.to_string())?;
+    let g = k.model().plant(p.d, p.rho2).map_err(|e| e.to_string())?;
+    k.evaluate(p.d, p.rho2, km).map_err(|e| e.to_string())?;
     let cl = closed_loop(&g, km);
     let m = eq27_matrix(&cl, lyap, k.gamma());
     let e = max_eig_sym(&m);
@@ -102,9 +102,9 @@ pub fn check_grid(
     let worst = worst.ok_or("empty grid")?;
     let g = k
         .model()
-        .plant(worst.point.d, worst.point.theta_c)
+        .plant(worst.point.d, worst.point.rho2)
         .map_err(|e| e.to_string())?;
-    k.evaluate(worst.point.d, worst.point.theta_c, &mut km)
+    k.evaluate(worst.point.d, worst.point.rho2, &mut km)
         .map_err(|e| e.to_string())?;
     let hinf = hinf_norm(&closed_loop(&g, &km), 1e-6);
     Ok(GridCheck {

@@ -83,7 +83,7 @@ fn synth_lpv(
     quick: bool,
 ) -> Result<Artifact, String> {
     let reg = model
-        .regularity(grid.d[0], grid.theta_c[0])
+        .regularity(grid.d[0], grid.rho2[0])
         .map_err(|e| e.to_string())?;
     println!("== {name}: {description}");
     println!(
@@ -160,12 +160,12 @@ fn synth_lpv(
         state_scaling: cluster_lpv::lpv::plant::STATE_SCALING,
         scheduling_box: {
             let (d0, d1) = grid.d_range();
-            let (t0, t1) = grid.theta_range();
+            let (t0, t1) = grid.rho2_range();
             SchedulingBox {
                 d_min: d0,
                 d_max: d1,
-                theta_c_min: t0,
-                theta_c_max: t1,
+                rho2_min: t0,
+                rho2_max: t1,
             }
         },
         verification: None,
@@ -199,7 +199,7 @@ fn synth_lpv(
         design_worst_eq27: on_grid.worst_eq27.eq27_max_eig,
         check_grid_points: off_grid.as_ref().map(|g| g.points).unwrap_or(0),
         check_worst_eq27: worst.worst_eq27.eq27_max_eig,
-        check_worst_at: (worst.worst_eq27.point.d, worst.worst_eq27.point.theta_c),
+        check_worst_at: (worst.worst_eq27.point.d, worst.worst_eq27.point.rho2),
         all_stable: on_grid.all_stable && off_grid.as_ref().map(|g| g.all_stable).unwrap_or(true),
         all_hinf_below_gamma: on_grid.all_hinf_below_gamma
             && off_grid
@@ -211,7 +211,7 @@ fn synth_lpv(
     };
     let mut summary = summary;
     if model.frame == cluster_lpv::lpv::plant::Frame::Rotating && !quick {
-        let (w0, w1) = grid.theta_range();
+        let (w0, w1) = grid.rho2_range();
         let omegas: Vec<f64> = (0..5).map(|i| w0 + (w1 - w0) * i as f64 / 4.0).collect();
         let bar = ProgressBar::new_spinner();
         bar.set_message(format!(
@@ -256,13 +256,13 @@ fn synth_lpv(
         "   eq. (27), design grid  worst eigenvalue {:+.3e} at d = {:.3} m, {} ({} points)",
         on_grid.worst_eq27.eq27_max_eig,
         on_grid.worst_eq27.point.d,
-        second(model, on_grid.worst_eq27.point.theta_c),
+        second(model, on_grid.worst_eq27.point.rho2),
         on_grid.points
     );
     if let Some(g) = &off_grid {
         println!(
             "   eq. (27), check grid   worst eigenvalue {:+.3e} at d = {:.3} m, {} ({} points, 3x denser)",
-            g.worst_eq27.eq27_max_eig, g.worst_eq27.point.d, second(model, g.worst_eq27.point.theta_c), g.points
+            g.worst_eq27.eq27_max_eig, g.worst_eq27.point.d, second(model, g.worst_eq27.point.rho2), g.points
         );
     }
     println!(
@@ -296,7 +296,7 @@ fn synth_lpv(
             .iter()
             .chain(off_grid.iter().flat_map(|g| g.failures.iter()))
             .take(5)
-            .map(|p| format!("(d = {:.3}, {})", p.d, second(model, p.theta_c)))
+            .map(|p| format!("(d = {:.3}, {})", p.d, second(model, p.rho2)))
             .collect();
         return Err(format!(
             "verification FAILED at {}: the controller is not written",

@@ -143,7 +143,7 @@ impl ControllerModel {
         let (c_d, rho2) = s.measured;
         format!(
             "measured rho = (d = {c_d:.6} m, {name} = {rho2:.6} {unit}) is outside the box the design's guarantee covers (d in [{}, {}] m, {name} in [{:.4}, {:.4}] {unit})",
-            b.d_min, b.d_max, b.theta_c_min, b.theta_c_max
+            b.d_min, b.d_max, b.rho2_min, b.rho2_max
         )
     }
 }

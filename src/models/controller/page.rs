@@ -33,19 +33,19 @@ pub(super) fn documentation(a: &Artifact, b: &SchedulingBox) -> String {
             let (model_line, grid_line, guarantee) = if rotating {
                 (
                     "in coordinates turning with the cluster (rotating frame): c' = J(d, 0) v - omega S c, v' = K (v_cmd - v) - omega S v (S rotates each planar pair), rho = (d, omega), omega = theta_c'".to_string(),
-                    format!("d = {:?} m; omega at the vertices {:?} rad/s", l.grid.d, l.grid.theta_c),
+                    format!("d = {:?} m; omega at the vertices {:?} rad/s", l.grid.d, l.grid.rho2),
                     format!(
                         "for every trajectory of (d, omega) inside the box d in [{}, {}] m, omega in [{:.4}, {:.4}] rad/s, at EVERY heading theta_c",
-                        b.d_min, b.d_max, b.theta_c_min, b.theta_c_max
+                        b.d_min, b.d_max, b.rho2_min, b.rho2_max
                     ),
                 )
             } else {
                 (
                     "c' = J(rho) v, v' = K (v_cmd - v), rho = (d, theta_c)".to_string(),
-                    format!("d = {:?} m; theta_c = {:?} rad", l.grid.d, l.grid.theta_c),
+                    format!("d = {:?} m; theta_c = {:?} rad", l.grid.d, l.grid.rho2),
                     format!(
                         "for every trajectory of rho inside the box d in [{}, {}] m, theta_c in [{:.4}, {:.4}] rad, of any rate",
-                        b.d_min, b.d_max, b.theta_c_min, b.theta_c_max
+                        b.d_min, b.d_max, b.rho2_min, b.rho2_max
                     ),
                 )
             };
