@@ -1,4 +1,4 @@
-//! gamma_opt is found by bisection on feasibility problems (src/lpv/synth.rs), so it cannot rise
+//! gamma_opt is found by bisection on feasibility problems (src/lpv/synthesis/synth.rs), so it cannot rise
 //! when the feasible set grows: a larger bound `R, S <= beta I` never gives a larger gamma_opt
 //! beyond the stated accuracy (`gamma_tol`, the bracket's relative width). The minimum-gamma
 //! objective alone did not have this property: on this 2-point grid it gave 2.0765, 2.0686 and

@@ -14,9 +14,9 @@
 //! velocity states), against the Riccati optimum and against cvxpy with two solvers.
 
 use cluster_lpv::lpv::analysis::eigenvalues;
+use cluster_lpv::lpv::augmented::{GenPlant, Subsystem};
 use cluster_lpv::lpv::design::{self, Design};
 use cluster_lpv::lpv::grid::Grid;
-use cluster_lpv::lpv::plant::{GenPlant, Subsystem};
 use cluster_lpv::lpv::synth::{self, SynthOptions};
 use nalgebra::DMatrix;
 

@@ -5,11 +5,11 @@
 
 mod common;
 
-use cluster_lpv::lpv::design::{parse, Design};
-use cluster_lpv::lpv::plant::{
+use cluster_lpv::lpv::augmented::{
     robot_transform, rotation_pairs, scaling_inverse, state_transform, DesignModel, Frame,
     Subsystem,
 };
+use cluster_lpv::lpv::design::{parse, Design};
 use nalgebra::DMatrix;
 
 fn model(frame: Frame) -> DesignModel {

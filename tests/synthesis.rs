@@ -4,10 +4,10 @@ mod common;
 
 use cluster_lpv::lpv::analysis::{closed_loop, eq27_max_eig, hinf_norm, spectral_abscissa};
 use cluster_lpv::lpv::artifact::{Artifact, ControllerData};
+use cluster_lpv::lpv::augmented::{robot_transform, state_transform, DesignModel, Subsystem};
 use cluster_lpv::lpv::controller::{ControllerMatrices, LpvController};
 use cluster_lpv::lpv::design::{self, Design};
 use cluster_lpv::lpv::grid::{Grid, GridPoint};
-use cluster_lpv::lpv::plant::{robot_transform, state_transform, DesignModel, Subsystem};
 use cluster_lpv::lpv::synth::{self, SynthError, SynthOptions, SynthResult};
 use cluster_lpv::lpv::verify;
 use nalgebra::DMatrix;
@@ -86,7 +86,7 @@ fn subsystem_decomposition_is_exact() {
         let mut a = DMatrix::zeros(24, 24);
         a.view_mut((0, 0), (8, 8)).copy_from(&c.a);
         a.view_mut((8, 8), (16, 16)).copy_from(&s.a);
-        let ti = cluster_lpv::lpv::plant::scaling_inverse();
+        let ti = cluster_lpv::lpv::augmented::scaling_inverse();
         let tm = ti.clone().try_inverse().unwrap();
         assert!(
             (&ti * &q * &g.a * q.transpose() * &tm - a).abs().max() < 1e-12,
@@ -342,7 +342,9 @@ fn bad_design_files_name_the_field() {
 
 #[test]
 fn pi_rise_time_matches_lpv1() {
-    use cluster_lpv::lpv::pi::{lpv_channel_step, pi_channel_loop, rise_time, step_response};
+    use cluster_lpv::lpv::pi_tuning::{
+        lpv_channel_step, pi_channel_loop, rise_time, step_response,
+    };
     let Design::Pi { kp, ki, .. } = load("pi.toml") else {
         panic!("pi.toml is a PI design")
     };

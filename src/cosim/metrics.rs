@@ -61,6 +61,13 @@ fn crossing(t: &[f64], yn: &[f64], level: f64) -> Option<f64> {
         })
 }
 
+/// The 10-90 % rise time of a response `yn` normalised to go from 0 to 1 (linear
+/// interpolation between samples); `None` if it never reaches 90 %. The one rise-time measure of
+/// the project: the step tables and the PI tuning use it.
+pub fn rise_time(t: &[f64], yn: &[f64]) -> Option<f64> {
+    Some(crossing(t, yn, 0.9)? - crossing(t, yn, 0.1)?)
+}
+
 /// Metrics of one step of `y` from `from` to `to` at `t0`, over `[t0, t1]`.
 pub fn step_metrics(
     t: &[f64],
@@ -76,10 +83,7 @@ pub fn step_metrics(
     let ts: Vec<f64> = idx.iter().map(|&i| t[i]).collect();
     let amp = to - from;
     let yn: Vec<f64> = idx.iter().map(|&i| (y[i] - from) / amp).collect();
-    let rise = match (crossing(&ts, &yn, 0.1), crossing(&ts, &yn, 0.9)) {
-        (Some(a), Some(b)) => Some(b - a),
-        _ => None,
-    };
+    let rise = rise_time(&ts, &yn);
     let overshoot = yn.iter().cloned().fold(f64::NEG_INFINITY, f64::max);
     let overshoot_pct = ((overshoot - 1.0) * 100.0).max(0.0);
     let settling = match yn.iter().rposition(|v| (v - 1.0).abs() > SETTLING_BAND) {

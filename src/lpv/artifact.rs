@@ -1,9 +1,9 @@
 //! The controller artifact (JSON, versioned): everything the controller FMU needs at run time,
 //! plus the design it came from and what was proved about it.
 
+use super::augmented::{DesignModel, Subsystem};
 use super::controller::LpvController;
 use super::grid::Grid;
-use super::plant::{DesignModel, Subsystem};
 use nalgebra::DMatrix;
 use serde::{Deserialize, Serialize};
 
@@ -49,9 +49,9 @@ pub struct VerificationSummary {
     pub all_hinf_below_gamma: bool,
     pub hinf_at_worst: Option<f64>,
     /// Rotating-frame designs: the check in the world frame, at every heading
-    /// ([`super::verify::check_world_frame`]).
+    /// (`synthesis::verify::check_world_frame`).
     #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub world_frame: Option<super::verify::WorldFrameCheck>,
+    pub world_frame: Option<WorldFrameCheck>,
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -75,7 +75,7 @@ pub struct LpvData {
     pub grid: Grid,
     pub scheduling_box: SchedulingBox,
     /// The diagonal state scaling `[c, v, x_W1, x_W2]` of the subsystem coordinates in which
-    /// `R` and `S` are given ([`super::plant::STATE_SCALING`]); a reader must build the plant in
+    /// `R` and `S` are given ([`super::augmented::STATE_SCALING`]); a reader must build the plant in
     /// the same coordinates.
     #[serde(default = "default_state_scaling")]
     pub state_scaling: [f64; 4],
@@ -83,7 +83,7 @@ pub struct LpvData {
 }
 
 fn default_state_scaling() -> [f64; 4] {
-    super::plant::STATE_SCALING
+    super::augmented::STATE_SCALING
 }
 
 /// The paper's hand-tuned cluster-space PI: `v_cluster = Kp e + Ki int(e)`, `v_cmd = J^-1 v_cluster`.
@@ -176,11 +176,11 @@ impl Artifact {
                     check_finite("R", &p.r)?;
                     check_finite("S", &p.s)?;
                 }
-                if l.state_scaling != super::plant::STATE_SCALING {
+                if l.state_scaling != super::augmented::STATE_SCALING {
                     return Err(format!(
                         "the artifact's Lyapunov data are in state coordinates scaled by {:?}; this build uses {:?}: re-synthesise it",
                         l.state_scaling,
-                        super::plant::STATE_SCALING
+                        super::augmented::STATE_SCALING
                     ));
                 }
                 if !(l.gamma.is_finite() && l.gamma > 0.0) {
@@ -207,8 +207,8 @@ impl LpvData {
     /// The scheduling variables the controller needs at run time.
     pub fn scheduling_variables(&self) -> [&'static str; 2] {
         match self.model.frame {
-            super::plant::Frame::World => ["d", "theta_c"],
-            super::plant::Frame::Rotating => ["d", "omega"],
+            super::augmented::Frame::World => ["d", "theta_c"],
+            super::augmented::Frame::Rotating => ["d", "omega"],
         }
     }
 
@@ -238,4 +238,32 @@ pub fn row_major(m: &DMatrix<f64>) -> Vec<f64> {
         }
     }
     v
+}
+
+/// What the world-frame check of a rotating-frame design found (`synthesis::verify::check_world_frame`).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct WorldFrameCheck {
+    pub headings: usize,
+    pub d_values: usize,
+    pub omega_values: usize,
+    /// Largest eigenvalue of the world-frame eq. (27) (with the heading-dependent Lyapunov
+    /// matrix and its rate term) over all points, and where: `(theta_c, d, omega)`.
+    pub worst_eq27: f64,
+    pub worst_at: (f64, f64, f64),
+    /// The largest eigenvalue after Jacobi scaling (Jacobi scaling; same sign, far
+    /// better conditioned), worst over all points.
+    pub worst_eq27_scaled: f64,
+    /// Frozen loops (a frozen heading has `omega = 0`): all stable, all `||T_zw|| < gamma`.
+    pub frozen_points: usize,
+    pub max_spectral_abscissa: f64,
+    pub all_hinf_below_gamma: bool,
+}
+
+impl WorldFrameCheck {
+    pub fn passed(&self) -> bool {
+        self.worst_eq27 < 0.0
+            && self.worst_eq27_scaled < 0.0
+            && self.max_spectral_abscissa < 0.0
+            && self.all_hinf_below_gamma
+    }
 }

@@ -37,7 +37,7 @@
 //! change (weights independent of `d`) the last two terms are constant too. `B_K = N^-1 B^` is
 //! constant. [`CentralController::evaluate_dense`] keeps the direct formula for the tests.
 
-use super::plant::{
+use super::augmented::{
     robot_transform, state_transform, DesignModel, GenPlant, Subsystem, NU, NX, NY,
 };
 use nalgebra::DMatrix;
@@ -403,7 +403,7 @@ impl ControllerMatrices {
 }
 
 /// The whole LPV controller: one central controller per decoupled subsystem (see
-/// [`super::plant::robot_transform`]), assembled into the 24-state controller from the cluster
+/// [`super::augmented::robot_transform`]), assembled into the 24-state controller from the cluster
 /// error `e` (paper coordinates) to the robot-space command `v_cmd`. Controller state ordering:
 /// `[centre (8); shape (16)]`.
 #[derive(Debug, Clone)]
@@ -589,7 +589,7 @@ impl LpvController {
             off += m;
         }
         // subsystem (scaled) states from the paper's: x~ = T^-1 Q x
-        let q = super::plant::scaling_inverse() * state_transform();
+        let q = super::augmented::scaling_inverse() * state_transform();
         let mut p = DMatrix::zeros(2 * n, 2 * n);
         p.view_mut((0, 0), (n, n))
             .copy_from(&(q.transpose() * &s_s * &q));

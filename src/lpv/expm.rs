@@ -196,7 +196,7 @@ impl Expm {
                 *d = s * sj * ri;
             }
         }
-        super::analysis::balance_in_place(n, self.a.as_mut_slice(), &mut self.scale);
+        super::balance::balance_in_place(n, self.a.as_mut_slice(), &mut self.scale);
         for (r, s) in self.inv_scale.iter_mut().zip(&self.scale) {
             *r = 1.0 / s;
         }
@@ -519,7 +519,7 @@ mod tests {
             assert!(err < 1e-11, "scale {scale}: relative difference {err:e}");
             let mut b = a.clone();
             let mut d = vec![1.0; 20];
-            super::super::analysis::balance_in_place(20, b.as_mut_slice(), &mut d);
+            super::super::balance::balance_in_place(20, b.as_mut_slice(), &mut d);
             let norm = (0..20)
                 .map(|j| b.column(j).iter().map(|x| x.abs()).sum::<f64>())
                 .fold(0.0, f64::max);

@@ -8,8 +8,8 @@
 //! implementation and one more artifact variant.
 
 use super::artifact::{Artifact, ControllerData, SchedulingBox};
+use super::augmented::Frame;
 use super::pi::PiLaw;
-use super::plant::Frame;
 use super::rotating;
 use super::sampled::{SampledLpv, DEFAULT_RHO_TOLERANCE};
 use crate::cluster;

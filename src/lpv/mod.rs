@@ -1,26 +1,33 @@
-//! Gridded LPV H-infinity mixed-sensitivity design (paper section II): the augmented plant,
-//! the synthesis LMIs, the explicit controller at any `rho`, and its independent verification.
-//! The numerics here know nothing of FMI. The SDP (Clarabel, BLAS) is behind the `synth`
-//! feature; everything the controller FMU needs at run time is not.
+//! Gridded LPV H-infinity mixed-sensitivity design (paper section II), in two rooms.
+//!
+//! The run-time room (this folder): what a controller FMU runs, and all the FMU runtime
+//! compiles: the controller artifact ([`artifact`]), the augmented design plant
+//! ([`augmented`]), the explicit controller at any `rho` ([`controller`]), its sampled-data
+//! stepping ([`sampled`], [`expm`], [`balance`], [`cpu`]), the rotating frame ([`rotating`]),
+//! the weights ([`weights`]), grids ([`grid`]), the PI ([`pi`]) and the control-law seam
+//! ([`law`]).
+//!
+//! The design room ([`synthesis`], feature `host`; the SDP behind `synth`): the synthesis
+//! LMIs and solver, design files, analysis and the independent verification. Their old paths
+//! (`lpv::synth`, `lpv::verify`, ...) are kept as re-exports. The numerics know nothing of FMI.
 
-pub mod analysis;
 pub mod artifact;
+pub mod augmented;
+pub mod balance;
 pub mod controller;
 pub mod cpu;
 pub mod expm;
 pub mod grid;
 pub mod law;
-pub mod lmi;
 pub mod pi;
-pub mod plant;
 pub mod rotating;
 pub mod sampled;
-pub mod verify;
 pub mod weights;
 
+#[cfg(feature = "host")]
+pub mod synthesis;
+
+#[cfg(feature = "host")]
+pub use synthesis::{analysis, lmi, pi_tuning, verify};
 #[cfg(feature = "synth")]
-pub mod design;
-#[cfg(feature = "synth")]
-pub mod sdp;
-#[cfg(feature = "synth")]
-pub mod synth;
+pub use synthesis::{design, sdp, synth};

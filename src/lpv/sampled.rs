@@ -20,12 +20,12 @@
 //! `rho` within `tol` of the measured one is itself covered; it only differs from the exactly
 //! scheduled one by O(tol).
 //!
-//! Each decoupled subsystem (see [`super::plant::robot_transform`]) is discretised on its own:
+//! Each decoupled subsystem (see [`super::augmented::robot_transform`]) is discretised on its own:
 //! two exponentials of 10 x 10 and 20 x 20 instead of one of 30 x 30.
 
+use super::augmented::Subsystem;
 use super::controller::LpvController;
 use super::expm::Expm;
-use super::plant::Subsystem;
 use crate::cluster::KinematicsError;
 use nalgebra::{DMatrix, DVector};
 
@@ -235,7 +235,7 @@ impl SampledLpv {
     /// tolerance. Returns whether it did.
     pub fn schedule(&mut self, d: f64, thc: f64) -> Result<bool, SampledError> {
         if let Some((dk, tk)) = self.rho_k {
-            let dthc = if self.ctrl.model().frame == super::plant::Frame::Rotating {
+            let dthc = if self.ctrl.model().frame == super::augmented::Frame::Rotating {
                 (thc - tk).abs() // a rate, not an angle
             } else {
                 crate::cluster::wrap_angle(thc - tk).abs()

@@ -76,7 +76,7 @@ pub fn run(design_path: &Path, out: &Path, reuse: bool, quick: bool) -> Result<(
 fn synth_lpv(
     name: &str,
     description: &str,
-    model: &cluster_lpv::lpv::plant::DesignModel,
+    model: &cluster_lpv::lpv::augmented::DesignModel,
     grid: &cluster_lpv::lpv::grid::Grid,
     options: &SynthOptions,
     hash: &str,
@@ -157,7 +157,7 @@ fn synth_lpv(
             })
             .collect(),
         grid: grid.clone(),
-        state_scaling: cluster_lpv::lpv::plant::STATE_SCALING,
+        state_scaling: cluster_lpv::lpv::augmented::STATE_SCALING,
         scheduling_box: {
             let (d0, d1) = grid.d_range();
             let (t0, t1) = grid.rho2_range();
@@ -210,7 +210,7 @@ fn synth_lpv(
         world_frame: None,
     };
     let mut summary = summary;
-    if model.frame == cluster_lpv::lpv::plant::Frame::Rotating && !quick {
+    if model.frame == cluster_lpv::lpv::augmented::Frame::Rotating && !quick {
         let (w0, w1) = grid.rho2_range();
         let omegas: Vec<f64> = (0..5).map(|i| w0 + (w1 - w0) * i as f64 / 4.0).collect();
         let bar = ProgressBar::new_spinner();
@@ -228,8 +228,8 @@ fn synth_lpv(
     println!("   -------------------------------------------------------------------------------");
     let [s1, s2] = lpv.scheduling_variables();
     let covers = match model.frame {
-        cluster_lpv::lpv::plant::Frame::World => "the heading window of the grid",
-        cluster_lpv::lpv::plant::Frame::Rotating => {
+        cluster_lpv::lpv::augmented::Frame::World => "the heading window of the grid",
+        cluster_lpv::lpv::augmented::Frame::Rotating => {
             "every heading; the FMU measures omega from the robot velocities"
         }
     };
@@ -321,9 +321,9 @@ const WORLD_HEADINGS: usize = 72;
 
 /// The grid's second scheduling coordinate, in words: the heading (world frame) or the heading
 /// rate (rotating frame).
-fn second(model: &cluster_lpv::lpv::plant::DesignModel, x: f64) -> String {
+fn second(model: &cluster_lpv::lpv::augmented::DesignModel, x: f64) -> String {
     match model.frame {
-        cluster_lpv::lpv::plant::Frame::World => format!("theta_c = {:.1} deg", x.to_degrees()),
-        cluster_lpv::lpv::plant::Frame::Rotating => format!("omega = {x:+.3} rad/s"),
+        cluster_lpv::lpv::augmented::Frame::World => format!("theta_c = {:.1} deg", x.to_degrees()),
+        cluster_lpv::lpv::augmented::Frame::Rotating => format!("omega = {x:+.3} rad/s"),
     }
 }

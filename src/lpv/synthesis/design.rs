@@ -1,10 +1,10 @@
 //! Design files (TOML): the design model, the weights, the grid and solver options. A bad file
 //! gets an error naming the field and the reason.
 
-use super::grid::{colon, logspace, Grid};
-use super::plant::{DesignModel, Frame};
 use super::synth::SynthOptions;
-use super::weights::{Affine, FirstOrderWeight};
+use crate::lpv::augmented::{DesignModel, Frame};
+use crate::lpv::grid::{colon, logspace, Grid};
+use crate::lpv::weights::{Affine, FirstOrderWeight};
 use serde::Deserialize;
 use sha2::{Digest, Sha256};
 

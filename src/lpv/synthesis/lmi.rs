@@ -18,7 +18,7 @@
 //! one pair of blocks per grid point. They are eq. (27) with the controller eliminated. This
 //! module holds the dense numerics only; [`super::sdp`] poses them for the conic solver.
 
-use super::plant::GenPlant;
+use crate::lpv::augmented::GenPlant;
 use nalgebra::{DMatrix, DVector};
 
 /// Orthonormal basis of the kernel of `m` (columns), from the eigenvectors of `m' m`.

@@ -17,10 +17,10 @@
 //!    again on all points. Its bound is separate from the search bound: the infimum may need a
 //!    large pair, the shipped controller does not (docs/synthesis.md, 'The bound').
 
-use super::grid::{Grid, GridPoint};
 use super::lmi::{self, ProjectedLmi};
-use super::plant::{DesignModel, GenPlant, Subsystem};
 use super::sdp::{self, Mode, SdpOutcome};
+use crate::lpv::augmented::{DesignModel, GenPlant, Subsystem};
+use crate::lpv::grid::{Grid, GridPoint};
 use clarabel::solver::SolverStatus;
 use nalgebra::DMatrix;
 

@@ -7,10 +7,10 @@ use super::analysis::{
     closed_loop, eq27_matrix, hinf_below, hinf_norm, max_eig_sym, max_eig_sym_scaled,
     spectral_abscissa,
 };
-use super::controller::{ControllerMatrices, LpvController};
-use super::grid::{Grid, GridPoint};
-use super::plant::{rotation_pairs, Frame, NX};
-use super::rotating::{rotation, CLUSTER_PAIRS, ROBOT_PAIRS};
+use crate::lpv::augmented::{rotation_pairs, Frame, NX};
+use crate::lpv::controller::{ControllerMatrices, LpvController};
+use crate::lpv::grid::{Grid, GridPoint};
+use crate::lpv::rotating::{rotation, CLUSTER_PAIRS, ROBOT_PAIRS};
 use nalgebra::DMatrix;
 use serde::{Deserialize, Serialize};
 
@@ -118,37 +118,11 @@ pub fn check_grid(
     })
 }
 
-/// What the world-frame check of a rotating-frame design found ([`check_world_frame`]).
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct WorldFrameCheck {
-    pub headings: usize,
-    pub d_values: usize,
-    pub omega_values: usize,
-    /// Largest eigenvalue of the world-frame eq. (27) (with the heading-dependent Lyapunov
-    /// matrix and its rate term) over all points, and where: `(theta_c, d, omega)`.
-    pub worst_eq27: f64,
-    pub worst_at: (f64, f64, f64),
-    /// The largest eigenvalue after Jacobi scaling ([`max_eig_sym_scaled`]; same sign, far
-    /// better conditioned), worst over all points.
-    pub worst_eq27_scaled: f64,
-    /// Frozen loops (a frozen heading has `omega = 0`): all stable, all `||T_zw|| < gamma`.
-    pub frozen_points: usize,
-    pub max_spectral_abscissa: f64,
-    pub all_hinf_below_gamma: bool,
-}
-
-impl WorldFrameCheck {
-    pub fn passed(&self) -> bool {
-        self.worst_eq27 < 0.0
-            && self.worst_eq27_scaled < 0.0
-            && self.max_spectral_abscissa < 0.0
-            && self.all_hinf_below_gamma
-    }
-}
+pub use crate::lpv::artifact::WorldFrameCheck;
 
 /// Verifies a rotating-frame design where it is used: in the WORLD frame, with the paper's
 /// world-frame plant `G(theta_c, d)` (no rotation terms) and the controller as the FMU runs it,
-/// `K_w = (A_K, B_K R(-theta_c), R(theta_c) C_K)(d, omega)` (see [`super::rotating`]).
+/// `K_w = (A_K, B_K R(-theta_c), R(theta_c) C_K)(d, omega)` (see [`crate::lpv::rotating`]).
 ///
 /// The certificate is `V = z' P_w(theta_c) z`, `P_w = Theta P Theta'`, `Theta = diag(T(theta_c),
 /// I)`: the rotating frame's constant Lyapunov matrix seen from the world. Its rate is
