@@ -30,4 +30,4 @@ pub mod synthesis;
 #[cfg(feature = "host")]
 pub use synthesis::{analysis, lmi, pi_tuning, verify};
 #[cfg(feature = "synth")]
-pub use synthesis::{design, sdp, synth};
+pub use synthesis::{design, pipeline, sdp, synth};

@@ -12,6 +12,8 @@ pub mod verify;
 #[cfg(feature = "synth")]
 pub mod design;
 #[cfg(feature = "synth")]
+pub mod pipeline;
+#[cfg(feature = "synth")]
 pub mod sdp;
 #[cfg(feature = "synth")]
 pub mod synth;

@@ -91,8 +91,15 @@ pub enum SynthError {
     /// The solver did not reach a solution: a failure, never a result.
     Solver {
         phase: &'static str,
-        status: String,
+        status: SolverStatus,
         iterations: u32,
+    },
+    /// The bisection found feasible levels far below the minimum-gamma solve's answer: that
+    /// solve is not to be trusted (never seen on the presets).
+    Bracket {
+        phase: &'static str,
+        gamma0: f64,
+        feasible: f64,
     },
     /// Bad design data.
     Design(String),
@@ -109,8 +116,16 @@ impl std::fmt::Display for SynthError {
                 status,
                 iterations,
             } => {
-                write!(f, "solver failure in the {phase} solve: Clarabel stopped with {status} after {iterations} iterations (no result is reported)")
+                write!(f, "solver failure in the {phase} solve: Clarabel stopped with {status:?} after {iterations} iterations (no result is reported)")
             }
+            SynthError::Bracket {
+                phase,
+                gamma0,
+                feasible,
+            } => write!(
+                f,
+                "{phase}: the minimum-gamma solve ended at {gamma0}, but {feasible} is feasible on every grid point: that solve is wrong"
+            ),
             SynthError::Design(e) => write!(f, "design: {e}"),
             SynthError::NotConverged { rounds, worst } => {
                 write!(f, "the active-set loop did not converge in {rounds} rounds (worst violation {worst:e})")
@@ -303,7 +318,7 @@ fn active_set_phase(
             solves.push(record(phase, active.len(), level, &o, f64::NAN));
             return Err(SynthError::Solver {
                 phase,
-                status: format!("{:?}", o.status),
+                status: o.status,
                 iterations: o.stats.iterations,
             });
         }
@@ -374,7 +389,7 @@ fn feasible_at(
             solves.push(record(phase, active.len(), gamma, &o, f64::NAN));
             return Err(SynthError::Solver {
                 phase,
-                status: format!("{:?}", o.status),
+                status: o.status,
                 iterations: o.stats.iterations,
             });
         }
@@ -442,10 +457,10 @@ fn bisect_gamma(
                 best = o;
                 step *= 2.0;
                 if step > 0.5 {
-                    return Err(SynthError::Solver {
+                    return Err(SynthError::Bracket {
                         phase,
-                        status: format!("the minimum-gamma solve ended at {gamma0}, far above a feasible level {hi}"),
-                        iterations: 0,
+                        gamma0,
+                        feasible: hi,
                     });
                 }
             }

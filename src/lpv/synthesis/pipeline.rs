@@ -1,0 +1,304 @@
+//! The synthesis pipeline: an LPV design -> a controller artifact with what was proved about
+//! it. Regularity of the augmented plant, the synthesis ([`super::synth`]), the artifact, and
+//! the independent verification ([`super::verify`]): eq. (27), stability and H-infinity norms on
+//! the design grid and on one 3x denser, and for a rotating-frame design the world-frame check
+//! at every 5 degrees of heading. Nothing is printed here: `cluster-lpv synth` shows the events
+//! and the report. A design that fails any check gives a report whose [`LpvReport::verdict`] is
+//! an error, and the binary does not write it.
+
+use super::synth::{self, Progress, SynthError, SynthOptions, SynthResult};
+use super::verify::{self, GridCheck};
+use crate::lpv::artifact::{
+    self, Artifact, ControllerData, LpvData, PairData, PiData, SchedulingBox, VerificationSummary,
+};
+use crate::lpv::augmented::{DesignModel, Frame, Regularity, STATE_SCALING};
+use crate::lpv::grid::Grid;
+use crate::lpv::synthesis::design::Design;
+use std::time::Instant;
+
+/// Headings of the world-frame check of a rotating-frame design (5 degrees apart).
+pub const WORLD_HEADINGS: usize = 72;
+
+/// What the pipeline is doing, for progress displays.
+pub enum Event<'a> {
+    /// The augmented plant's regularity, checked first (at the grid's first point).
+    Regularity(&'a Regularity),
+    /// A synthesis solve starts or ends.
+    Synth(Progress<'a>),
+    /// Verification on a grid (`what`): `done` of `total` points.
+    Verify {
+        what: &'static str,
+        done: usize,
+        total: usize,
+    },
+    /// The world-frame check starts (it reports no finer progress).
+    WorldFrame {
+        headings: usize,
+        d_values: usize,
+        omega_values: usize,
+    },
+    /// A check or the synthesis ended (a progress display may close).
+    PhaseDone,
+}
+
+/// Why the pipeline stopped without a report.
+#[derive(Debug, Clone, PartialEq)]
+pub enum PipelineError {
+    /// The augmented plant fails the regularity conditions (the event showed which).
+    Regularity,
+    /// The plant or the controller cannot be built (a message naming the value).
+    Model(String),
+    Synth(SynthError),
+}
+
+impl std::fmt::Display for PipelineError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            PipelineError::Regularity => {
+                f.write_str("the augmented plant fails the regularity conditions above")
+            }
+            PipelineError::Model(m) => f.write_str(m),
+            PipelineError::Synth(e) => write!(f, "{e}"),
+        }
+    }
+}
+
+/// An LPV design's result: the artifact (with its verification summary) and the details.
+pub struct LpvReport {
+    pub artifact: Artifact,
+    pub synth: SynthResult,
+    pub on_grid: GridCheck,
+    /// The 3x denser grid (not with `quick`).
+    pub off_grid: Option<GridCheck>,
+    /// Seconds in the synthesis, and in all.
+    pub synth_time: f64,
+    pub total_time: f64,
+}
+
+impl LpvReport {
+    pub fn summary(&self) -> &VerificationSummary {
+        match &self.artifact.controller {
+            ControllerData::Lpv(l) => l.verification.as_ref().expect("the pipeline verifies"),
+            ControllerData::Pi(_) => unreachable!("an LPV report"),
+        }
+    }
+
+    fn model(&self) -> &DesignModel {
+        match &self.artifact.controller {
+            ControllerData::Lpv(l) => &l.model,
+            ControllerData::Pi(_) => unreachable!("an LPV report"),
+        }
+    }
+
+    /// `Ok` when every check passed; otherwise the one-line reason (naming up to five failing
+    /// points), and the artifact must not be written.
+    pub fn verdict(&self) -> Result<(), String> {
+        let grids_ok = self.on_grid.passed() && self.off_grid.as_ref().map_or(true, |g| g.passed());
+        let world_ok = self
+            .summary()
+            .world_frame
+            .as_ref()
+            .map_or(true, |w| w.passed());
+        if grids_ok && world_ok {
+            return Ok(());
+        }
+        if grids_ok {
+            return Err("verification FAILED in the world frame (see the line above): the controller is not written".into());
+        }
+        let fails: Vec<String> = self
+            .on_grid
+            .failures
+            .iter()
+            .chain(self.off_grid.iter().flat_map(|g| g.failures.iter()))
+            .take(5)
+            .map(|p| format!("(d = {:.3}, {})", p.d, second_value(self.model(), p.rho2)))
+            .collect();
+        Err(format!(
+            "verification FAILED at {}: the controller is not written",
+            fails.join(", ")
+        ))
+    }
+}
+
+/// The grid's second scheduling value in words: the heading (world frame) or the heading rate
+/// (rotating frame).
+pub fn second_value(model: &DesignModel, x: f64) -> String {
+    match model.frame {
+        Frame::World => format!("theta_c = {:.1} deg", x.to_degrees()),
+        Frame::Rotating => format!("omega = {x:+.3} rad/s"),
+    }
+}
+
+/// What a design gives (one per run: the variants' sizes do not matter).
+#[allow(clippy::large_enum_variant)]
+pub enum Outcome {
+    /// The PI: its artifact, nothing to solve or verify.
+    Pi(Artifact),
+    Lpv(LpvReport),
+}
+
+/// Runs the pipeline for a parsed design (`quick`: no dense grid, no world-frame check).
+pub fn run(
+    design: Design,
+    quick: bool,
+    events: &mut dyn FnMut(Event),
+) -> Result<Outcome, PipelineError> {
+    match design {
+        Design::Pi {
+            name,
+            description,
+            kp,
+            ki,
+            tuning,
+            hash,
+        } => Ok(Outcome::Pi(Artifact {
+            format: artifact::FORMAT.into(),
+            version: artifact::VERSION,
+            name,
+            description,
+            design_hash: hash,
+            controller: ControllerData::Pi(PiData { kp, ki, tuning }),
+        })),
+        Design::Lpv {
+            name,
+            description,
+            model,
+            grid,
+            options,
+            hash,
+        } => synthesize_lpv(
+            &name,
+            &description,
+            &model,
+            &grid,
+            &options,
+            &hash,
+            quick,
+            events,
+        )
+        .map(Outcome::Lpv),
+    }
+}
+
+/// The LPV pipeline: regularity, synthesis, artifact, verification.
+#[allow(clippy::too_many_arguments)]
+pub fn synthesize_lpv(
+    name: &str,
+    description: &str,
+    model: &DesignModel,
+    grid: &Grid,
+    options: &SynthOptions,
+    hash: &str,
+    quick: bool,
+    events: &mut dyn FnMut(Event),
+) -> Result<LpvReport, PipelineError> {
+    let reg = model
+        .regularity(grid.d[0], grid.rho2[0])
+        .map_err(|e| PipelineError::Model(e.to_string()))?;
+    events(Event::Regularity(&reg));
+    if !reg.ok() {
+        return Err(PipelineError::Regularity);
+    }
+    let t0 = Instant::now();
+    let res = synth::synthesize(model, grid, options, &mut |p| events(Event::Synth(p)));
+    events(Event::PhaseDone);
+    let res = res.map_err(PipelineError::Synth)?;
+    let synth_time = t0.elapsed().as_secs_f64();
+    let lpv = LpvData {
+        model: model.clone(),
+        gamma_opt: res.gamma_opt,
+        gamma_opt_lower: Some(res.gamma_opt_lower),
+        beta: Some(options.beta),
+        backoff_beta: Some(options.backoff_beta),
+        gamma: res.gamma,
+        backoff: options.backoff,
+        pairs: res
+            .subs
+            .iter()
+            .map(|s| PairData {
+                subsystem: s.subsystem,
+                n: s.r.nrows(),
+                r: artifact::row_major(&s.r),
+                s: artifact::row_major(&s.s),
+                gamma_opt: s.gamma_opt,
+            })
+            .collect(),
+        grid: grid.clone(),
+        state_scaling: STATE_SCALING,
+        scheduling_box: {
+            let (d0, d1) = grid.d_range();
+            let (t0, t1) = grid.rho2_range();
+            SchedulingBox {
+                d_min: d0,
+                d_max: d1,
+                rho2_min: t0,
+                rho2_max: t1,
+            }
+        },
+        verification: None,
+    };
+    let mut k = lpv.controller().map_err(PipelineError::Model)?;
+    // Verification: the design grid and a grid 3x denser in each parameter.
+    let mut check = |k: &mut crate::lpv::controller::LpvController,
+                     g: &Grid,
+                     what: &'static str|
+     -> Result<GridCheck, PipelineError> {
+        let total = g.len();
+        let r = verify::check_grid(k, g, &mut |done, _| {
+            events(Event::Verify { what, done, total })
+        });
+        events(Event::PhaseDone);
+        r.map_err(PipelineError::Model)
+    };
+    let on_grid = check(&mut k, grid, "design grid")?;
+    let dense = grid.denser(3);
+    let off_grid = if quick {
+        None
+    } else {
+        Some(check(&mut k, &dense, "check grid")?)
+    };
+    let worst = off_grid.as_ref().unwrap_or(&on_grid);
+    let mut summary = VerificationSummary {
+        design_grid_points: on_grid.points,
+        design_worst_eq27: on_grid.worst_eq27.eq27_max_eig,
+        check_grid_points: off_grid.as_ref().map(|g| g.points).unwrap_or(0),
+        check_worst_eq27: worst.worst_eq27.eq27_max_eig,
+        check_worst_at: (worst.worst_eq27.point.d, worst.worst_eq27.point.rho2),
+        all_stable: on_grid.all_stable && off_grid.as_ref().map_or(true, |g| g.all_stable),
+        all_hinf_below_gamma: on_grid.all_hinf_below_gamma
+            && off_grid.as_ref().map_or(true, |g| g.all_hinf_below_gamma),
+        hinf_at_worst: worst.hinf_at_worst,
+        world_frame: None,
+    };
+    if model.frame == Frame::Rotating && !quick {
+        let (w0, w1) = grid.rho2_range();
+        let omegas: Vec<f64> = (0..5).map(|i| w0 + (w1 - w0) * i as f64 / 4.0).collect();
+        events(Event::WorldFrame {
+            headings: WORLD_HEADINGS,
+            d_values: dense.d.len(),
+            omega_values: omegas.len(),
+        });
+        let w = verify::check_world_frame(&mut k, WORLD_HEADINGS, &dense.d, &omegas)
+            .map_err(PipelineError::Model)?;
+        events(Event::PhaseDone);
+        summary.world_frame = Some(w);
+    }
+    Ok(LpvReport {
+        artifact: Artifact {
+            format: artifact::FORMAT.into(),
+            version: artifact::VERSION,
+            name: name.to_string(),
+            description: description.to_string(),
+            design_hash: hash.to_string(),
+            controller: ControllerData::Lpv(LpvData {
+                verification: Some(summary),
+                ..lpv
+            }),
+        },
+        synth: res,
+        on_grid,
+        off_grid,
+        synth_time,
+        total_time: t0.elapsed().as_secs_f64(),
+    })
+}
