@@ -1,0 +1,255 @@
+//! A general FMI 2.0 co-simulation importer: unzips an `.fmu`, reads its model description
+//! ([`super::description`]), loads `binaries/linux64/<modelIdentifier>.so` with libloading, looks up every fmi2 function
+//! (as tools do at load time) and drives instances through a safe [`Slave`] wrapper.
+//! It works for any FMI 2.0 CS FMU, not only ours.
+#![allow(non_snake_case)]
+
+pub use super::description::{
+    BaseType, CoSimulationXml, DefaultExperimentXml, ModelDescription, ScalarVariableXml,
+};
+use crate::fmi::types::*;
+use crate::fmi::uri::path_to_file_uri;
+use libloading::Library;
+use std::ffi::{CStr, CString};
+use std::fmt;
+use std::os::raw::{c_char, c_int, c_void};
+use std::path::{Path, PathBuf};
+use std::sync::{Arc, Mutex};
+
+mod api;
+mod logging;
+mod slave;
+pub use api::*;
+pub use logging::*;
+pub use slave::*;
+
+// ---------------------------------------------------------------------------------------------
+// Errors
+
+#[derive(Debug, Clone)]
+pub struct ImportError(pub String);
+
+impl fmt::Display for ImportError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(&self.0)
+    }
+}
+impl std::error::Error for ImportError {}
+
+/// A call that returned fmi2Error or fmi2Fatal (or fmi2Discard/Pending where not expected).
+#[derive(Debug, Clone)]
+pub struct CallError {
+    pub function: &'static str,
+    pub status: Option<Status>,
+    /// The log messages the FMU emitted during the failing call.
+    pub messages: Vec<String>,
+}
+
+impl fmt::Display for CallError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(
+            f,
+            "{} returned {}",
+            self.function,
+            self.status.map(|s| s.name()).unwrap_or("an invalid status")
+        )?;
+        if !self.messages.is_empty() {
+            write!(f, ": {}", self.messages.join(" | "))?;
+        }
+        Ok(())
+    }
+}
+impl std::error::Error for CallError {}
+
+// ---------------------------------------------------------------------------------------------
+// The function table
+
+/// An unzipped, loaded FMU. Instances made from it keep the library loaded.
+pub struct Fmu {
+    pub path: PathBuf,
+    pub description: ModelDescription,
+    pub(super) dir: tempfile::TempDir,
+    pub(super) api: Arc<Fmi2Api>,
+    pub(super) lib: Arc<Library>,
+}
+
+pub(super) fn unzip(fmu: &Path, dest: &Path) -> Result<(), ImportError> {
+    let f = std::fs::File::open(fmu)
+        .map_err(|e| ImportError(format!("cannot open {}: {e}", fmu.display())))?;
+    let mut zip = zip::ZipArchive::new(f)
+        .map_err(|e| ImportError(format!("{} is not a valid FMU (zip): {e}", fmu.display())))?;
+    for i in 0..zip.len() {
+        let mut entry = zip
+            .by_index(i)
+            .map_err(|e| ImportError(format!("zip entry {i}: {e}")))?;
+        let Some(rel) = entry.enclosed_name() else {
+            return Err(ImportError(format!(
+                "zip entry '{}' escapes the FMU folder",
+                entry.name()
+            )));
+        };
+        let out = dest.join(rel);
+        if entry.is_dir() {
+            std::fs::create_dir_all(&out).map_err(|e| ImportError(e.to_string()))?;
+            continue;
+        }
+        if let Some(p) = out.parent() {
+            std::fs::create_dir_all(p).map_err(|e| ImportError(e.to_string()))?;
+        }
+        let mut w = std::fs::File::create(&out).map_err(|e| ImportError(e.to_string()))?;
+        std::io::copy(&mut entry, &mut w)
+            .map_err(|e| ImportError(format!("unzip {}: {e}", out.display())))?;
+    }
+    Ok(())
+}
+
+impl Fmu {
+    /// Unzips `path` into a temporary folder, parses its description and loads its binary.
+    pub fn load(path: &Path) -> Result<Fmu, ImportError> {
+        let dir = tempfile::Builder::new()
+            .prefix("cluster-lpv-fmu-")
+            .tempdir()
+            .map_err(|e| ImportError(format!("temporary folder: {e}")))?;
+        unzip(path, dir.path())?;
+        let xml =
+            std::fs::read_to_string(dir.path().join("modelDescription.xml")).map_err(|e| {
+                ImportError(format!("{}: no modelDescription.xml: {e}", path.display()))
+            })?;
+        let description = ModelDescription::parse(&xml).map_err(ImportError)?;
+        if description.fmi_version != "2.0" {
+            return Err(ImportError(format!(
+                "{}: fmiVersion {} (only 2.0 is supported)",
+                path.display(),
+                description.fmi_version
+            )));
+        }
+        let id = description
+            .model_identifier()
+            .ok_or_else(|| {
+                ImportError(format!(
+                    "{}: not a co-simulation FMU (no <CoSimulation>)",
+                    path.display()
+                ))
+            })?
+            .to_string();
+        let so = dir
+            .path()
+            .join("binaries")
+            .join("linux64")
+            .join(format!("{id}.so"));
+        // SAFETY: loading a shared library runs its initialisers; that is what importing an FMU is.
+        let lib = unsafe { Library::new(&so) }
+            .map_err(|e| ImportError(format!("cannot load {}: {e}", so.display())))?;
+        let api = unsafe { Fmi2Api::load(&lib)? };
+        Ok(Fmu {
+            path: path.to_path_buf(),
+            description,
+            dir,
+            api: Arc::new(api),
+            lib: Arc::new(lib),
+        })
+    }
+
+    pub fn api(&self) -> &Fmi2Api {
+        &self.api
+    }
+
+    /// The `fmuResourceLocation` URI of the unzipped `resources/` folder.
+    pub fn resource_uri(&self) -> String {
+        let mut u = path_to_file_uri(&self.dir.path().join("resources"));
+        u.push('/');
+        u
+    }
+
+    pub fn unzipped_dir(&self) -> &Path {
+        self.dir.path()
+    }
+
+    /// Value reference of a variable by name.
+    pub fn vr(&self, name: &str) -> Result<u32, ImportError> {
+        self.description
+            .variable(name)
+            .map(|v| v.value_reference)
+            .ok_or_else(|| {
+                ImportError(format!(
+                    "{} has no variable '{name}'",
+                    self.description.model_name
+                ))
+            })
+    }
+
+    pub fn vrs(&self, names: &[&str]) -> Result<Vec<u32>, ImportError> {
+        names.iter().map(|n| self.vr(n)).collect()
+    }
+
+    /// Instantiates a co-simulation slave with the FMU's own GUID and resources.
+    pub fn instantiate(&self, name: &str, logging_on: bool) -> Result<Slave, ImportError> {
+        self.instantiate_with(
+            name,
+            &self.description.guid.clone(),
+            Some(&self.resource_uri()),
+            logging_on,
+        )
+    }
+
+    /// Instantiates with an explicit GUID and resource location (for testing an FMU's checks).
+    pub fn instantiate_with(
+        &self,
+        name: &str,
+        guid: &str,
+        resource_uri: Option<&str>,
+        logging_on: bool,
+    ) -> Result<Slave, ImportError> {
+        let log = Arc::new(Mutex::new(Vec::new()));
+        let env = Box::new(LogEnv {
+            sink: log_sink,
+            user: Arc::as_ptr(&log) as *mut c_void,
+        });
+        let callbacks = Box::new(fmi2CallbackFunctions {
+            logger: Some(clpv_importer_logger),
+            allocateMemory: Some(calloc_cb),
+            freeMemory: Some(free_cb),
+            stepFinished: None,
+            componentEnvironment: &*env as *const LogEnv as *mut c_void,
+        });
+        let cname =
+            CString::new(name).map_err(|_| ImportError("instance name has a NUL".into()))?;
+        let cguid = CString::new(guid).map_err(|_| ImportError("GUID has a NUL".into()))?;
+        let curi = resource_uri
+            .map(|u| CString::new(u).map_err(|_| ImportError("URI has a NUL".into())))
+            .transpose()?;
+        let c = unsafe {
+            (self.api.fmi2Instantiate)(
+                cname.as_ptr(),
+                FMI2_CO_SIMULATION,
+                cguid.as_ptr(),
+                curi.as_ref()
+                    .map(|u| u.as_ptr())
+                    .unwrap_or(std::ptr::null()),
+                &*callbacks,
+                FMI2_FALSE,
+                logging_on as fmi2Boolean,
+            )
+        };
+        if c.is_null() {
+            let msgs: Vec<String> = log
+                .lock()
+                .map(|l| l.iter().map(|r: &LogRecord| r.message.clone()).collect())
+                .unwrap_or_default();
+            return Err(ImportError(format!(
+                "fmi2Instantiate returned NULL: {}",
+                msgs.join(" | ")
+            )));
+        }
+        Ok(Slave {
+            api: self.api.clone(),
+            _lib: self.lib.clone(),
+            c,
+            _env: env,
+            _callbacks: callbacks,
+            log,
+        })
+    }
+}
+
+// The C shim (src/cosim/logger_shim.c).
