@@ -6,6 +6,7 @@ pub mod feedthrough;
 pub mod plant;
 pub mod reference;
 pub mod terminating;
+pub mod vanderpol;
 
 use crate::fmi::ModelFactory;
 use std::path::Path;
@@ -69,5 +70,6 @@ pub fn factories() -> &'static [&'static dyn ModelFactory] {
         &reference::ReferenceFactory,
         &feedthrough::FeedthroughFactory,
         &terminating::TerminatingFactory,
+        &vanderpol::VanDerPolFactory,
     ]
 }

@@ -39,6 +39,10 @@ enum Command {
         /// for testing a master's handling of self-terminating FMUs.
         #[arg(long)]
         terminating: bool,
+        /// Also package the diagnostic VanDerPol.fmu (two states, one explicit step), the
+        /// yardstick for the plant's step cost.
+        #[arg(long)]
+        vanderpol: bool,
         /// The FMU runtime library (cdylib built without the synth feature).
         #[arg(long)]
         runtime: Option<PathBuf>,
@@ -353,6 +357,7 @@ fn run(cli: Cli) -> Result<(), String> {
             controller,
             feedthrough,
             terminating,
+            vanderpol,
             runtime,
         } => {
             let runtime = fmu::runtime::locate_runtime(runtime.as_deref())?;
@@ -374,6 +379,9 @@ fn run(cli: Cli) -> Result<(), String> {
             }
             if terminating {
                 package(models::terminating::info())?;
+            }
+            if vanderpol {
+                package(models::vanderpol::info())?;
             }
             for c in &controller {
                 export(c, &runtime, &out)?;
