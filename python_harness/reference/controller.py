@@ -63,8 +63,9 @@ PI_D_MIN = 1e-3
 
 def load_artifact(path: str | Path) -> dict:
     a = json.loads(Path(path).read_text())
-    if a.get("format") != "cluster-lpv-controller" or a.get("version") != 1:
-        raise ValueError(f"{path}: not a version-1 cluster-lpv controller artifact")
+    # version 2 renamed the second scheduling value (grid.rho2, scheduling_box.rho2_min/max)
+    if a.get("format") != "cluster-lpv-controller" or a.get("version") not in (1, 2):
+        raise ValueError(f"{path}: not a version 1 or 2 cluster-lpv controller artifact")
     return a
 
 
