@@ -261,14 +261,15 @@ impl DesignModel {
         Ok(())
     }
 
-    /// `G(rho)` at `rho = (d, theta_c)`, all six channels in the paper's coordinates.
-    pub fn plant(&self, d: f64, thc: f64) -> Result<GenPlant, cluster::KinematicsError> {
+    /// `G(rho)` at `rho = (d, rho2)` (`rho2` = `theta_c` in the world frame, `omega` in the
+    /// rotating one), all six channels in the paper's coordinates.
+    pub fn plant(&self, d: f64, rho2: f64) -> Result<GenPlant, cluster::KinematicsError> {
         let rotating = self.frame == Frame::Rotating;
-        let j = cluster::jacobian_at(d, if rotating { 0.0 } else { thc })?;
+        let j = cluster::jacobian_at(d, if rotating { 0.0 } else { rho2 })?;
         let mut g = GenPlant::zeros(6);
         self.fill(d, |r, c| j[(r, c)], &mut g);
         if rotating {
-            subtract_rotation(&mut g.a, rotation_pairs(None), thc);
+            subtract_rotation(&mut g.a, rotation_pairs(None), rho2);
         }
         Ok(g)
     }
@@ -278,10 +279,10 @@ impl DesignModel {
         &self,
         sub: Subsystem,
         d: f64,
-        thc: f64,
+        rho2: f64,
     ) -> Result<GenPlant, cluster::KinematicsError> {
         let mut g = GenPlant::zeros(sub.size());
-        self.fill_subsystem(sub, d, thc, &mut g)?;
+        self.fill_subsystem(sub, d, rho2, &mut g)?;
         Ok(g)
     }
 
@@ -291,11 +292,11 @@ impl DesignModel {
         &self,
         sub: Subsystem,
         d: f64,
-        thc: f64,
+        rho2: f64,
         g: &mut GenPlant,
     ) -> Result<(), cluster::KinematicsError> {
         let rotating = self.frame == Frame::Rotating;
-        let jt = transformed_jacobian(d, if rotating { 0.0 } else { thc })?;
+        let jt = transformed_jacobian(d, if rotating { 0.0 } else { rho2 })?;
         let (rows, cols) = sub.channels();
         self.fill(d, |r, c| jt[(rows[r], cols[c])], g);
         // x = T x~ with T diagonal: A~ = T^-1 A T, B~ = T^-1 B, C~ = C T (column-major slices:
@@ -332,7 +333,7 @@ impl DesignModel {
         if rotating {
             // both states of a rotating pair are in the same block, so share a scale factor:
             // S is the same in the scaled coordinates
-            subtract_rotation(&mut g.a, rotation_pairs(Some(sub)), thc);
+            subtract_rotation(&mut g.a, rotation_pairs(Some(sub)), rho2);
         }
         Ok(())
     }
@@ -384,8 +385,8 @@ impl DesignModel {
     }
 
     /// Regularity conditions at `rho` (section II, and the H-infinity standard assumptions).
-    pub fn regularity(&self, d: f64, thc: f64) -> Result<Regularity, cluster::KinematicsError> {
-        let g = self.plant(d, thc)?;
+    pub fn regularity(&self, d: f64, rho2: f64) -> Result<Regularity, cluster::KinematicsError> {
+        let g = self.plant(d, rho2)?;
         let rank = |m: &DMatrix<f64>| m.clone().svd(false, false).rank(1e-9 * m.norm().max(1.0));
         let mut ab = DMatrix::zeros(NX, NX + NU);
         ab.view_mut((0, 0), (NX, NX)).copy_from(&g.a);

@@ -481,7 +481,7 @@ impl LpvController {
         &self.t_v
     }
 
-    /// Each subsystem's controller at `rho = (d, theta_c)`, from its cluster-error channels to
+    /// Each subsystem's controller at `rho = (d, rho2)`, from its cluster-error channels to
     /// its transformed robot channels `u~` (see [`Subsystem::channels`]). A part whose plant
     /// did not change (the centre never depends on the heading, nor on `d` when the weights
     /// are constant) is not recomputed; [`Self::last_changed`] says which were. Allocates
@@ -489,11 +489,11 @@ impl LpvController {
     pub fn evaluate_parts(
         &mut self,
         d: f64,
-        thc: f64,
+        rho2: f64,
     ) -> Result<&[ControllerMatrices], crate::cluster::KinematicsError> {
         for (k, (sub, cc)) in self.parts.iter_mut().enumerate() {
             self.model
-                .fill_subsystem(*sub, d, thc, &mut self.plants[k])?;
+                .fill_subsystem(*sub, d, rho2, &mut self.plants[k])?;
             let same = self.evaluated_valid[k] && self.evaluated[k] == self.plants[k];
             self.changed[k] = !same;
             if !same {
@@ -527,12 +527,12 @@ impl LpvController {
         &self.changed
     }
 
-    /// `K(rho)` at `rho = (d, theta_c)`, into `out` (24 states, from `e` to `v_cmd`).
+    /// `K(rho)` at `rho = (d, rho2)`, into `out` (24 states, from `e` to `v_cmd`).
     /// Allocates nothing.
     pub fn evaluate(
         &mut self,
         d: f64,
-        thc: f64,
+        rho2: f64,
         out: &mut ControllerMatrices,
     ) -> Result<(), crate::cluster::KinematicsError> {
         out.ak.fill(0.0);
@@ -542,7 +542,7 @@ impl LpvController {
         let mut off = 0;
         for (k, (sub, cc)) in self.parts.iter_mut().enumerate() {
             self.model
-                .fill_subsystem(*sub, d, thc, &mut self.plants[k])?;
+                .fill_subsystem(*sub, d, rho2, &mut self.plants[k])?;
             cc.evaluate(&self.plants[k], &mut self.kmats[k]);
             self.evaluated_valid[k] = false; // kmats now hold this rho, not evaluate_parts' cache
             let km = &self.kmats[k];

@@ -230,22 +230,22 @@ impl SampledLpv {
         (self.evaluations, self.discretisations)
     }
 
-    /// Schedules on `rho = (d, theta_c)`, or `(d, omega)` for a rotating-frame design (the
+    /// Schedules on `rho = (d, rho2)`: `(d, theta_c)`, or `(d, omega)` for a rotating-frame design (the
     /// caller keeps it inside the design box): re-evaluates `K(rho)` if `rho` moved beyond the
     /// tolerance. Returns whether it did.
-    pub fn schedule(&mut self, d: f64, thc: f64) -> Result<bool, SampledError> {
+    pub fn schedule(&mut self, d: f64, rho2: f64) -> Result<bool, SampledError> {
         if let Some((dk, tk)) = self.rho_k {
-            let dthc = if self.ctrl.model().frame == super::augmented::Frame::Rotating {
-                (thc - tk).abs() // a rate, not an angle
+            let drho2 = if self.ctrl.model().frame == super::augmented::Frame::Rotating {
+                (rho2 - tk).abs() // a rate, not an angle
             } else {
-                crate::cluster::wrap_angle(thc - tk).abs()
+                crate::cluster::wrap_angle(rho2 - tk).abs()
             };
-            if (d - dk).abs() <= self.tolerance * dk && dthc <= self.tolerance {
+            if (d - dk).abs() <= self.tolerance * dk && drho2 <= self.tolerance {
                 return Ok(false);
             }
         }
         self.ctrl
-            .evaluate_parts(d, thc)
+            .evaluate_parts(d, rho2)
             .map_err(SampledError::Schedule)?;
         let changed = self.ctrl.last_changed().to_vec();
         let mats = self.ctrl.evaluate_parts_cached();
@@ -257,7 +257,7 @@ impl SampledLpv {
                 p.zoh_h = None;
             }
         }
-        self.rho_k = Some((d, thc));
+        self.rho_k = Some((d, rho2));
         self.zoh_h = None;
         self.evaluations += 1;
         Ok(true)
