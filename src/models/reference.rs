@@ -220,6 +220,9 @@ pub struct ReferenceModel {
     spec: Arc<ReferenceSpec>,
     values: Values,
     signals: Vec<Signal>,
+    /// The signals were built from the parameters (at initialisation, which validates them);
+    /// before it the parameters may hold anything a set allows.
+    initialized: bool,
 }
 
 impl ReferenceModel {
@@ -282,6 +285,7 @@ impl Model for ReferenceModel {
     }
     fn initialize(&mut self, start_time: f64, _log: &Logger) -> Result<(), String> {
         self.signals = self.read_signals()?;
+        self.initialized = true;
         self.write_outputs(start_time);
         Ok(())
     }
@@ -290,17 +294,22 @@ impl Model for ReferenceModel {
         Ok(Status::Ok)
     }
     fn internal_state(&self) -> Vec<f64> {
-        Vec::new()
+        vec![if self.initialized { 1.0 } else { 0.0 }]
     }
     fn set_internal_state(&mut self, s: &[f64]) -> Result<(), String> {
-        if !s.is_empty() {
+        let [flag] = s else {
             return Err(format!(
-                "a reference FMU has no internal state, got {} values",
+                "a reference FMU's state is one flag (initialised), got {} values",
                 s.len()
             ));
+        };
+        // the signals follow from the parameters, which the FMU state holds; before the
+        // initialisation validated them they are not built (a state saved then may hold any
+        // value a set allowed, e.g. a negative pulse width)
+        self.initialized = *flag != 0.0;
+        if self.initialized {
+            self.signals = self.read_signals()?;
         }
-        // the signals follow from the parameters, which the FMU state holds
-        self.signals = self.read_signals()?;
         Ok(())
     }
     fn clone_box(&self) -> Box<dyn Model> {
@@ -332,6 +341,7 @@ impl ModelFactory for ReferenceFactory {
                 spec,
                 values,
                 signals: Vec::new(),
+                initialized: false,
             }) as Box<dyn Model>)
         })())
     }
