@@ -9,6 +9,7 @@ pub mod terminating;
 pub mod vanderpol;
 
 use crate::fmi::ModelFactory;
+use sha2::{Digest, Sha256};
 use std::path::Path;
 
 /// The text of a model's resource file, for a factory: `None` when the resource folder or the
@@ -72,4 +73,13 @@ pub fn factories() -> &'static [&'static dyn ModelFactory] {
         &terminating::TerminatingFactory,
         &vanderpol::VanDerPolFactory,
     ]
+}
+
+/// Lower-case hex SHA-256 of `bytes` (the content hash an artifact's or scenario's GUID and
+/// identity come from).
+pub fn sha256_hex(bytes: &[u8]) -> String {
+    Sha256::digest(bytes)
+        .iter()
+        .map(|b| format!("{b:02x}"))
+        .collect()
 }

@@ -6,10 +6,10 @@
 //! at the scenario's value and checked at initialisation as the reader checks it. The
 //! scenario's exact text is `resources/scenario.toml`; its SHA-256 enters the GUID.
 
+use super::sha256_hex;
 use crate::cosim::scenario::{Scenario, Shape, Signal};
 use crate::fmi::model::{DefaultExperiment, Values, Variable, VariableTable};
 use crate::fmi::{Logger, Model, ModelFactory, ModelInfo, Status};
-use sha2::{Digest, Sha256};
 use std::path::Path;
 use std::sync::Arc;
 
@@ -55,13 +55,6 @@ pub struct ReferenceSpec {
     pub scenario: Scenario,
     pub info: ModelInfo,
     slots: Vec<Slots>,
-}
-
-fn sha256_hex(bytes: &[u8]) -> String {
-    Sha256::digest(bytes)
-        .iter()
-        .map(|b| format!("{b:02x}"))
-        .collect()
 }
 
 impl ReferenceSpec {

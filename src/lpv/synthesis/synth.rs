@@ -280,6 +280,62 @@ fn record(
     }
 }
 
+/// One solve of `mode` on the LMIs of the active points, announced to the progress display.
+fn solve_active(
+    phase: &'static str,
+    round: usize,
+    n: usize,
+    mode: Mode,
+    pts: &[PointLmis],
+    active: &[usize],
+    progress: &mut dyn FnMut(Progress),
+) -> SdpOutcome {
+    progress(Progress::Solving {
+        phase,
+        round,
+        active: active.len(),
+        total: pts.len(),
+    });
+    let pairs: Vec<(&ProjectedLmi, &ProjectedLmi)> =
+        active.iter().map(|&i| (&pts[i].x, &pts[i].y)).collect();
+    sdp::solve(&pairs, n, mode)
+}
+
+/// Records a solve that did not succeed and names it as a solver failure.
+fn solver_failure(
+    phase: &'static str,
+    active: usize,
+    gamma: f64,
+    o: &SdpOutcome,
+    solves: &mut Vec<SolveRecord>,
+) -> SynthError {
+    solves.push(record(phase, active, gamma, o, f64::NAN));
+    SynthError::Solver {
+        phase,
+        status: o.status,
+        iterations: o.stats.iterations,
+    }
+}
+
+/// The grid points (other than those `skip` says) whose LMIs the pair of `o` violates at
+/// `gamma`, worst first.
+fn ranked_violations(
+    pts: &[PointLmis],
+    o: &SdpOutcome,
+    gamma: f64,
+    skip: impl Fn(usize) -> bool,
+) -> Vec<(usize, f64)> {
+    let mut viol: Vec<(usize, f64)> = pts
+        .iter()
+        .enumerate()
+        .filter(|(i, _)| !skip(*i))
+        .map(|(i, p)| (i, violation(p, &o.r, &o.s, gamma)))
+        .filter(|(_, v)| *v > 0.0)
+        .collect();
+    viol.sort_by(|a, b| b.1.partial_cmp(&a.1).unwrap());
+    viol
+}
+
 /// Runs one phase of the active-set loop; returns the outcome valid on all points.
 #[allow(clippy::too_many_arguments)]
 fn active_set_phase(
@@ -294,15 +350,7 @@ fn active_set_phase(
     progress: &mut dyn FnMut(Progress),
 ) -> Result<SdpOutcome, SynthError> {
     for round in 0..opts.max_rounds {
-        progress(Progress::Solving {
-            phase,
-            round,
-            active: active.len(),
-            total: pts.len(),
-        });
-        let pairs: Vec<(&ProjectedLmi, &ProjectedLmi)> =
-            active.iter().map(|&i| (&pts[i].x, &pts[i].y)).collect();
-        let o = sdp::solve(&pairs, n, mode_of());
+        let o = solve_active(phase, round, n, mode_of(), pts, active, progress);
         let level = gamma_of(&o);
         if status_infeasible(o.status) {
             solves.push(record(phase, active.len(), level, &o, f64::NAN));
@@ -315,22 +363,10 @@ fn active_set_phase(
             });
         }
         if !status_ok(o.status) {
-            solves.push(record(phase, active.len(), level, &o, f64::NAN));
-            return Err(SynthError::Solver {
-                phase,
-                status: o.status,
-                iterations: o.stats.iterations,
-            });
+            return Err(solver_failure(phase, active.len(), level, &o, solves));
         }
         let gamma = level;
-        let mut viol: Vec<(usize, f64)> = pts
-            .iter()
-            .enumerate()
-            .filter(|(i, _)| !active.contains(i))
-            .map(|(i, p)| (i, violation(p, &o.r, &o.s, gamma)))
-            .filter(|(_, v)| *v > 0.0)
-            .collect();
-        viol.sort_by(|a, b| b.1.partial_cmp(&a.1).unwrap());
+        let viol = ranked_violations(pts, &o, gamma, |i| active.contains(&i));
         let worst = viol.first().map(|v| v.1).unwrap_or(0.0);
         let rec = record(phase, active.len(), gamma, &o, worst);
         progress(Progress::Solved(&rec));
@@ -376,22 +412,9 @@ fn feasible_at(
         beta: opts.beta,
     };
     for round in 0..opts.max_rounds {
-        progress(Progress::Solving {
-            phase,
-            round,
-            active: active.len(),
-            total: pts.len(),
-        });
-        let pairs: Vec<(&ProjectedLmi, &ProjectedLmi)> =
-            active.iter().map(|&i| (&pts[i].x, &pts[i].y)).collect();
-        let o = sdp::solve(&pairs, n, mode);
+        let o = solve_active(phase, round, n, mode, pts, active, progress);
         if !status_ok(o.status) {
-            solves.push(record(phase, active.len(), gamma, &o, f64::NAN));
-            return Err(SynthError::Solver {
-                phase,
-                status: o.status,
-                iterations: o.stats.iterations,
-            });
+            return Err(solver_failure(phase, active.len(), gamma, &o, solves));
         }
         if o.value < 0.0 {
             let rec = record(phase, active.len(), gamma, &o, f64::NAN);
@@ -399,13 +422,8 @@ fn feasible_at(
             solves.push(rec);
             return Ok(Feasibility::Infeasible);
         }
-        let mut viol: Vec<(usize, f64)> = pts
-            .iter()
-            .enumerate()
-            .map(|(i, p)| (i, violation(p, &o.r, &o.s, gamma)))
-            .filter(|(_, v)| *v > 0.0)
-            .collect();
-        viol.sort_by(|a, b| b.1.partial_cmp(&a.1).unwrap());
+        // every point, the posed ones too: the pair is certified on the whole grid
+        let viol = ranked_violations(pts, &o, gamma, |_| false);
         let worst = viol.first().map(|v| v.1).unwrap_or(0.0);
         let rec = record(phase, active.len(), gamma, &o, worst);
         progress(Progress::Solved(&rec));

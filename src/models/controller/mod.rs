@@ -21,7 +21,7 @@ use crate::lpv::augmented::Frame;
 use crate::lpv::law::{self, ControlLaw, Inputs, LawCounts, Measurement, PI_BOX};
 pub use crate::lpv::law::{schedule, schedule_rate, Schedule, DEFAULT_BOX_TOLERANCE, PI_D_MIN};
 use crate::lpv::sampled::DEFAULT_RHO_TOLERANCE;
-use sha2::{Digest, Sha256};
+use crate::models::sha256_hex;
 use std::path::Path;
 use std::sync::Arc;
 
@@ -84,13 +84,6 @@ pub struct ControllerSpec {
     /// A rotating-frame design: scheduled on `(d, omega)`, any heading.
     pub rotating: bool,
     vrs: Vrs,
-}
-
-fn sha256_hex(bytes: &[u8]) -> String {
-    Sha256::digest(bytes)
-        .iter()
-        .map(|b| format!("{b:02x}"))
-        .collect()
 }
 
 impl ControllerSpec {
