@@ -295,6 +295,9 @@ pub struct TwoRoverPlant {
     samples: u64,
     /// The last `delay + 1` samples, oldest first: the outputs show the oldest.
     history: std::collections::VecDeque<Sample>,
+    /// Set by `initialize`: only then have the parameters been validated (a state saved
+    /// before, with a parameter not yet checked, must restore without checking it).
+    initialized: bool,
 }
 
 impl TwoRoverPlant {
@@ -315,6 +318,7 @@ impl TwoRoverPlant {
             },
             samples: 0,
             history: std::collections::VecDeque::new(),
+            initialized: false,
         }
     }
 
@@ -465,6 +469,7 @@ impl Model for TwoRoverPlant {
         self.state = PlantState { r: r0, v: [0.0; 6] };
         self.coeffs = None;
         self.last_theta_c = c0[cluster::idx::THETA_C];
+        self.initialized = true;
         if let Some(w) = self.write_outputs() {
             log.warning(&w);
         }
@@ -501,11 +506,12 @@ impl Model for TwoRoverPlant {
     }
 
     fn internal_state(&self) -> Vec<f64> {
-        let mut s = Vec::with_capacity(14 + 18 * self.history.len());
+        let mut s = Vec::with_capacity(15 + 18 * self.history.len());
         s.extend_from_slice(&self.state.r);
         s.extend_from_slice(&self.state.v);
         s.push(self.last_theta_c);
         s.push(self.samples as f64); // exact below 2^53 samples
+        s.push(if self.initialized { 1.0 } else { 0.0 });
         for h in &self.history {
             s.extend_from_slice(h);
         }
@@ -513,21 +519,36 @@ impl Model for TwoRoverPlant {
     }
 
     fn set_internal_state(&mut self, s: &[f64]) -> Result<(), String> {
-        if s.len() < 14 || (s.len() - 14) % 18 != 0 {
+        if s.len() < 15 || (s.len() - 15) % 18 != 0 {
             return Err(format!(
-                "plant internal state has 14 + 18 n values (n recorded samples), got {}",
+                "plant internal state has 15 + 18 n values (n recorded samples), got {}",
                 s.len()
             ));
         }
+        let initialized = match s[14] {
+            0.0 => false,
+            1.0 => true,
+            f => {
+                return Err(format!(
+                    "plant internal state: initialised flag {f} is neither 0 nor 1"
+                ))
+            }
+        };
         let samples = s[13];
         if !(samples >= 0.0 && samples.fract() == 0.0 && samples < 9.0e15) {
             return Err(format!(
                 "plant internal state: sample count {samples} is not a whole number"
             ));
         }
-        // Parameters are part of the values; re-derive them so the restored state is whole.
-        let sensor = self.read_sensor()?;
-        let history: std::collections::VecDeque<Sample> = s[14..]
+        // Parameters are part of the values; re-derive them so the restored state is whole
+        // (validated only once initialisation has validated them: before, they may still be
+        // anything the importer set).
+        let sensor = if initialized {
+            self.read_sensor()?
+        } else {
+            TwoRoverPlant::new().sensor
+        };
+        let history: std::collections::VecDeque<Sample> = s[15..]
             .chunks(18)
             .map(|c| {
                 let mut a = [0.0; 18];
@@ -550,6 +571,7 @@ impl Model for TwoRoverPlant {
         self.sensor = sensor;
         self.params = self.read_params();
         self.coeffs = None;
+        self.initialized = initialized;
         Ok(())
     }
 
