@@ -24,6 +24,7 @@ fn fmus() -> (PathBuf, PathBuf) {
             info: cluster_lpv::models::plant::info(),
             binary: &runtime,
             resources: vec![],
+            fmi_version: cluster_lpv::fmi::FmiVersion::Fmi2,
         },
         &dir,
     )

@@ -24,6 +24,7 @@ fn main() {
             info: cluster_lpv::models::feedthrough::info(),
             binary: &runtime,
             resources: vec![],
+            fmi_version: cluster_lpv::fmi::FmiVersion::Fmi2,
         },
         &dir,
     )

@@ -12,6 +12,7 @@ fn plant_fmu() -> std::path::PathBuf {
             info: cluster_lpv::models::plant::info(),
             binary: &runtime,
             resources: vec![],
+            fmi_version: cluster_lpv::fmi::FmiVersion::Fmi2,
         },
         &dir,
     )

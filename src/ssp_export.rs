@@ -34,6 +34,7 @@ pub fn export_loop(
             info: models::plant::info(),
             binary: runtime,
             resources: vec![],
+            fmi_version: crate::fmi::FmiVersion::Fmi2,
         },
         dir.path(),
     )?;

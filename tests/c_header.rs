@@ -1,5 +1,7 @@
-//! The exported functions' C prototypes (cbindgen) against the standard's function types, with
-//! our fmi-headers/ and, as an independent second opinion, with the copy that fmpy ships.
+//! The exported functions' C prototypes (cbindgen) against the standard's function types, FMI 2.0
+//! and FMI 3.0, with our fmi-headers/ and, as an independent second opinion, with the copy that
+//! fmpy ships. Every function of both standards' headers must be exported (FMI 3.0: all of
+//! them, Model Exchange and Scheduled Execution included, since importers resolve them all).
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -41,6 +43,20 @@ const FUNCTIONS: [&str; 34] = [
     "GetStringStatus",
 ];
 
+/// The FMI 3.0 functions, read from the standard header itself (`fmi3XTYPE`), so that a function
+/// missing from our exports cannot hide behind a list of ours.
+fn fmi3_functions(include_dir: &Path) -> Vec<String> {
+    let text = std::fs::read_to_string(include_dir.join("fmi3FunctionTypes.h")).unwrap();
+    let mut names: Vec<String> = text
+        .split(|c: char| !c.is_ascii_alphanumeric())
+        .filter_map(|w| w.strip_prefix("fmi3")?.strip_suffix("TYPE"))
+        .map(str::to_string)
+        .collect();
+    names.sort();
+    names.dedup();
+    names
+}
+
 fn generated_header(dir: &Path) -> PathBuf {
     let root = env!("CARGO_MANIFEST_DIR");
     let config =
@@ -65,9 +81,26 @@ fn check_against(include_dir: &Path) {
             "cbindgen header lacks fmi2{f}"
         );
     }
-    let mut c = String::from("#include \"fmi2Functions.h\"\n#include \"cluster_lpv_fmi.h\"\n");
+    let f3 = fmi3_functions(include_dir);
+    assert!(
+        f3.len() >= 70,
+        "{} FMI 3.0 functions in the header?",
+        f3.len()
+    );
+    for f in &f3 {
+        assert!(
+            text.contains(&format!("fmi3{f}(")),
+            "cbindgen header lacks fmi3{f}"
+        );
+    }
+    let mut c = String::from(
+        "#include \"fmi2Functions.h\"\n#include \"fmi3Functions.h\"\n#include \"cluster_lpv_fmi.h\"\n",
+    );
     for f in FUNCTIONS {
         c.push_str(&format!("fmi2{f}TYPE *check_{f} = &fmi2{f};\n"));
+    }
+    for f in &f3 {
+        c.push_str(&format!("fmi3{f}TYPE *check3_{f} = &fmi3{f};\n"));
     }
     c.push_str("int main(void) { return 0; }\n");
     let src = dir.path().join("check.c");
@@ -92,7 +125,7 @@ fn check_against(include_dir: &Path) {
         .expect("run cc");
     assert!(
         out.status.success(),
-        "exported prototypes do not match the FMI 2.0 function types of {}:\n{}",
+        "exported prototypes do not match the FMI 2.0 / 3.0 function types of {}:\n{}",
         include_dir.display(),
         String::from_utf8_lossy(&out.stderr)
     );
@@ -132,10 +165,8 @@ fn fmpy_headers() -> PathBuf {
 #[test]
 fn exports_match_fmpys_copy_of_the_standard_headers() {
     let dir = fmpy_headers();
-    assert!(
-        dir.join("fmi2Functions.h").is_file(),
-        "no fmi2Functions.h in {}",
-        dir.display()
-    );
+    for h in ["fmi2Functions.h", "fmi3Functions.h"] {
+        assert!(dir.join(h).is_file(), "no {h} in {}", dir.display());
+    }
     check_against(&dir);
 }

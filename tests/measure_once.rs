@@ -98,7 +98,7 @@ fn each_communication_step_measures_once() {
             .iter()
             .map(|n| vr(&spec, &format!("v_cmd.{n}")))
             .collect();
-        assert_eq!(inst.set_real(&c, &[1.0, 0.0]), Status::Ok);
+        assert_eq!(inst.set_real("fmi2SetReal", &c, &[1.0, 0.0]), Status::Ok);
         assert_eq!(inst.exit_initialization_mode(), Status::Ok);
         let after_init = *seen.lock().unwrap();
         let h = 1e-3;
@@ -107,8 +107,11 @@ fn each_communication_step_measures_once() {
         for k in 0..n {
             // the formation opens and turns: rho moves every step
             let t = k as f64 * h;
-            assert_eq!(inst.set_real(&c, &[1.0 + 0.5 * t, 0.3 * t]), Status::Ok);
-            assert_eq!(inst.get_real(&v_cmd, &mut out), Status::Ok);
+            assert_eq!(
+                inst.set_real("fmi2SetReal", &c, &[1.0 + 0.5 * t, 0.3 * t]),
+                Status::Ok
+            );
+            assert_eq!(inst.get_real("fmi2GetReal", &v_cmd, &mut out), Status::Ok);
             assert_eq!(inst.do_step(t, h, true), Status::Ok, "{preset} at step {k}");
         }
         let end = *seen.lock().unwrap();
@@ -152,7 +155,7 @@ fn a_restored_state_continues_bit_for_bit_without_rebuilding_the_law() {
         .iter()
         .map(|n| vr(&spec, &format!("v_cmd.{n}")))
         .collect();
-    assert_eq!(inst.set_real(&c, &[1.0, 0.0]), Status::Ok);
+    assert_eq!(inst.set_real("fmi2SetReal", &c, &[1.0, 0.0]), Status::Ok);
     assert_eq!(inst.exit_initialization_mode(), Status::Ok);
     let h = 1e-3;
     let run = |inst: &mut Instance, from: usize, n: usize| -> Vec<f64> {
@@ -160,8 +163,11 @@ fn a_restored_state_continues_bit_for_bit_without_rebuilding_the_law() {
         let mut out = vec![0.0; 6];
         for k in from..from + n {
             let t = k as f64 * h;
-            assert_eq!(inst.set_real(&c, &[1.0 + 0.5 * t, 0.3 * t]), Status::Ok);
-            assert_eq!(inst.get_real(&v_cmd, &mut out), Status::Ok);
+            assert_eq!(
+                inst.set_real("fmi2SetReal", &c, &[1.0 + 0.5 * t, 0.3 * t]),
+                Status::Ok
+            );
+            assert_eq!(inst.get_real("fmi2GetReal", &v_cmd, &mut out), Status::Ok);
             assert_eq!(inst.do_step(t, h, true), Status::Ok);
             trace.extend_from_slice(&out);
         }

@@ -1,4 +1,5 @@
-//! Golden test: the committed model descriptions equal what the generator writes now.
+//! Golden test: the committed model descriptions (FMI 2.0 in model-description/, FMI 3.0 in
+//! model-description/fmi3/) equal what the generator writes now.
 //! Regenerate with `cargo run --release -- model-descriptions` after an intended change.
 
 mod common;
@@ -18,6 +19,15 @@ fn committed_plant_description_matches_generator() {
     assert!(
         committed == generated,
         "model-description/TwoRoverPlant.xml differs from the generator; run `cargo run --release -- model-descriptions` and review the diff"
+    );
+    let path3 = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/model-description/fmi3/TwoRoverPlant.xml"
+    );
+    let committed3 = std::fs::read_to_string(path3).expect("model-description/fmi3 is committed");
+    assert!(
+        committed3 == fmu::model_description_xml3(info),
+        "{path3} differs from the generator; run `cargo run --release -- model-descriptions` and review the diff"
     );
 }
 
@@ -45,6 +55,13 @@ fn committed_controller_descriptions_match_generator() {
         assert!(
             committed == fmu::model_description_xml(&spec.info),
             "{path} differs from the generator; run `cargo run --release -- model-descriptions` and review the diff"
+        );
+        let path3 = format!("{root}/model-description/fmi3/{id}.xml");
+        let committed3 =
+            std::fs::read_to_string(&path3).unwrap_or_else(|_| panic!("{path3} is committed"));
+        assert!(
+            committed3 == fmu::model_description_xml3(&spec.info),
+            "{path3} differs from the generator; run `cargo run --release -- model-descriptions` and review the diff"
         );
         n += 1;
     }
@@ -113,6 +130,12 @@ fn committed_reference_descriptions_match_generator() {
         assert!(
             committed == fmu::model_description_xml(&spec.info),
             "{path} differs from the generator; run `cargo run --release -- model-descriptions` and review the diff"
+        );
+        let path3 = format!("{root}/model-description/fmi3/Reference_{name}.xml");
+        let committed3 = std::fs::read_to_string(&path3).unwrap_or_else(|e| panic!("{path3}: {e}"));
+        assert!(
+            committed3 == fmu::model_description_xml3(&spec.info),
+            "{path3} differs from the generator; run `cargo run --release -- model-descriptions` and review the diff"
         );
     }
 }

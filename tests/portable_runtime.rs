@@ -74,12 +74,32 @@ fn is_stripped_but_exports_the_fmi_functions() {
         .output()
         .expect("nm");
     let syms = String::from_utf8_lossy(&syms.stdout);
+    // every FMI 3.0 function of the standard's header (the importer's load-time lookup)
+    let header = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/fmi-headers/fmi3FunctionTypes.h"
+    ))
+    .unwrap();
+    let fmi3: Vec<String> = header
+        .split(|c: char| !c.is_ascii_alphanumeric())
+        .filter_map(|w| {
+            Some(format!(
+                "fmi3{}",
+                w.strip_prefix("fmi3")?.strip_suffix("TYPE")?
+            ))
+        })
+        .collect();
+    assert!(fmi3.len() > 70);
     for f in [
         "fmi2Instantiate",
         "fmi2DoStep",
         "fmi2GetReal",
         "fmi2SerializeFMUstate",
-    ] {
+    ]
+    .into_iter()
+    .map(String::from)
+    .chain(fmi3)
+    {
         assert!(
             syms.lines().any(|l| l.ends_with(&format!(" T {f}"))),
             "{f} not exported"

@@ -15,6 +15,7 @@ fn vanderpol_fmu() -> std::path::PathBuf {
             info: cluster_lpv::models::vanderpol::info(),
             binary: &runtime,
             resources: vec![],
+            fmi_version: cluster_lpv::fmi::FmiVersion::Fmi2,
         },
         &dir,
     )

@@ -3,137 +3,35 @@
 //! Each function: checks its pointers (an `fmi2Component` this library did not hand out, or has
 //! already freed, is refused without being read), turns C arrays into slices, calls the
 //! [`Instance`] method, and catches any Rust panic so that none crosses the C boundary (a panic
-//! puts the instance in the Fatal state and is reported through the logger).
+//! puts the instance in the Fatal state and is reported through the logger). The boundary's
+//! shared parts are in `fmi/abi.rs`; the FMI 3.0 ABI is [`super::capi3`].
 #![allow(non_snake_case, clippy::missing_safety_doc)]
 
-use super::instance::{Instance, SavedState};
+use super::abi::{self, c_str_opt, slice_arg, slice_arg_mut, StateNames};
+use super::instance::{FmiVersion, Instance};
 use super::logging::Logger;
 use super::types::*;
 use super::{instantiate_model, uri};
-use std::collections::HashSet;
-use std::ffi::CStr;
 use std::os::raw::c_char;
 use std::panic::{catch_unwind, AssertUnwindSafe};
-use std::sync::{LazyLock, RwLock};
 
-/// Addresses of the live instances of this library. Only for validating `fmi2Component`
-/// arguments: instances share no model data, so they stay independent.
-static LIVE: LazyLock<RwLock<HashSet<usize>>> = LazyLock::new(|| RwLock::new(HashSet::new()));
-
-/// At unload (`dlclose`, or process exit) with no instance alive: free the lazily built
-/// statics (see [`super::unload`]) and the registry's buffer. Registered only in the FMU runtime
-/// build (without the `synth` feature); the CLI and tests keep their statics to the end.
-#[cfg(not(feature = "synth"))]
-#[used]
-#[link_section = ".fini_array"]
-static ON_UNLOAD: extern "C" fn() = on_unload;
-
-#[cfg(not(feature = "synth"))]
-extern "C" fn on_unload() {
-    let _ = catch_unwind(|| {
-        if let Ok(mut live) = LIVE.write() {
-            if live.is_empty() {
-                *live = HashSet::new();
-                unsafe { super::unload::release_all() };
-            }
-        }
-    });
-}
-
-/// Largest array an importer may pass in one call; anything larger is a corrupt count.
-const MAX_ARRAY: usize = 1 << 20;
-
-fn is_live(c: fmi2Component) -> bool {
-    !c.is_null()
-        && LIVE
-            .read()
-            .map(|s| s.contains(&(c as usize)))
-            .unwrap_or(false)
-}
-
-fn panic_message(p: Box<dyn std::any::Any + Send>) -> String {
-    if let Some(s) = p.downcast_ref::<&str>() {
-        s.to_string()
-    } else if let Some(s) = p.downcast_ref::<String>() {
-        s.clone()
-    } else {
-        "unknown panic".into()
-    }
-}
-
-/// Runs `f` on the instance behind `c`, catching panics.
+/// Runs `f` on the FMI 2.0 instance behind `c` ([`abi::with_instance`]).
 unsafe fn with_instance(
     c: fmi2Component,
     fn_name: &str,
     f: impl FnOnce(&mut Instance) -> Status,
 ) -> fmi2Status {
-    if !is_live(c) {
-        return Status::Error as fmi2Status;
-    }
-    let inst = c as *mut Instance;
-    match catch_unwind(AssertUnwindSafe(|| f(&mut *inst))) {
-        Ok(s) => s as fmi2Status,
-        Err(p) => {
-            let msg = format!(
-                "{fn_name}: internal error (Rust panic): {}",
-                panic_message(p)
-            );
-            let _ = catch_unwind(AssertUnwindSafe(|| (*inst).fatal(&msg)));
-            Status::Fatal as fmi2Status
-        }
-    }
+    abi::with_instance(c, FmiVersion::Fmi2, fn_name, f)
 }
 
-/// A C array argument as a slice; `n == 0` allows a null pointer (FMI 2.0 section 2.1.7).
-unsafe fn slice_arg<'a, T>(
-    inst: &mut Instance,
-    fn_name: &str,
-    what: &str,
-    p: *const T,
-    n: usize,
-) -> Result<&'a [T], Status> {
-    if n == 0 {
-        return Ok(&[]);
-    }
-    if n > MAX_ARRAY {
-        return Err(inst.fail(&format!(
-            "{fn_name}: {what} count {n} is not plausible (limit {MAX_ARRAY})"
-        )));
-    }
-    if p.is_null() {
-        return Err(inst.fail(&format!("{fn_name}: {what} is NULL but its count is {n}")));
-    }
-    Ok(std::slice::from_raw_parts(p, n))
-}
-
-unsafe fn slice_arg_mut<'a, T>(
-    inst: &mut Instance,
-    fn_name: &str,
-    what: &str,
-    p: *mut T,
-    n: usize,
-) -> Result<&'a mut [T], Status> {
-    if n == 0 {
-        return Ok(&mut []);
-    }
-    if n > MAX_ARRAY {
-        return Err(inst.fail(&format!(
-            "{fn_name}: {what} count {n} is not plausible (limit {MAX_ARRAY})"
-        )));
-    }
-    if p.is_null() {
-        return Err(inst.fail(&format!("{fn_name}: {what} is NULL but its count is {n}")));
-    }
-    Ok(std::slice::from_raw_parts_mut(p, n))
-}
-
-unsafe fn c_str_opt(p: fmi2String) -> Option<String> {
-    if p.is_null() {
-        None
-    } else {
-        Some(CStr::from_ptr(p).to_string_lossy().into_owned())
-    }
-}
+const STATE_NAMES: StateNames = StateNames {
+    get: "fmi2GetFMUstate",
+    set: "fmi2SetFMUstate",
+    free: "fmi2FreeFMUstate",
+    size: "fmi2SerializedFMUstateSize",
+    serialize: "fmi2SerializeFMUstate",
+    deserialize: "fmi2DeSerializeFMUstate",
+};
 
 // ---------------------------------------------------------------------------------------------
 // Inquiry, logging, instantiation
@@ -236,32 +134,14 @@ pub unsafe extern "C" fn fmi2Instantiate(
                 model.info().model_identifier
             )
         });
-        let inst = Box::into_raw(Box::new(Instance::new(model, logger)));
-        if let Ok(mut live) = LIVE.write() {
-            live.insert(inst as usize);
-        }
-        inst as fmi2Component
+        abi::register(Instance::new(model, logger)) as fmi2Component
     }));
     result.unwrap_or(std::ptr::null_mut())
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
-    let removed = !c.is_null()
-        && LIVE
-            .write()
-            .map(|mut s| s.remove(&(c as usize)))
-            .unwrap_or(false);
-    if removed {
-        let _ = catch_unwind(AssertUnwindSafe(|| {
-            let inst = Box::from_raw(c as *mut Instance);
-            inst.logger.call(|| "fmi2FreeInstance()".to_string());
-            for &p in &inst.saved_states {
-                drop(Box::from_raw(p as *mut SavedState));
-            }
-            drop(inst);
-        }));
-    }
+    abi::free_instance(c, "fmi2FreeInstance")
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -318,7 +198,7 @@ unsafe fn get_values<T>(
     vr: *const fmi2ValueReference,
     nvr: usize,
     value: *mut T,
-    get: fn(&mut Instance, &[u32], &mut [T]) -> Status,
+    get: fn(&mut Instance, &str, &[u32], &mut [T]) -> Status,
 ) -> fmi2Status {
     with_instance(c, fn_name, |inst| {
         let vrs = match slice_arg(inst, fn_name, "vr", vr, nvr) {
@@ -326,7 +206,7 @@ unsafe fn get_values<T>(
             Err(s) => return s,
         };
         match slice_arg_mut(inst, fn_name, "value", value, nvr) {
-            Ok(out) => get(inst, vrs, out),
+            Ok(out) => get(inst, fn_name, vrs, out),
             Err(s) => s,
         }
     })
@@ -338,7 +218,7 @@ unsafe fn set_values<T>(
     vr: *const fmi2ValueReference,
     nvr: usize,
     value: *const T,
-    set: fn(&mut Instance, &[u32], &[T]) -> Status,
+    set: fn(&mut Instance, &str, &[u32], &[T]) -> Status,
 ) -> fmi2Status {
     with_instance(c, fn_name, |inst| {
         let vrs = match slice_arg(inst, fn_name, "vr", vr, nvr) {
@@ -346,7 +226,7 @@ unsafe fn set_values<T>(
             Err(s) => return s,
         };
         match slice_arg(inst, fn_name, "value", value, nvr) {
-            Ok(vals) => set(inst, vrs, vals),
+            Ok(vals) => set(inst, fn_name, vrs, vals),
             Err(s) => s,
         }
     })
@@ -429,7 +309,7 @@ pub unsafe extern "C" fn fmi2GetString(
             Ok(s) => s,
             Err(s) => return s,
         };
-        match inst.get_string(vrs) {
+        match inst.get_string("fmi2GetString", vrs) {
             Ok(ptrs) => {
                 out.copy_from_slice(&ptrs);
                 Status::Ok
@@ -462,69 +342,27 @@ pub unsafe extern "C" fn fmi2SetString(
                 None => return inst.fail("fmi2SetString: a value is NULL"),
             }
         }
-        inst.set_string(vrs, &vals)
+        inst.set_string("fmi2SetString", vrs, &vals)
     })
 }
 
 // ---------------------------------------------------------------------------------------------
 // FMU state: get, set, free, serialise
 
-/// Checks that `s` is an FMU state this instance created.
-fn own_state(
-    inst: &mut Instance,
-    fn_name: &str,
-    s: fmi2FMUstate,
-) -> Result<*mut SavedState, Status> {
-    if s.is_null() || !inst.saved_states.contains(&(s as usize)) {
-        return Err(inst.fail(&format!(
-            "{fn_name}: the FMU state {s:p} was not created by this instance (or was freed)"
-        )));
-    }
-    Ok(s as *mut SavedState)
-}
-
 #[no_mangle]
 pub unsafe extern "C" fn fmi2GetFMUstate(
     c: fmi2Component,
     FMUstate: *mut fmi2FMUstate,
 ) -> fmi2Status {
-    with_instance(c, "fmi2GetFMUstate", |inst| {
-        if let Err(s) = inst.check_state(super::instance::Call::FmuState, "fmi2GetFMUstate") {
-            return s;
-        }
-        if FMUstate.is_null() {
-            return inst.fail("fmi2GetFMUstate: FMUstate is NULL");
-        }
-        let saved = inst.save_state();
-        let existing = *FMUstate;
-        if existing.is_null() {
-            let p = Box::into_raw(Box::new(saved));
-            inst.saved_states.insert(p as usize);
-            *FMUstate = p as fmi2FMUstate;
-        } else {
-            // FMI 2.0 section 2.1.8: a non-NULL *FMUstate is overwritten in place.
-            match own_state(inst, "fmi2GetFMUstate", existing) {
-                Ok(p) => *p = saved,
-                Err(s) => return s,
-            }
-        }
-        Status::Ok
+    with_instance(c, STATE_NAMES.get, |inst| {
+        abi::get_state(inst, &STATE_NAMES, FMUstate)
     })
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, FMUstate: fmi2FMUstate) -> fmi2Status {
-    with_instance(c, "fmi2SetFMUstate", |inst| {
-        if let Err(s) = inst.check_state(super::instance::Call::FmuState, "fmi2SetFMUstate") {
-            return s;
-        }
-        match own_state(inst, "fmi2SetFMUstate", FMUstate) {
-            Ok(p) => {
-                inst.restore_state(&*p);
-                Status::Ok
-            }
-            Err(s) => s,
-        }
+    with_instance(c, STATE_NAMES.set, |inst| {
+        abi::set_state(inst, &STATE_NAMES, FMUstate)
     })
 }
 
@@ -533,25 +371,8 @@ pub unsafe extern "C" fn fmi2FreeFMUstate(
     c: fmi2Component,
     FMUstate: *mut fmi2FMUstate,
 ) -> fmi2Status {
-    with_instance(c, "fmi2FreeFMUstate", |inst| {
-        if let Err(s) = inst.check_state(super::instance::Call::FmuState, "fmi2FreeFMUstate") {
-            return s;
-        }
-        if FMUstate.is_null() {
-            return inst.fail("fmi2FreeFMUstate: FMUstate is NULL");
-        }
-        if (*FMUstate).is_null() {
-            return Status::Ok; // nothing to free (FMI 2.0 section 2.1.8)
-        }
-        match own_state(inst, "fmi2FreeFMUstate", *FMUstate) {
-            Ok(p) => {
-                inst.saved_states.remove(&(p as usize));
-                drop(Box::from_raw(p));
-                *FMUstate = std::ptr::null_mut();
-                Status::Ok
-            }
-            Err(s) => s,
-        }
+    with_instance(c, STATE_NAMES.free, |inst| {
+        abi::free_state(inst, &STATE_NAMES, FMUstate)
     })
 }
 
@@ -561,23 +382,8 @@ pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
     FMUstate: fmi2FMUstate,
     size: *mut usize,
 ) -> fmi2Status {
-    with_instance(c, "fmi2SerializedFMUstateSize", |inst| {
-        if let Err(s) = inst.check_state(
-            super::instance::Call::FmuState,
-            "fmi2SerializedFMUstateSize",
-        ) {
-            return s;
-        }
-        if size.is_null() {
-            return inst.fail("fmi2SerializedFMUstateSize: size is NULL");
-        }
-        match own_state(inst, "fmi2SerializedFMUstateSize", FMUstate) {
-            Ok(p) => {
-                *size = inst.serialize_state(&*p).len();
-                Status::Ok
-            }
-            Err(s) => s,
-        }
+    with_instance(c, STATE_NAMES.size, |inst| {
+        abi::serialized_size(inst, &STATE_NAMES, FMUstate, size)
     })
 }
 
@@ -588,34 +394,14 @@ pub unsafe extern "C" fn fmi2SerializeFMUstate(
     serializedState: *mut fmi2Byte,
     size: usize,
 ) -> fmi2Status {
-    with_instance(c, "fmi2SerializeFMUstate", |inst| {
-        if let Err(s) = inst.check_state(super::instance::Call::FmuState, "fmi2SerializeFMUstate") {
-            return s;
-        }
-        let p = match own_state(inst, "fmi2SerializeFMUstate", FMUstate) {
-            Ok(p) => p,
-            Err(s) => return s,
-        };
-        let blob = inst.serialize_state(&*p);
-        if size != blob.len() {
-            return inst.fail(&format!(
-                "fmi2SerializeFMUstate: buffer size {size} differs from fmi2SerializedFMUstateSize = {}",
-                blob.len()
-            ));
-        }
-        match slice_arg_mut(
+    with_instance(c, STATE_NAMES.serialize, |inst| {
+        abi::serialize(
             inst,
-            "fmi2SerializeFMUstate",
-            "serializedState",
+            &STATE_NAMES,
+            FMUstate,
             serializedState as *mut u8,
             size,
-        ) {
-            Ok(out) => {
-                out.copy_from_slice(&blob);
-                Status::Ok
-            }
-            Err(s) => s,
-        }
+        )
     })
 }
 
@@ -626,40 +412,14 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
     size: usize,
     FMUstate: *mut fmi2FMUstate,
 ) -> fmi2Status {
-    with_instance(c, "fmi2DeSerializeFMUstate", |inst| {
-        if let Err(s) = inst.check_state(super::instance::Call::FmuState, "fmi2DeSerializeFMUstate")
-        {
-            return s;
-        }
-        if FMUstate.is_null() {
-            return inst.fail("fmi2DeSerializeFMUstate: FMUstate is NULL");
-        }
-        let bytes = match slice_arg(
+    with_instance(c, STATE_NAMES.deserialize, |inst| {
+        abi::deserialize(
             inst,
-            "fmi2DeSerializeFMUstate",
-            "serializedState",
+            &STATE_NAMES,
             serializedState as *const u8,
             size,
-        ) {
-            Ok(b) => b,
-            Err(s) => return s,
-        };
-        let saved = match inst.deserialize_state(bytes) {
-            Ok(s) => s,
-            Err(e) => return inst.fail(&format!("fmi2DeSerializeFMUstate: {e}")),
-        };
-        let existing = *FMUstate;
-        if existing.is_null() {
-            let p = Box::into_raw(Box::new(saved));
-            inst.saved_states.insert(p as usize);
-            *FMUstate = p as fmi2FMUstate;
-        } else {
-            match own_state(inst, "fmi2DeSerializeFMUstate", existing) {
-                Ok(p) => *p = saved,
-                Err(s) => return s,
-            }
-        }
-        Status::Ok
+            FMUstate,
+        )
     })
 }
 

@@ -1,4 +1,8 @@
-//! One FMU instance: the FMI 2.0 co-simulation state machine around a [`Model`].
+//! One FMU instance: the FMI 2.0 or FMI 3.0 co-simulation state machine around a [`Model`].
+//! The model does not know which version calls it; the instance knows its version only for
+//! the state tables (which differ a little: FMI 3.0 has no StepFailed state, no
+//! `fmi3SetupExperiment` and reports termination through `fmi3DoStep`) and for the names of
+//! the calls in its messages.
 //!
 //! Every public method is one FMI call, already past the C boundary's pointer checks. A call the
 //! state machine does not allow returns `Status::Error` and logs which call, in which state; any
@@ -7,7 +11,7 @@
 //! validated before anything changes, so a refused call leaves the model's values as they were.
 
 use super::logging::Logger;
-use super::model::{ModelInfo, SetPhase, Values, VarType};
+use super::model::{Layout3, ModelInfo, SetPhase, Values, VarType};
 use super::state;
 use super::types::Status;
 use std::collections::HashSet;
@@ -41,8 +45,64 @@ pub trait Model: Send {
     }
 }
 
-/// States of the FMI 2.0 co-simulation state machine (section 4.2.4). `StepInProgress` and
-/// `StepCanceled` are never entered: `fmi2DoStep` always completes synchronously.
+/// Which standard's C ABI created the instance.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum FmiVersion {
+    Fmi2,
+    Fmi3,
+}
+
+impl FmiVersion {
+    /// The names of the instance's own calls, for messages.
+    fn names(self) -> &'static CallNames {
+        match self {
+            FmiVersion::Fmi2 => &NAMES2,
+            FmiVersion::Fmi3 => &NAMES3,
+        }
+    }
+    pub fn standard(self) -> &'static str {
+        match self {
+            FmiVersion::Fmi2 => "FMI 2.0",
+            FmiVersion::Fmi3 => "FMI 3.0",
+        }
+    }
+}
+
+struct CallNames {
+    set_debug_logging: &'static str,
+    enter_init: &'static str,
+    exit_init: &'static str,
+    do_step: &'static str,
+    terminate: &'static str,
+    reset: &'static str,
+    get: &'static str,
+}
+
+const NAMES2: CallNames = CallNames {
+    set_debug_logging: "fmi2SetDebugLogging",
+    enter_init: "fmi2EnterInitializationMode",
+    exit_init: "fmi2ExitInitializationMode",
+    do_step: "fmi2DoStep",
+    terminate: "fmi2Terminate",
+    reset: "fmi2Reset",
+    get: "fmi2Get*",
+};
+
+const NAMES3: CallNames = CallNames {
+    set_debug_logging: "fmi3SetDebugLogging",
+    enter_init: "fmi3EnterInitializationMode",
+    exit_init: "fmi3ExitInitializationMode",
+    do_step: "fmi3DoStep",
+    terminate: "fmi3Terminate",
+    reset: "fmi3Reset",
+    get: "fmi3Get*",
+};
+
+/// States of the co-simulation state machine (FMI 2.0 section 4.2.4; FMI 3.0 section 4.2.1,
+/// where `StepComplete` is called Step Mode and `StepFailed` does not exist). `StepInProgress`
+/// and `StepCanceled` (2.0), Event Mode, Configuration Mode and Intermediate Update Mode
+/// (3.0) are never entered: a step always completes synchronously, this runtime declares no
+/// event mode, no structural parameters and no intermediate update.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum FmiState {
     Instantiated,
@@ -56,9 +116,14 @@ pub enum FmiState {
 
 impl FmiState {
     pub fn name(self) -> &'static str {
+        self.name_in(FmiVersion::Fmi2)
+    }
+    /// The standard's name of the state in that version.
+    pub fn name_in(self, v: FmiVersion) -> &'static str {
         match self {
             FmiState::Instantiated => "Instantiated",
             FmiState::InitializationMode => "InitializationMode",
+            FmiState::StepComplete if v == FmiVersion::Fmi3 => "StepMode",
             FmiState::StepComplete => "StepComplete",
             FmiState::StepFailed => "StepFailed",
             FmiState::Terminated => "Terminated",
@@ -93,7 +158,8 @@ const SF: u32 = 1 << 3;
 const T: u32 = 1 << 4;
 const E: u32 = 1 << 5;
 
-/// The states in which each call is allowed (FMI 2.0 co-simulation table, section 4.2.4).
+/// The states in which each call is allowed (FMI 2.0 co-simulation table, section 4.2.4;
+/// FMI 3.0 co-simulation state machine, section 4.2.1, and each function's "allowed in").
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Call {
     SetDebugLogging,
@@ -111,10 +177,16 @@ pub enum Call {
     DoStep,
     CancelStep,
     GetStatus,
+    /// FMI 3.0 functions of modes this runtime never enters (`fmi3EnterStepMode` and the
+    /// discrete-state updates: Event Mode; `fmi3ExitConfigurationMode`: Configuration Mode).
+    EventModeOnly,
 }
 
 impl Call {
-    fn mask(self) -> u32 {
+    fn mask(self, v: FmiVersion) -> u32 {
+        if v == FmiVersion::Fmi3 {
+            return self.mask3();
+        }
         match self {
             Call::SetDebugLogging => I | INIT | SC | SF | T | E,
             Call::SetupExperiment | Call::EnterInitializationMode => I,
@@ -128,8 +200,38 @@ impl Call {
             Call::DoStep => SC,
             Call::CancelStep => 0, // only in StepInProgress, which this FMU never enters
             Call::GetStatus => SC | SF | T,
+            Call::EventModeOnly => 0,
         }
     }
+
+    /// FMI 3.0: no StepFailed state; `fmi3Terminate` from Step Mode (Event Mode never being
+    /// entered); the asynchronous and status calls of 2.0 do not exist.
+    fn mask3(self) -> u32 {
+        match self {
+            Call::SetDebugLogging => I | INIT | SC | T | E,
+            Call::SetupExperiment | Call::EnterInitializationMode => I,
+            Call::ExitInitializationMode => INIT,
+            Call::Terminate => SC,
+            Call::Reset | Call::FmuState => I | INIT | SC | T | E,
+            Call::Get | Call::DirectionalDerivative => INIT | SC | T | E,
+            Call::Set => I | INIT | SC,
+            Call::SetRealInputDerivatives => 0,
+            Call::GetRealOutputDerivatives => SC | T | E,
+            Call::DoStep => SC,
+            Call::CancelStep | Call::GetStatus | Call::EventModeOnly => 0,
+        }
+    }
+}
+
+/// What `fmi3DoStep` reports besides its status.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct StepReport {
+    pub status: Status,
+    /// The model asks to end the simulation (`terminateSimulation`).
+    pub terminate: bool,
+    /// The time reached (`lastSuccessfulTime`): the end of the step, or its start when the step
+    /// was not taken.
+    pub last_successful_time: f64,
 }
 
 /// A saved FMU state (`fmi2FMUstate` points at one of these).
@@ -143,6 +245,9 @@ pub struct SavedState {
 }
 
 pub struct Instance {
+    pub(crate) version: FmiVersion,
+    /// FMI 3.0 only: the variables as FMI 3.0 numbers them (arrays grouped).
+    pub(crate) layout3: Option<Layout3>,
     pub(crate) logger: Logger,
     pub(crate) state: FmiState,
     pub(crate) model: Box<dyn Model>,
@@ -164,9 +269,17 @@ pub struct Instance {
 const TIME_RTOL: f64 = 1e-9;
 
 impl Instance {
+    /// An FMI 2.0 instance.
     pub fn new(model: Box<dyn Model>, logger: Logger) -> Self {
+        Self::with_version(model, logger, FmiVersion::Fmi2)
+    }
+
+    pub fn with_version(model: Box<dyn Model>, logger: Logger, version: FmiVersion) -> Self {
         let fresh = model.clone_box();
+        let layout3 = (version == FmiVersion::Fmi3).then(|| model.info().variables.layout3());
         Instance {
+            version,
+            layout3,
             logger,
             state: FmiState::Instantiated,
             model,
@@ -185,26 +298,32 @@ impl Instance {
         self.model.info()
     }
 
+    /// Whether `call` is allowed in the current state (no side effect).
+    pub fn allows(&self, call: Call) -> bool {
+        self.state != FmiState::Fatal && call.mask(self.version) & self.state.bit() != 0
+    }
+
     /// Checks that `call` is allowed now; if not, logs and enters the Error state.
     pub fn check_state(&mut self, call: Call, fn_name: &str) -> Result<(), Status> {
         if self.state == FmiState::Fatal {
             self.logger.fatal(&format!(
-                "{fn_name}: the instance is in state Fatal after an earlier fatal error; only fmi2FreeInstance is possible"
+                "{fn_name}: the instance is in state Fatal after an earlier fatal error; only {} is possible", if self.version == FmiVersion::Fmi3 { "fmi3FreeInstance" } else { "fmi2FreeInstance" }
             ));
             return Err(Status::Fatal);
         }
-        if call.mask() & self.state.bit() == 0 {
+        if call.mask(self.version) & self.state.bit() == 0 {
             let msg = format!(
-                "{fn_name} is not allowed in state {} (FMI 2.0 co-simulation state machine)",
-                self.state.name()
+                "{fn_name} is not allowed in state {} ({} co-simulation state machine)",
+                self.state.name_in(self.version),
+                self.version.standard()
             );
             return Err(self.fail(&msg));
         }
         Ok(())
     }
 
-    /// Logs an error and moves to the Error state (FMI 2.0: after fmi2Error the simulation
-    /// can only go on through fmi2SetFMUstate or fmi2Reset).
+    /// Logs an error and moves to the Error state (after fmi2Error / fmi3Error the simulation
+    /// can only go on through a set FMU state or a reset).
     pub fn fail(&mut self, msg: &str) -> Status {
         self.logger.error(msg);
         self.state = FmiState::Error;
@@ -218,12 +337,13 @@ impl Instance {
     }
 
     pub fn set_debug_logging(&mut self, on: bool, categories: &[String]) -> Status {
-        if let Err(s) = self.check_state(Call::SetDebugLogging, "fmi2SetDebugLogging") {
+        let name = self.version.names().set_debug_logging;
+        if let Err(s) = self.check_state(Call::SetDebugLogging, name) {
             return s;
         }
         match self.logger.set_debug_logging(on, categories) {
             Ok(()) => Status::Ok,
-            Err(e) => self.fail(&format!("fmi2SetDebugLogging: {e}")),
+            Err(e) => self.fail(&format!("{name}: {e}")),
         }
     }
 
@@ -236,25 +356,39 @@ impl Instance {
         if let Err(s) = self.check_state(Call::SetupExperiment, "fmi2SetupExperiment") {
             return s;
         }
-        self.logger.call(|| format!(
-            "fmi2SetupExperiment(tolerance={tolerance:?}, startTime={start_time}, stopTime={stop_time:?})"
-        ));
+        self.experiment("fmi2SetupExperiment", tolerance, start_time, stop_time)
+    }
+
+    /// The experiment's tolerance, start and stop time, validated (`fmi2SetupExperiment`, or
+    /// the arguments of `fmi3EnterInitializationMode`).
+    fn experiment(
+        &mut self,
+        fn_name: &str,
+        tolerance: Option<f64>,
+        start_time: f64,
+        stop_time: Option<f64>,
+    ) -> Status {
+        self.logger.call(|| {
+            format!(
+            "{fn_name}(tolerance={tolerance:?}, startTime={start_time}, stopTime={stop_time:?})"
+        )
+        });
         if !start_time.is_finite() {
             return self.fail(&format!(
-                "fmi2SetupExperiment: startTime = {start_time} is not finite"
+                "{fn_name}: startTime = {start_time} is not finite"
             ));
         }
         if let Some(tol) = tolerance {
             if !(tol.is_finite() && tol > 0.0) {
                 return self.fail(&format!(
-                    "fmi2SetupExperiment: tolerance = {tol} must be finite and > 0"
+                    "{fn_name}: tolerance = {tol} must be finite and > 0"
                 ));
             }
         }
         if let Some(stop) = stop_time {
             if !(stop.is_finite() && stop >= start_time) {
                 return self.fail(&format!(
-                    "fmi2SetupExperiment: stopTime = {stop} must be finite and >= startTime = {start_time}"
+                    "{fn_name}: stopTime = {stop} must be finite and >= startTime = {start_time}"
                 ));
             }
         }
@@ -264,26 +398,43 @@ impl Instance {
         Status::Ok
     }
 
-    pub fn enter_initialization_mode(&mut self) -> Status {
-        if let Err(s) =
-            self.check_state(Call::EnterInitializationMode, "fmi2EnterInitializationMode")
-        {
+    /// `fmi3EnterInitializationMode`: FMI 3.0 passes the experiment here.
+    pub fn enter_initialization_mode3(
+        &mut self,
+        tolerance: Option<f64>,
+        start_time: f64,
+        stop_time: Option<f64>,
+    ) -> Status {
+        let name = "fmi3EnterInitializationMode";
+        if let Err(s) = self.check_state(Call::EnterInitializationMode, name) {
             return s;
         }
-        self.logger
-            .call(|| "fmi2EnterInitializationMode()".to_string());
+        match self.experiment(name, tolerance, start_time, stop_time) {
+            Status::Ok => {}
+            s => return s,
+        }
+        self.state = FmiState::InitializationMode;
+        self.outputs_dirty = true;
+        Status::Ok
+    }
+
+    pub fn enter_initialization_mode(&mut self) -> Status {
+        let name = self.version.names().enter_init;
+        if let Err(s) = self.check_state(Call::EnterInitializationMode, name) {
+            return s;
+        }
+        self.logger.call(|| format!("{name}()"));
         self.state = FmiState::InitializationMode;
         self.outputs_dirty = true;
         Status::Ok
     }
 
     pub fn exit_initialization_mode(&mut self) -> Status {
-        if let Err(s) = self.check_state(Call::ExitInitializationMode, "fmi2ExitInitializationMode")
-        {
+        let name = self.version.names().exit_init;
+        if let Err(s) = self.check_state(Call::ExitInitializationMode, name) {
             return s;
         }
-        self.logger
-            .call(|| "fmi2ExitInitializationMode()".to_string());
+        self.logger.call(|| format!("{name}()"));
         let backup = self.model.clone_box();
         match self.model.initialize(self.start_time, &self.logger) {
             Ok(()) => {
@@ -293,7 +444,7 @@ impl Instance {
             }
             Err(e) => {
                 self.model = backup;
-                self.fail(&format!("fmi2ExitInitializationMode: {e}"))
+                self.fail(&format!("{name}: {e}"))
             }
         }
     }
@@ -309,13 +460,15 @@ impl Instance {
             let backup = self.model.clone_box();
             if let Err(e) = self.model.initialize(self.start_time, &self.logger) {
                 self.model = backup;
+                let name = self.version.names().get;
                 return Err(self.fail(&format!(
-                    "fmi2Get*: cannot evaluate the model during initialisation: {e}"
+                    "{name}: cannot evaluate the model during initialisation: {e}"
                 )));
             }
             // initialize() may be called again at exit; it recomputes from the same parameters.
         } else if let Err(e) = self.model.update_outputs(&self.logger) {
-            return Err(self.fail(&format!("fmi2Get*: {e}")));
+            let name = self.version.names().get;
+            return Err(self.fail(&format!("{name}: {e}")));
         }
         self.outputs_dirty = false;
         Ok(())
@@ -368,7 +521,7 @@ impl Instance {
                     v.name,
                     v.causality,
                     v.variability,
-                    self.state.name()
+                    self.state.name_in(self.version)
                 );
                 return Err(self.fail(&msg));
             }
@@ -376,8 +529,8 @@ impl Instance {
         Ok(())
     }
 
-    pub fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> Status {
-        if let Err(s) = self.prepare_get("fmi2GetReal", VarType::Real, vrs) {
+    pub fn get_real(&mut self, fn_name: &str, vrs: &[u32], out: &mut [f64]) -> Status {
+        if let Err(s) = self.prepare_get(fn_name, VarType::Real, vrs) {
             return s;
         }
         let vals = &self.model.values().real;
@@ -387,8 +540,8 @@ impl Instance {
         Status::Ok
     }
 
-    pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Status {
-        if let Err(s) = self.prepare_set("fmi2SetReal", VarType::Real, vrs) {
+    pub fn set_real(&mut self, fn_name: &str, vrs: &[u32], values: &[f64]) -> Status {
+        if let Err(s) = self.prepare_set(fn_name, VarType::Real, vrs) {
             return s;
         }
         if let Some((k, x)) = values.iter().enumerate().find(|(_, x)| !x.is_finite()) {
@@ -399,7 +552,7 @@ impl Instance {
                 .get(VarType::Real, vrs[k])
                 .map(|v| v.name.clone());
             return self.fail(&format!(
-                "fmi2SetReal: value {x} for '{}' is not finite; nothing was set",
+                "{fn_name}: value {x} for '{}' is not finite; nothing was set",
                 name.unwrap_or_default()
             ));
         }
@@ -411,8 +564,8 @@ impl Instance {
         Status::Ok
     }
 
-    pub fn get_integer(&mut self, vrs: &[u32], out: &mut [i32]) -> Status {
-        if let Err(s) = self.prepare_get("fmi2GetInteger", VarType::Integer, vrs) {
+    pub fn get_integer(&mut self, fn_name: &str, vrs: &[u32], out: &mut [i32]) -> Status {
+        if let Err(s) = self.prepare_get(fn_name, VarType::Integer, vrs) {
             return s;
         }
         let vals = &self.model.values().integer;
@@ -422,8 +575,8 @@ impl Instance {
         Status::Ok
     }
 
-    pub fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> Status {
-        if let Err(s) = self.prepare_set("fmi2SetInteger", VarType::Integer, vrs) {
+    pub fn set_integer(&mut self, fn_name: &str, vrs: &[u32], values: &[i32]) -> Status {
+        if let Err(s) = self.prepare_set(fn_name, VarType::Integer, vrs) {
             return s;
         }
         let vals = &mut self.model.values_mut().integer;
@@ -434,8 +587,8 @@ impl Instance {
         Status::Ok
     }
 
-    pub fn get_boolean(&mut self, vrs: &[u32], out: &mut [i32]) -> Status {
-        if let Err(s) = self.prepare_get("fmi2GetBoolean", VarType::Boolean, vrs) {
+    pub fn get_boolean(&mut self, fn_name: &str, vrs: &[u32], out: &mut [i32]) -> Status {
+        if let Err(s) = self.prepare_get(fn_name, VarType::Boolean, vrs) {
             return s;
         }
         let vals = &self.model.values().boolean;
@@ -445,13 +598,13 @@ impl Instance {
         Status::Ok
     }
 
-    pub fn set_boolean(&mut self, vrs: &[u32], values: &[i32]) -> Status {
-        if let Err(s) = self.prepare_set("fmi2SetBoolean", VarType::Boolean, vrs) {
+    pub fn set_boolean(&mut self, fn_name: &str, vrs: &[u32], values: &[i32]) -> Status {
+        if let Err(s) = self.prepare_set(fn_name, VarType::Boolean, vrs) {
             return s;
         }
         if let Some(x) = values.iter().find(|&&x| x != 0 && x != 1) {
             return self.fail(&format!(
-                "fmi2SetBoolean: {x} is neither fmi2True (1) nor fmi2False (0); nothing was set"
+                "{fn_name}: {x} is neither true (1) nor false (0); nothing was set"
             ));
         }
         let vals = &mut self.model.values_mut().boolean;
@@ -462,8 +615,12 @@ impl Instance {
         Status::Ok
     }
 
-    pub fn get_string(&mut self, vrs: &[u32]) -> Result<Vec<*const std::os::raw::c_char>, Status> {
-        self.prepare_get("fmi2GetString", VarType::String, vrs)?;
+    pub fn get_string(
+        &mut self,
+        fn_name: &str,
+        vrs: &[u32],
+    ) -> Result<Vec<*const std::os::raw::c_char>, Status> {
+        self.prepare_get(fn_name, VarType::String, vrs)?;
         self.string_buffer = vrs
             .iter()
             .map(|&vr| super::logging::c_string(&self.model.values().string[vr as usize]))
@@ -471,8 +628,8 @@ impl Instance {
         Ok(self.string_buffer.iter().map(|s| s.as_ptr()).collect())
     }
 
-    pub fn set_string(&mut self, vrs: &[u32], values: &[String]) -> Status {
-        if let Err(s) = self.prepare_set("fmi2SetString", VarType::String, vrs) {
+    pub fn set_string(&mut self, fn_name: &str, vrs: &[u32], values: &[String]) -> Status {
+        if let Err(s) = self.prepare_set(fn_name, VarType::String, vrs) {
             return s;
         }
         let vals = &mut self.model.values_mut().string;
@@ -483,78 +640,117 @@ impl Instance {
         Status::Ok
     }
 
+    /// `fmi2DoStep`.
     pub fn do_step(&mut self, t: f64, h: f64, no_set_prior: bool) -> Status {
-        if let Err(s) = self.check_state(Call::DoStep, "fmi2DoStep") {
-            return s;
+        self.step(t, h, no_set_prior).status
+    }
+
+    /// One communication step, for either version. FMI 2.0: a step not taken (fmi2Discard)
+    /// or failed inside the model leaves the instance in StepFailed, where the master may ask
+    /// `fmi2GetBooleanStatus(fmi2Terminated)` and `fmi2LastSuccessfulTime`. FMI 3.0 has no
+    /// such state: fmi3Discard keeps Step Mode and reports `terminateSimulation` and
+    /// `lastSuccessfulTime` directly; a model failure is fmi3Error (the Error state).
+    pub fn step(&mut self, t: f64, h: f64, no_set_prior: bool) -> StepReport {
+        let name = self.version.names().do_step;
+        let report = |status, inst: &Self| StepReport {
+            status,
+            terminate: false,
+            last_successful_time: inst.time,
+        };
+        if let Err(s) = self.check_state(Call::DoStep, name) {
+            return report(s, self);
         }
         self.logger.call(|| format!(
-            "fmi2DoStep(currentCommunicationPoint={t}, communicationStepSize={h}, noSetFMUStatePriorToCurrentPoint={no_set_prior})"
+            "{name}(currentCommunicationPoint={t}, communicationStepSize={h}, noSetFMUStatePriorToCurrentPoint={no_set_prior})"
         ));
         // `!(h > 0)` and not `h <= 0`: a NaN step must be refused too.
         if !(h > 0.0 && h.is_finite()) {
-            return self.fail(&format!(
-                "fmi2DoStep: communicationStepSize = {h} must be finite and > 0"
+            let s = self.fail(&format!(
+                "{name}: communicationStepSize = {h} must be finite and > 0"
             ));
+            return report(s, self);
         }
         let tol = TIME_RTOL * self.time.abs().max(1.0);
         if !(t.is_finite() && (t - self.time).abs() <= tol) {
-            return self.fail(&format!(
-                "fmi2DoStep: currentCommunicationPoint = {t} does not match the instance's time {}",
+            let s = self.fail(&format!(
+                "{name}: currentCommunicationPoint = {t} does not match the instance's time {}",
                 self.time
             ));
+            return report(s, self);
         }
         if let Some(stop) = self.stop_time {
             let tol_stop = TIME_RTOL * stop.abs().max(1.0);
             if self.time + h > stop + tol_stop {
-                return self.fail(&format!(
-                    "fmi2DoStep: a step of {h} from {} goes past the stop time {stop} declared in fmi2SetupExperiment",
+                let declared = match self.version {
+                    FmiVersion::Fmi2 => "fmi2SetupExperiment",
+                    FmiVersion::Fmi3 => "fmi3EnterInitializationMode",
+                };
+                let s = self.fail(&format!(
+                    "{name}: a step of {h} from {} goes past the stop time {stop} declared in {declared}",
                     self.time
                 ));
+                return report(s, self);
             }
         }
         if self.outputs_dirty {
             if let Err(s) = self.refresh_outputs() {
-                return s;
+                return report(s, self);
             }
         }
+        let fmi3 = self.version == FmiVersion::Fmi3;
         match self.model.do_step(self.time, h, &self.logger) {
             Ok(Status::Discard) => {
-                // the step was not taken (FMI 2.0 section 4.2.3): StepFailed, where the master
-                // may ask fmi2Terminated and fmi2LastSuccessfulTime (= the step's start)
-                self.state = FmiState::StepFailed;
+                // the step was not taken: the values stay at the step's start
+                if !fmi3 {
+                    self.state = FmiState::StepFailed;
+                }
                 self.last_step_status = Status::Discard;
-                Status::Discard
+                StepReport {
+                    status: Status::Discard,
+                    terminate: self.model.terminated(),
+                    last_successful_time: self.time,
+                }
             }
             Ok(status) => {
                 self.time += h;
                 self.last_step_status = status;
-                status
+                StepReport {
+                    status,
+                    terminate: self.model.terminated(),
+                    last_successful_time: self.time,
+                }
+            }
+            Err(e) if fmi3 => {
+                let s = self.fail(&format!("{name} at t = {}: {e}", self.time));
+                report(s, self)
             }
             Err(e) => {
                 self.logger
-                    .error(&format!("fmi2DoStep at t = {}: {e}", self.time));
+                    .error(&format!("{name} at t = {}: {e}", self.time));
                 self.state = FmiState::StepFailed;
                 self.last_step_status = Status::Error;
-                Status::Error
+                report(Status::Error, self)
             }
         }
     }
 
     pub fn terminate(&mut self) -> Status {
-        if let Err(s) = self.check_state(Call::Terminate, "fmi2Terminate") {
+        let name = self.version.names().terminate;
+        if let Err(s) = self.check_state(Call::Terminate, name) {
             return s;
         }
-        self.logger.call(|| "fmi2Terminate()".to_string());
+        self.logger.call(|| format!("{name}()"));
         self.state = FmiState::Terminated;
         Status::Ok
     }
 
     /// `fmi2Reset`: back to the freshly instantiated state with start values (section 2.1.6).
     pub fn reset(&mut self) -> Status {
-        if let Err(s) = self.check_state(Call::Reset, "fmi2Reset") {
+        let name = self.version.names().reset;
+        if let Err(s) = self.check_state(Call::Reset, name) {
             return s;
         }
-        self.logger.call(|| "fmi2Reset()".to_string());
+        self.logger.call(|| format!("{name}()"));
         self.model = self.fresh.clone_box();
         self.state = FmiState::Instantiated;
         self.time = 0.0;
@@ -590,7 +786,14 @@ impl Instance {
     }
 
     pub fn deserialize_state(&self, bytes: &[u8]) -> Result<SavedState, String> {
-        state::deserialize(self.model.as_ref(), bytes)
+        let saved = state::deserialize(self.model.as_ref(), bytes)?;
+        if self.version == FmiVersion::Fmi3 && saved.fmi_state == FmiState::StepFailed {
+            return Err(
+                "the state was saved by an FMI 2.0 instance in StepFailed, a state FMI 3.0 does not have"
+                    .into(),
+            );
+        }
+        Ok(saved)
     }
 
     pub fn status_real(&mut self, kind: i32) -> Result<f64, Status> {

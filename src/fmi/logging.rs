@@ -1,16 +1,25 @@
-//! Messages to the importer through its `fmi2CallbackLogger`.
+//! Messages to the importer through its `fmi2CallbackLogger` (FMI 2.0) or its
+//! `fmi3LogMessageCallback` (FMI 3.0).
 //!
-//! The message is always passed as the argument of a `"%s"` format, never as the format itself,
-//! so a `%` in a variable name or path can never be read as a conversion by the importer's printf.
+//! FMI 2.0's logger is a printf: the message is always passed as the argument of a `"%s"`
+//! format, never as the format itself, so a `%` in a variable name or path can never be read as
+//! a conversion by the importer's printf. FMI 3.0's callback takes the text as it is.
 
 use super::model::LOG_CATEGORIES;
 use super::types::*;
+use super::types3::{fmi3InstanceEnvironment, fmi3LogMessageCallback};
 use std::ffi::CString;
+
+/// The importer's callback, of the version that instantiated us.
+#[derive(Clone, Copy)]
+pub enum Callback {
+    Fmi2(fmi2CallbackLogger, fmi2ComponentEnvironment),
+    Fmi3(fmi3LogMessageCallback, fmi3InstanceEnvironment),
+}
 
 /// The instance's logger: the importer's callback plus the enabled categories.
 pub struct Logger {
-    callback: fmi2CallbackLogger,
-    env: fmi2ComponentEnvironment,
+    callback: Callback,
     instance_name: CString,
     logging_on: bool,
     enabled: Vec<bool>,
@@ -29,15 +38,29 @@ pub fn c_string(s: &str) -> CString {
 }
 
 impl Logger {
+    /// A logger for an FMI 2.0 instance.
     pub fn new(
         callback: fmi2CallbackLogger,
         env: fmi2ComponentEnvironment,
         instance_name: &str,
         logging_on: bool,
     ) -> Self {
+        Self::with_callback(Callback::Fmi2(callback, env), instance_name, logging_on)
+    }
+
+    /// A logger for an FMI 3.0 instance.
+    pub fn new3(
+        callback: fmi3LogMessageCallback,
+        env: fmi3InstanceEnvironment,
+        instance_name: &str,
+        logging_on: bool,
+    ) -> Self {
+        Self::with_callback(Callback::Fmi3(callback, env), instance_name, logging_on)
+    }
+
+    fn with_callback(callback: Callback, instance_name: &str, logging_on: bool) -> Self {
         Logger {
             callback,
-            env,
             instance_name: c_string(instance_name),
             logging_on,
             enabled: vec![true; LOG_CATEGORIES.len()],
@@ -98,19 +121,26 @@ impl Logger {
         if !(always || self.enabled(category)) {
             return;
         }
-        let Some(cb) = self.callback else { return };
         let cat = c_string(category);
         let msg = c_string(message);
         // SAFETY: the importer gave us this callback for exactly this call signature.
-        unsafe {
-            cb(
-                self.env,
-                self.instance_name.as_ptr(),
-                status as fmi2Status,
-                cat.as_ptr(),
-                c"%s".as_ptr(),
-                msg.as_ptr(),
-            );
+        match self.callback {
+            Callback::Fmi2(Some(cb), env) => unsafe {
+                cb(
+                    env,
+                    self.instance_name.as_ptr(),
+                    status as fmi2Status,
+                    cat.as_ptr(),
+                    c"%s".as_ptr(),
+                    msg.as_ptr(),
+                );
+            },
+            Callback::Fmi3(Some(cb), env) => unsafe {
+                // FMI 3.0 has no instance name argument: the message names the instance.
+                let text = c_string(&format!("{}: {message}", self.instance_name()));
+                cb(env, status as i32, cat.as_ptr(), text.as_ptr());
+            },
+            _ => {}
         }
     }
 

@@ -1,19 +1,23 @@
-//! The FMI 2.0 co-simulation runtime shared by every model of this crate: the C ABI
-//! ([`capi`]), the state machine ([`instance`]), logging, FMU-state serialisation and the
+//! The FMI 2.0 and FMI 3.0 co-simulation runtime shared by every model of this crate: one
+//! runtime, two thin C ABIs ([`capi`] for 2.0, [`capi3`] for 3.0), the state machine
+//! ([`instance`]), logging, FMU-state serialisation and the
 //! variable table ([`model`]) from which both get/set dispatch and `modelDescription.xml`
 //! follow. It knows nothing of the models' equations: each model implements
 //! [`instance::Model`] and is found through a [`ModelFactory`].
 
+mod abi;
 pub mod capi;
+pub mod capi3;
 pub mod instance;
 pub mod logging;
 pub mod model;
 pub mod state;
 pub mod types;
+pub mod types3;
 pub mod unload;
 pub mod uri;
 
-pub use instance::{FmiState, Instance, Model};
+pub use instance::{FmiState, FmiVersion, Instance, Model};
 pub use logging::Logger;
 pub use model::{ModelInfo, Variable, VariableTable};
 pub use types::Status;

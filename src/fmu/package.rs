@@ -1,8 +1,11 @@
-//! Zips an FMU: `modelDescription.xml`, `binaries/linux64/<id>.so`, `documentation/index.html`
-//! and any resources. Entries are written in a fixed order with a fixed timestamp and
-//! permissions, so the same inputs give a byte-identical `.fmu`.
+//! Zips an FMU: `modelDescription.xml`, the runtime as `binaries/linux64/<id>.so` (FMI 2.0) or
+//! `binaries/x86_64-linux/<id>.so` (FMI 3.0), `documentation/index.html` and any resources.
+//! Entries are written in a fixed order with a fixed timestamp and permissions, so the same
+//! inputs give a byte-identical `.fmu`. The FMI 2.0 FMU is `<id>.fmu`, the FMI 3.0 one
+//! `<id>-fmi3.fmu`, so both versions sit side by side in one folder.
 
 use crate::fmi::model::ModelInfo;
+use crate::fmi::FmiVersion;
 use std::io::Write;
 use std::path::{Path, PathBuf};
 
@@ -13,6 +16,16 @@ pub struct FmuContents<'a> {
     pub binary: &'a Path,
     /// Files under `resources/`: relative path and bytes.
     pub resources: Vec<(String, Vec<u8>)>,
+    /// Which standard the FMU follows (the binary is the same: it exports both C ABIs).
+    pub fmi_version: FmiVersion,
+}
+
+/// The file name of a model's FMU in a version.
+pub fn fmu_file_name(model_identifier: &str, v: FmiVersion) -> String {
+    match v {
+        FmiVersion::Fmi2 => format!("{model_identifier}.fmu"),
+        FmiVersion::Fmi3 => format!("{model_identifier}-fmi3.fmu"),
+    }
 }
 
 /// Writes `<out_dir>/<modelIdentifier>.fmu` and returns its path.
@@ -32,15 +45,19 @@ pub fn write_fmu(contents: &FmuContents, out_dir: &Path) -> Result<PathBuf, Stri
     }
     std::fs::create_dir_all(out_dir)
         .map_err(|e| format!("cannot create {}: {e}", out_dir.display()))?;
-    let path = out_dir.join(format!("{}.fmu", info.model_identifier));
+    let path = out_dir.join(fmu_file_name(&info.model_identifier, contents.fmi_version));
+    let (description, platform) = match contents.fmi_version {
+        FmiVersion::Fmi2 => (super::model_description_xml(info), "linux64"),
+        FmiVersion::Fmi3 => (super::model_description_xml3(info), "x86_64-linux"),
+    };
     let mut entries: Vec<(String, Vec<u8>, u32)> = vec![
         (
             "modelDescription.xml".into(),
-            super::model_description_xml(info).into_bytes(),
+            description.into_bytes(),
             0o644,
         ),
         (
-            format!("binaries/linux64/{}.so", info.model_identifier),
+            format!("binaries/{platform}/{}.so", info.model_identifier),
             so,
             0o755,
         ),

@@ -41,12 +41,14 @@ pub(crate) fn package_with_resource(
     out_dir: &Path,
     file: &str,
     text: &str,
+    fmi_version: crate::fmi::FmiVersion,
 ) -> Result<std::path::PathBuf, String> {
     crate::fmu::write_fmu(
         &crate::fmu::FmuContents {
             info,
             binary: runtime,
             resources: vec![(file.to_string(), text.as_bytes().to_vec())],
+            fmi_version,
         },
         out_dir,
     )

@@ -348,6 +348,22 @@ pub fn export(
     runtime: &Path,
     out_dir: &Path,
 ) -> Result<(std::path::PathBuf, ReferenceSpec), String> {
+    export_as(
+        scenario_text,
+        runtime,
+        out_dir,
+        crate::fmi::FmiVersion::Fmi2,
+    )
+}
+
+#[cfg(feature = "host")]
+/// [`export`] in either FMI version (FMI 3.0: `<id>-fmi3.fmu`).
+pub fn export_as(
+    scenario_text: &str,
+    runtime: &Path,
+    out_dir: &Path,
+    fmi_version: crate::fmi::FmiVersion,
+) -> Result<(std::path::PathBuf, ReferenceSpec), String> {
     let spec = ReferenceSpec::from_scenario_text(scenario_text)?;
     let path = super::package_with_resource(
         &spec.info,
@@ -355,6 +371,7 @@ pub fn export(
         out_dir,
         SCENARIO_RESOURCE,
         scenario_text,
+        fmi_version,
     )?;
     Ok((path, spec))
 }

@@ -2,6 +2,7 @@
 //! controllers and co-simulate.
 
 use clap::{Parser, Subcommand};
+use cluster_lpv::fmi::FmiVersion;
 use cluster_lpv::fmu;
 use cluster_lpv::models;
 use std::path::{Path, PathBuf};
@@ -43,12 +44,16 @@ enum Command {
         /// yardstick for the plant's step cost.
         #[arg(long)]
         vanderpol: bool,
+        /// FMI version(s) to package: 2 (the default), 3, or both (`--fmi-version 2
+        /// --fmi-version 3`). FMI 3.0 FMUs are written as `<id>-fmi3.fmu`.
+        #[arg(long = "fmi-version", default_values_t = [2u8], value_parser = clap::value_parser!(u8).range(2..=3))]
+        fmi_version: Vec<u8>,
         /// The FMU runtime library (cdylib built without the synth feature).
         #[arg(long)]
         runtime: Option<PathBuf>,
     },
-    /// Export a controller artifact (from `synth`) as an FMI 2.0 co-simulation FMU
-    /// `ClusterLpv_<name>.fmu`.
+    /// Export a controller artifact (from `synth`) as an FMI co-simulation FMU
+    /// `ClusterLpv_<name>.fmu` (FMI 2.0) or `ClusterLpv_<name>-fmi3.fmu` (FMI 3.0).
     Export {
         /// The controller artifact, e.g. controllers/lpv2.controller.json.
         #[arg(long)]
@@ -56,6 +61,10 @@ enum Command {
         /// Output folder.
         #[arg(long, default_value = "dist")]
         out: PathBuf,
+        /// FMI version(s) to package: 2 (the default), 3, or both (`--fmi-version 2
+        /// --fmi-version 3`). FMI 3.0 FMUs are written as `<id>-fmi3.fmu`.
+        #[arg(long = "fmi-version", default_values_t = [2u8], value_parser = clap::value_parser!(u8).range(2..=3))]
+        fmi_version: Vec<u8>,
         /// The FMU runtime library (cdylib built without the synth feature).
         #[arg(long)]
         runtime: Option<PathBuf>,
@@ -132,6 +141,10 @@ enum Command {
         scenario: PathBuf,
         #[arg(long, default_value = "dist")]
         out: PathBuf,
+        /// FMI version(s) to package: 2 (the default), 3, or both (`--fmi-version 2
+        /// --fmi-version 3`). FMI 3.0 FMUs are written as `<id>-fmi3.fmu`.
+        #[arg(long = "fmi-version", default_values_t = [2u8], value_parser = clap::value_parser!(u8).range(2..=3))]
+        fmi_version: Vec<u8>,
         #[arg(long)]
         runtime: Option<PathBuf>,
     },
@@ -278,9 +291,25 @@ fn report(path: &Path, guid: &str) {
     );
 }
 
-fn export(artifact: &Path, runtime: &Path, out: &Path) -> Result<(), String> {
+/// The FMI versions of a `--fmi-version` list, each once.
+fn versions(list: &[u8]) -> Vec<FmiVersion> {
+    let mut v: Vec<FmiVersion> = Vec::new();
+    for &n in list {
+        let f = if n == 3 {
+            FmiVersion::Fmi3
+        } else {
+            FmiVersion::Fmi2
+        };
+        if !v.contains(&f) {
+            v.push(f);
+        }
+    }
+    v
+}
+
+fn export(artifact: &Path, runtime: &Path, out: &Path, v: FmiVersion) -> Result<(), String> {
     let text = read_text(artifact)?;
-    let (path, spec) = models::controller::export(&text, runtime, out)
+    let (path, spec) = models::controller::export_as(&text, runtime, out, v)
         .map_err(|e| format!("{}: {e}", artifact.display()))?;
     report(&path, &spec.info.guid());
     Ok(())
@@ -301,37 +330,54 @@ fn preset_artifacts(dir: &Path) -> Result<Vec<PathBuf>, String> {
 /// the FMU, `_ref.opt` with StepSize, StartTime, StopTime and RelTol).
 fn cross_check(out: &Path, dist: &Path, refs: &Path) -> Result<(), String> {
     let version = env!("CARGO_PKG_VERSION");
-    let base = out.join("fmus/2.0/cs/linux64/cluster-lpv").join(version);
     let io = |p: &Path, e: std::io::Error| format!("{}: {e}", p.display());
     let mut n = 0;
-    for model in [
-        "TwoRoverPlant",
-        "ClusterLpv_LPV1",
-        "ClusterLpv_LPV2",
-        "ClusterLpv_PI",
-        "ClusterLpv_LPV1_any_heading",
-        "ClusterLpv_LPV2_any_heading",
+    // FMI 2.0 and FMI 3.0 trees (FMI 3.0 names platforms by tuple: x86_64-linux)
+    for (fmi, platform, suffix, label) in [
+        ("2.0", "linux64", "", "FMI 2.0 co-simulation, linux64"),
+        (
+            "3.0",
+            "x86_64-linux",
+            "-fmi3",
+            "FMI 3.0 co-simulation, x86_64-linux",
+        ),
     ] {
-        let dir = base.join(model);
-        std::fs::create_dir_all(&dir).map_err(|e| io(&dir, e))?;
-        let fmu = dist.join(format!("{model}.fmu"));
-        std::fs::copy(&fmu, dir.join(format!("{model}.fmu")))
-            .map_err(|e| format!("{} (build the FMUs first): {e}", fmu.display()))?;
-        for suffix in ["_in.csv", "_ref.csv"] {
-            let src = refs.join(format!("{model}{suffix}"));
-            std::fs::copy(&src, dir.join(format!("{model}{suffix}"))).map_err(|e| io(&src, e))?;
-        }
-        let opt = dir.join(format!("{model}_ref.opt"));
-        std::fs::write(
-            &opt,
-            "StepSize,0.001\nStartTime,0\nStopTime,10\nRelTol,0.0001\n",
-        )
-        .map_err(|e| io(&opt, e))?;
-        let readme = dir.join("ReadMe.md");
-        std::fs::write(
+        let base = out
+            .join("fmus")
+            .join(fmi)
+            .join("cs")
+            .join(platform)
+            .join("cluster-lpv")
+            .join(version);
+        for model in [
+            "TwoRoverPlant",
+            "ClusterLpv_LPV1",
+            "ClusterLpv_LPV2",
+            "ClusterLpv_PI",
+            "ClusterLpv_LPV1_any_heading",
+            "ClusterLpv_LPV2_any_heading",
+        ] {
+            let dir = base.join(model);
+            std::fs::create_dir_all(&dir).map_err(|e| io(&dir, e))?;
+            let fmu = dist.join(format!("{model}{suffix}.fmu"));
+            std::fs::copy(&fmu, dir.join(format!("{model}.fmu")))
+                .map_err(|e| format!("{} (build the FMUs first): {e}", fmu.display()))?;
+            for suffix in ["_in.csv", "_ref.csv"] {
+                let src = refs.join(format!("{model}{suffix}"));
+                std::fs::copy(&src, dir.join(format!("{model}{suffix}")))
+                    .map_err(|e| io(&src, e))?;
+            }
+            let opt = dir.join(format!("{model}_ref.opt"));
+            std::fs::write(
+                &opt,
+                "StepSize,0.001\nStartTime,0\nStopTime,10\nRelTol,0.0001\n",
+            )
+            .map_err(|e| io(&opt, e))?;
+            let readme = dir.join("ReadMe.md");
+            std::fs::write(
             &readme,
             format!(
-                "# {model}\n\nExported by cluster-lpv {version} (FMI 2.0 co-simulation, linux64): {}.\n\n\
+                "# {model}\n\nExported by cluster-lpv {version} ({label}): {}.\n\n\
                  `{model}_in.csv` holds piecewise-constant inputs (each change half-way between 1 ms communication points, as a repeated time); \
                  `{model}_ref.csv` is the response of an independent reference model (numpy/scipy, `python_harness/reference/cross_check.py` \
                  in the cluster-lpv repository), not of this FMU. Simulate with a fixed communication step of 1 ms from 0 to 10 s.\n",
@@ -344,9 +390,11 @@ fn cross_check(out: &Path, dist: &Path, refs: &Path) -> Result<(), String> {
             ),
         )
         .map_err(|e| io(&readme, e))?;
-        n += 1;
+            n += 1;
+        }
+        println!("wrote the models under {}", base.display());
     }
-    println!("wrote {n} models under {}", base.display());
+    println!("wrote {n} models");
     Ok(())
 }
 
@@ -358,43 +406,51 @@ fn run(cli: Cli) -> Result<(), String> {
             feedthrough,
             terminating,
             vanderpol,
+            fmi_version,
             runtime,
         } => {
             let runtime = fmu::runtime::locate_runtime(runtime.as_deref())?;
-            let package = |info: &cluster_lpv::fmi::ModelInfo| -> Result<(), String> {
-                let path = fmu::write_fmu(
-                    &fmu::FmuContents {
-                        info,
-                        binary: &runtime,
-                        resources: vec![],
-                    },
-                    &out,
-                )?;
-                report(&path, &info.guid());
-                Ok(())
-            };
-            package(models::plant::info())?;
-            if feedthrough {
-                package(models::feedthrough::info())?;
-            }
-            if terminating {
-                package(models::terminating::info())?;
-            }
-            if vanderpol {
-                package(models::vanderpol::info())?;
-            }
-            for c in &controller {
-                export(c, &runtime, &out)?;
+            for fmi_version in versions(&fmi_version) {
+                let package = |info: &cluster_lpv::fmi::ModelInfo| -> Result<(), String> {
+                    let path = fmu::write_fmu(
+                        &fmu::FmuContents {
+                            info,
+                            binary: &runtime,
+                            resources: vec![],
+                            fmi_version,
+                        },
+                        &out,
+                    )?;
+                    report(&path, &info.guid());
+                    Ok(())
+                };
+                package(models::plant::info())?;
+                if feedthrough {
+                    package(models::feedthrough::info())?;
+                }
+                if terminating {
+                    package(models::terminating::info())?;
+                }
+                if vanderpol {
+                    package(models::vanderpol::info())?;
+                }
+                for c in &controller {
+                    export(c, &runtime, &out, fmi_version)?;
+                }
             }
             Ok(())
         }
         Command::Export {
             controller,
             out,
+            fmi_version,
             runtime,
         } => {
             let runtime = fmu::runtime::locate_runtime(runtime.as_deref())?;
-            export(&controller, &runtime, &out)
+            for v in versions(&fmi_version) {
+                export(&controller, &runtime, &out, v)?;
+            }
+            Ok(())
         }
         Command::Synth {
             design,
@@ -461,13 +517,16 @@ fn run(cli: Cli) -> Result<(), String> {
         Command::ReferenceFmu {
             scenario,
             out,
+            fmi_version,
             runtime,
         } => {
             let runtime = fmu::runtime::locate_runtime(runtime.as_deref())?;
             let text = scenario_text(&scenario)?;
-            let (path, spec) = models::reference::export(&text, &runtime, &out)
-                .map_err(|e| format!("{}: {e}", scenario.display()))?;
-            report(&path, &spec.info.guid());
+            for v in versions(&fmi_version) {
+                let (path, spec) = models::reference::export_as(&text, &runtime, &out, v)
+                    .map_err(|e| format!("{}: {e}", scenario.display()))?;
+                report(&path, &spec.info.guid());
+            }
             Ok(())
         }
         Command::Paper {
@@ -522,11 +581,17 @@ fn run(cli: Cli) -> Result<(), String> {
             for (_, text) in cluster_lpv::cosim::scenario::SHIPPED {
                 infos.push(models::reference::ReferenceSpec::from_scenario_text(text)?.info);
             }
+            let out3 = out.join("fmi3");
+            std::fs::create_dir_all(&out3).map_err(|e| format!("{}: {e}", out3.display()))?;
             for info in &infos {
-                let p = out.join(format!("{}.xml", info.model_identifier));
-                std::fs::write(&p, fmu::model_description_xml(info))
-                    .map_err(|e| format!("{}: {e}", p.display()))?;
-                println!("wrote {}", p.display());
+                let name = format!("{}.xml", info.model_identifier);
+                for (p, text) in [
+                    (out.join(&name), fmu::model_description_xml(info)),
+                    (out3.join(&name), fmu::model_description_xml3(info)),
+                ] {
+                    std::fs::write(&p, text).map_err(|e| format!("{}: {e}", p.display()))?;
+                    println!("wrote {}", p.display());
+                }
             }
             Ok(())
         }

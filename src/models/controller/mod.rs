@@ -135,12 +135,15 @@ impl ControllerSpec {
                     CLUSTER[i - 1].0
                 )
             };
-            vars.push(Variable::real_parameter(
-                &format!("x0[{i}]"),
-                0.0,
-                None,
-                &desc,
-            ));
+            let mut v = Variable::real_parameter(&format!("x0[{i}]"), 0.0, None, &desc);
+            if i == 1 {
+                v.array_description = Some(if is_lpv {
+                    format!("initial controller state, {n_states} values (subsystem coordinates [centre 8; shape 16], see the documentation; 0 = at rest)")
+                } else {
+                    format!("initial integrator states int e of the {n_states} cluster channels (0 = at rest)")
+                });
+            }
+            vars.push(v);
         }
         let x0_idx: Vec<usize> = (x0_first..x0_first + n_states).collect();
         let c_ref_first = vars.len();
@@ -360,6 +363,22 @@ pub fn export(
     runtime: &Path,
     out_dir: &Path,
 ) -> Result<(std::path::PathBuf, ControllerSpec), String> {
+    export_as(
+        artifact_text,
+        runtime,
+        out_dir,
+        crate::fmi::FmiVersion::Fmi2,
+    )
+}
+
+#[cfg(feature = "host")]
+/// [`export`] in either FMI version (FMI 3.0: `<id>-fmi3.fmu`).
+pub fn export_as(
+    artifact_text: &str,
+    runtime: &Path,
+    out_dir: &Path,
+    fmi_version: crate::fmi::FmiVersion,
+) -> Result<(std::path::PathBuf, ControllerSpec), String> {
     let spec = ControllerSpec::from_artifact_text(artifact_text)?;
     let path = super::package_with_resource(
         &spec.info,
@@ -367,6 +386,7 @@ pub fn export(
         out_dir,
         ARTIFACT_RESOURCE,
         artifact_text,
+        fmi_version,
     )?;
     Ok((path, spec))
 }

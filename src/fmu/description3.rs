@@ -1,0 +1,429 @@
+//! The FMI 3.0 `modelDescription.xml` of a model, from the same [`ModelInfo`] as the FMI 2.0
+//! one (FMI 3.0 section 2.4): typed variables (`Float64`, `Int32`, `Boolean`, `String`), the
+//! runs the table marks as arrays as one array variable with a `Dimension`
+//! ([`crate::fmi::model::VariableTable::layout3`]), value references unique over all
+//! variables, `instantiationToken` = the content hash (the FMI 2.0 GUID), and `ModelStructure`
+//! with `Output` and `InitialUnknown` dependencies given by value reference.
+//!
+//! Element order follows `fmi3ModelDescription.xsd`: CoSimulation, UnitDefinitions,
+//! LogCategories, DefaultExperiment, ModelVariables, ModelStructure.
+
+use super::description::GENERATION_TOOL;
+use crate::fmi::model::{
+    Causality, Initial, Layout3, ModelInfo, Start, VarType, Variability, Variable, LOG_CATEGORIES,
+    UNITS,
+};
+use serde::Serialize;
+
+#[derive(Serialize)]
+#[serde(rename = "fmiModelDescription")]
+struct Md {
+    #[serde(rename = "@fmiVersion")]
+    fmi_version: &'static str,
+    #[serde(rename = "@modelName")]
+    model_name: String,
+    #[serde(rename = "@instantiationToken")]
+    token: String,
+    #[serde(rename = "@description")]
+    description: String,
+    #[serde(rename = "@generationTool")]
+    generation_tool: &'static str,
+    #[serde(rename = "@variableNamingConvention")]
+    naming: &'static str,
+    #[serde(rename = "CoSimulation")]
+    co_simulation: Cs,
+    #[serde(rename = "UnitDefinitions", skip_serializing_if = "Option::is_none")]
+    units: Option<Units>,
+    #[serde(rename = "LogCategories")]
+    log_categories: LogCats,
+    #[serde(rename = "DefaultExperiment")]
+    default_experiment: DefExp,
+    #[serde(rename = "ModelVariables")]
+    model_variables: ModelVariables,
+    #[serde(rename = "ModelStructure")]
+    model_structure: ModelStructure,
+}
+
+#[derive(Serialize)]
+struct Cs {
+    #[serde(rename = "@modelIdentifier")]
+    model_identifier: String,
+    #[serde(rename = "@needsExecutionTool")]
+    needs_execution_tool: bool,
+    #[serde(rename = "@canBeInstantiatedOnlyOncePerProcess")]
+    once_per_process: bool,
+    #[serde(rename = "@canGetAndSetFMUState")]
+    get_set_state: bool,
+    #[serde(rename = "@canSerializeFMUState")]
+    serialize_state: bool,
+    #[serde(rename = "@providesDirectionalDerivatives")]
+    directional: bool,
+    #[serde(rename = "@providesAdjointDerivatives")]
+    adjoint: bool,
+    #[serde(rename = "@providesPerElementDependencies")]
+    per_element: bool,
+    #[serde(rename = "@canHandleVariableCommunicationStepSize")]
+    variable_step: bool,
+    #[serde(rename = "@maxOutputDerivativeOrder")]
+    max_output_derivative_order: u32,
+    #[serde(rename = "@providesIntermediateUpdate")]
+    intermediate_update: bool,
+    #[serde(rename = "@mightReturnEarlyFromDoStep")]
+    early_return: bool,
+    #[serde(rename = "@hasEventMode")]
+    event_mode: bool,
+    #[serde(rename = "@providesEvaluateDiscreteStates")]
+    evaluate_discrete_states: bool,
+}
+
+#[derive(Serialize)]
+struct Units {
+    #[serde(rename = "Unit")]
+    unit: Vec<UnitXml>,
+}
+
+#[derive(Serialize)]
+struct UnitXml {
+    #[serde(rename = "@name")]
+    name: &'static str,
+    #[serde(rename = "BaseUnit")]
+    base: BaseUnit,
+}
+
+#[derive(Serialize)]
+struct BaseUnit {
+    #[serde(rename = "@kg", skip_serializing_if = "is_zero")]
+    kg: i32,
+    #[serde(rename = "@m", skip_serializing_if = "is_zero")]
+    m: i32,
+    #[serde(rename = "@s", skip_serializing_if = "is_zero")]
+    s: i32,
+    #[serde(rename = "@rad", skip_serializing_if = "is_zero")]
+    rad: i32,
+}
+
+fn is_zero(x: &i32) -> bool {
+    *x == 0
+}
+
+#[derive(Serialize)]
+struct LogCats {
+    #[serde(rename = "Category")]
+    category: Vec<Cat>,
+}
+
+#[derive(Serialize)]
+struct Cat {
+    #[serde(rename = "@name")]
+    name: &'static str,
+    #[serde(rename = "@description")]
+    description: &'static str,
+}
+
+#[derive(Serialize)]
+struct DefExp {
+    #[serde(rename = "@startTime")]
+    start_time: f64,
+    #[serde(rename = "@stopTime")]
+    stop_time: f64,
+    #[serde(rename = "@tolerance", skip_serializing_if = "Option::is_none")]
+    tolerance: Option<f64>,
+    #[serde(rename = "@stepSize")]
+    step_size: f64,
+}
+
+#[derive(Serialize)]
+struct ModelVariables {
+    #[serde(rename = "$value")]
+    vars: Vec<Var>,
+}
+
+/// One variable element; the element name is its type.
+#[derive(Serialize)]
+enum Var {
+    Float64(Typed),
+    Int32(Typed),
+    Boolean(Typed),
+    String(Typed),
+}
+
+#[derive(Serialize)]
+struct Typed {
+    #[serde(rename = "@name")]
+    name: String,
+    #[serde(rename = "@valueReference")]
+    vr: u32,
+    #[serde(rename = "@description")]
+    description: String,
+    #[serde(rename = "@causality")]
+    causality: &'static str,
+    #[serde(rename = "@variability")]
+    variability: &'static str,
+    #[serde(rename = "@initial", skip_serializing_if = "Option::is_none")]
+    initial: Option<&'static str>,
+    #[serde(rename = "@unit", skip_serializing_if = "Option::is_none")]
+    unit: Option<&'static str>,
+    #[serde(rename = "@min", skip_serializing_if = "Option::is_none")]
+    min: Option<f64>,
+    #[serde(rename = "@max", skip_serializing_if = "Option::is_none")]
+    max: Option<f64>,
+    /// Numbers and Booleans: the start value, or the array's start values space-separated.
+    #[serde(rename = "@start", skip_serializing_if = "Option::is_none")]
+    start: Option<String>,
+    /// Strings: one `Start` element per value.
+    #[serde(rename = "Start", skip_serializing_if = "Vec::is_empty")]
+    string_start: Vec<StringStart>,
+    #[serde(rename = "Dimension", skip_serializing_if = "Option::is_none")]
+    dimension: Option<Dimension>,
+}
+
+#[derive(Serialize)]
+struct StringStart {
+    #[serde(rename = "@value")]
+    value: String,
+}
+
+#[derive(Serialize)]
+struct Dimension {
+    #[serde(rename = "@start")]
+    start: usize,
+}
+
+#[derive(Serialize)]
+struct ModelStructure {
+    #[serde(rename = "Output", skip_serializing_if = "Vec::is_empty")]
+    outputs: Vec<Unknown>,
+    #[serde(rename = "InitialUnknown", skip_serializing_if = "Vec::is_empty")]
+    initial_unknowns: Vec<Unknown>,
+}
+
+#[derive(Serialize)]
+struct Unknown {
+    #[serde(rename = "@valueReference")]
+    vr: u32,
+    #[serde(rename = "@dependencies")]
+    dependencies: String,
+}
+
+fn causality(c: Causality) -> &'static str {
+    match c {
+        Causality::Parameter => "parameter",
+        Causality::CalculatedParameter => "calculatedParameter",
+        Causality::Input => "input",
+        Causality::Output => "output",
+        Causality::Local => "local",
+    }
+}
+
+fn variability(v: Variability) -> &'static str {
+    match v {
+        Variability::Constant => "constant",
+        Variability::Fixed => "fixed",
+        Variability::Tunable => "tunable",
+        Variability::Discrete => "discrete",
+        Variability::Continuous => "continuous",
+    }
+}
+
+fn initial(i: Initial) -> &'static str {
+    match i {
+        Initial::Exact => "exact",
+        Initial::Approx => "approx",
+        Initial::Calculated => "calculated",
+    }
+}
+
+fn start_text(s: &Start) -> Option<String> {
+    match s {
+        Start::Real(x) => Some(format!("{x}")),
+        Start::Integer(x) => Some(x.to_string()),
+        Start::Boolean(x) => Some(x.to_string()),
+        Start::String(_) => None,
+    }
+}
+
+fn element(entries: &[Variable], name: &str, vr: u32, array: Option<&str>) -> Var {
+    let v = &entries[0];
+    let starts: Vec<&Start> = entries.iter().filter_map(|e| e.start.as_ref()).collect();
+    let start = (!starts.is_empty() && v.vtype != VarType::String).then(|| {
+        starts
+            .iter()
+            .filter_map(|s| start_text(s))
+            .collect::<Vec<_>>()
+            .join(" ")
+    });
+    let string_start = starts
+        .iter()
+        .filter_map(|s| match s {
+            Start::String(x) => Some(StringStart { value: x.clone() }),
+            _ => None,
+        })
+        .collect();
+    let typed = Typed {
+        name: name.to_string(),
+        vr,
+        // the table's texts name FMI 2.0 calls and statuses; here they are FMI 3.0's
+        description: array
+            .map_or_else(|| v.description.clone(), str::to_string)
+            .replace("fmi2", "fmi3"),
+        causality: causality(v.causality),
+        variability: variability(v.variability),
+        initial: v.initial.map(initial),
+        unit: v.unit,
+        min: v.min,
+        max: v.max,
+        start,
+        string_start,
+        dimension: array.map(|_| Dimension {
+            start: entries.len(),
+        }),
+    };
+    match v.vtype {
+        VarType::Real => Var::Float64(typed),
+        VarType::Integer => Var::Int32(typed),
+        VarType::Boolean => Var::Boolean(typed),
+        VarType::String => Var::String(typed),
+    }
+}
+
+/// Table indices to FMI 3.0 value references, each once, in order.
+fn deps(layout: &Layout3, list: &[usize]) -> String {
+    let mut seen = Vec::new();
+    for &i in list {
+        let vr = layout.vars[layout.of_entry[i]].vr;
+        if !seen.contains(&vr) {
+            seen.push(vr);
+        }
+    }
+    seen.iter()
+        .map(|v| v.to_string())
+        .collect::<Vec<_>>()
+        .join(" ")
+}
+
+/// The complete FMI 3.0 `modelDescription.xml` text of a model.
+pub fn model_description_xml3(info: &ModelInfo) -> String {
+    let entries = info.variables.variables();
+    let layout = info.variables.layout3();
+    // "s" for the independent variable time
+    let used_units: std::collections::BTreeSet<&str> =
+        entries.iter().filter_map(|v| v.unit).chain(["s"]).collect();
+    let vars: Vec<Var> = layout
+        .vars
+        .iter()
+        .map(|v| {
+            if v.independent {
+                return Var::Float64(Typed {
+                    name: v.name.clone(),
+                    vr: v.vr,
+                    description: "simulation time".into(),
+                    causality: "independent",
+                    variability: "continuous",
+                    initial: None,
+                    unit: Some("s"),
+                    min: None,
+                    max: None,
+                    start: None,
+                    string_start: vec![],
+                    dimension: None,
+                });
+            }
+            element(
+                &entries[v.first..v.first + v.len],
+                &v.name,
+                v.vr,
+                v.array.as_deref(),
+            )
+        })
+        .collect();
+    let outputs: Vec<Unknown> = layout
+        .vars
+        .iter()
+        .filter(|v| !v.independent && entries[v.first].causality == Causality::Output)
+        .map(|v| Unknown {
+            vr: v.vr,
+            dependencies: deps(&layout, &entries[v.first].output_dependencies),
+        })
+        .collect();
+    // FMI 3.0 section 2.4.8: InitialUnknown lists the outputs with initial approx/calculated
+    // and the calculated parameters, ordered by value reference.
+    let initial_unknowns: Vec<Unknown> = layout
+        .vars
+        .iter()
+        .filter(|v| !v.independent)
+        .filter(|v| {
+            let e = &entries[v.first];
+            (e.causality == Causality::Output
+                && matches!(e.initial, Some(Initial::Approx) | Some(Initial::Calculated)))
+                || e.causality == Causality::CalculatedParameter
+        })
+        .map(|v| Unknown {
+            vr: v.vr,
+            dependencies: deps(&layout, &entries[v.first].initial_dependencies),
+        })
+        .collect();
+    let md = Md {
+        fmi_version: "3.0",
+        model_name: info.model_name.clone(),
+        token: info.guid(),
+        description: info.description.clone(),
+        generation_tool: GENERATION_TOOL,
+        naming: "structured",
+        co_simulation: Cs {
+            model_identifier: info.model_identifier.clone(),
+            needs_execution_tool: false,
+            once_per_process: false,
+            get_set_state: true,
+            serialize_state: true,
+            directional: false,
+            adjoint: false,
+            per_element: false,
+            variable_step: info.variable_step,
+            max_output_derivative_order: 0,
+            intermediate_update: false,
+            early_return: false,
+            event_mode: false,
+            evaluate_discrete_states: false,
+        },
+        units: (!used_units.is_empty()).then(|| Units {
+            unit: UNITS
+                .iter()
+                .filter(|u| used_units.contains(u.name))
+                .map(|u| UnitXml {
+                    name: u.name,
+                    base: BaseUnit {
+                        kg: u.kg,
+                        m: u.m,
+                        s: u.s,
+                        rad: u.rad,
+                    },
+                })
+                .collect(),
+        }),
+        log_categories: LogCats {
+            category: LOG_CATEGORIES
+                .iter()
+                .map(|c| Cat {
+                    name: c.name,
+                    description: c.description,
+                })
+                .collect(),
+        },
+        default_experiment: DefExp {
+            start_time: info.default_experiment.start_time,
+            stop_time: info.default_experiment.stop_time,
+            tolerance: info.default_experiment.tolerance,
+            step_size: info.default_experiment.step_size,
+        },
+        model_variables: ModelVariables { vars },
+        model_structure: ModelStructure {
+            outputs,
+            initial_unknowns,
+        },
+    };
+    let mut body = String::new();
+    let mut ser = quick_xml::se::Serializer::new(&mut body);
+    ser.indent(' ', 2);
+    md.serialize(ser).expect("model description serialises");
+    format!("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n{body}\n")
+}
