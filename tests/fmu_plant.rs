@@ -77,6 +77,7 @@ fn fmu_is_byte_identical_on_rebuild() {
             info,
             binary: &runtime,
             resources: vec![],
+            fmi_version: cluster_lpv::fmi::FmiVersion::Fmi2,
         },
         &dir.path().join("a"),
     )
@@ -87,6 +88,7 @@ fn fmu_is_byte_identical_on_rebuild() {
             info,
             binary: &runtime,
             resources: vec![],
+            fmi_version: cluster_lpv::fmi::FmiVersion::Fmi2,
         },
         &dir.path().join("b"),
     )
@@ -190,11 +192,11 @@ fn wrong_call_order_is_refused_with_the_state_named() {
 fn cancel_step_and_unsupported_functions_are_errors() {
     let fmu = load();
     let s = started(&fmu);
-    let st = unsafe { (s.api().fmi2CancelStep)(s.component()) };
+    let st = unsafe { (s.api().unwrap().fmi2CancelStep)(s.component()) };
     assert_eq!(st, Status::Error as i32);
     let s = started(&fmu);
     let st = unsafe {
-        (s.api().fmi2GetDirectionalDerivative)(
+        (s.api().unwrap().fmi2GetDirectionalDerivative)(
             s.component(),
             std::ptr::null(),
             0,
@@ -273,8 +275,9 @@ fn bad_value_references_and_non_writable_variables() {
     );
     // A null value array with a non-zero count.
     let s = started(&fmu);
-    let st =
-        unsafe { (s.api().fmi2GetReal)(s.component(), [0u32].as_ptr(), 1, std::ptr::null_mut()) };
+    let st = unsafe {
+        (s.api().unwrap().fmi2GetReal)(s.component(), [0u32].as_ptr(), 1, std::ptr::null_mut())
+    };
     assert_eq!(st, Status::Error as i32);
     assert!(s
         .take_log()
@@ -283,11 +286,11 @@ fn bad_value_references_and_non_writable_variables() {
     // A component pointer this library never handed out is refused without being read.
     let bogus = 0x1234usize as *mut std::ffi::c_void;
     assert_eq!(
-        unsafe { (fmu.api().fmi2DoStep)(bogus, 0.0, 1e-3, 1) },
+        unsafe { (fmu.api().unwrap().fmi2DoStep)(bogus, 0.0, 1e-3, 1) },
         Status::Error as i32
     );
     assert_eq!(
-        unsafe { (fmu.api().fmi2DoStep)(std::ptr::null_mut(), 0.0, 1e-3, 1) },
+        unsafe { (fmu.api().unwrap().fmi2DoStep)(std::ptr::null_mut(), 0.0, 1e-3, 1) },
         Status::Error as i32
     );
 }

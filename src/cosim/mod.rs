@@ -1,4 +1,4 @@
-//! Importing and co-simulating FMI 2.0 co-simulation FMUs natively: the model description and
+//! Importing and co-simulating FMI 2.0 and FMI 3.0 co-simulation FMUs natively: the model description and
 //! the importer, scenario files, the plan of a run (connections, order, parameters), the
 //! fixed-step master that executes it, traces and step-response metrics.
 
@@ -6,6 +6,8 @@
 pub mod batch;
 #[cfg(feature = "host")]
 pub mod description;
+#[cfg(feature = "host")]
+pub mod description3;
 #[cfg(feature = "host")]
 pub mod importer;
 #[cfg(feature = "host")]

@@ -1,8 +1,9 @@
 //! Shared by the integration tests: package the FMUs from the runtime library once per process.
 #![allow(dead_code)]
 
+use cluster_lpv::fmi::FmiVersion;
 use cluster_lpv::fmu;
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::sync::OnceLock;
 
 /// Folder holding freshly packaged FMUs for this test process.
@@ -14,38 +15,44 @@ pub fn fmu_dir() -> &'static PathBuf {
         });
         let dir =
             std::env::temp_dir().join(format!("cluster-lpv-test-fmus-{}", std::process::id()));
-        fmu::write_fmu(
-            &fmu::FmuContents {
-                info: cluster_lpv::models::plant::info(),
-                binary: &runtime,
-                resources: vec![],
-            },
-            &dir,
-        )
-        .expect("package TwoRoverPlant.fmu");
-        fmu::write_fmu(
-            &fmu::FmuContents {
-                info: cluster_lpv::models::terminating::info(),
-                binary: &runtime,
-                resources: vec![],
-            },
-            &dir,
-        )
-        .expect("package Terminating.fmu");
         let paper = std::fs::read_to_string(
             PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("scenarios/paper.toml"),
         )
         .expect("scenarios/paper.toml");
-        cluster_lpv::models::reference::export(&paper, &runtime, &dir)
-            .expect("package Reference_paper.fmu");
-        for name in PRESETS {
-            let text =
-                std::fs::read_to_string(artifact_path(name)).expect("preset artifact is committed");
-            cluster_lpv::models::controller::export(&text, &runtime, &dir)
-                .expect("export the controller FMU");
+        // every FMU in both versions: X.fmu (FMI 2.0) and X-fmi3.fmu (FMI 3.0)
+        for v in [FmiVersion::Fmi2, FmiVersion::Fmi3] {
+            for info in [
+                cluster_lpv::models::plant::info(),
+                cluster_lpv::models::terminating::info(),
+            ] {
+                fmu::write_fmu(
+                    &fmu::FmuContents {
+                        info,
+                        binary: &runtime,
+                        resources: vec![],
+                        fmi_version: v,
+                    },
+                    &dir,
+                )
+                .expect("package a model's FMU");
+            }
+            cluster_lpv::models::reference::export_as(&paper, &runtime, &dir, v)
+                .expect("package Reference_paper.fmu");
+            for name in PRESETS {
+                let text = std::fs::read_to_string(artifact_path(name))
+                    .expect("preset artifact is committed");
+                cluster_lpv::models::controller::export_as(&text, &runtime, &dir, v)
+                    .expect("export the controller FMU");
+            }
         }
         dir
     })
+}
+
+/// The FMI 3.0 FMU next to an FMI 2.0 one (`X.fmu` -> `X-fmi3.fmu`).
+pub fn fmi3(fmi2_fmu: &Path) -> PathBuf {
+    let stem = fmi2_fmu.file_stem().unwrap().to_string_lossy();
+    fmi2_fmu.with_file_name(format!("{stem}-fmi3.fmu"))
 }
 
 pub fn plant_fmu() -> PathBuf {

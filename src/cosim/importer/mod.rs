@@ -1,7 +1,9 @@
-//! A general FMI 2.0 co-simulation importer: unzips an `.fmu`, reads its model description
-//! ([`super::description`]), loads `binaries/linux64/<modelIdentifier>.so` with libloading, looks up every fmi2 function
-//! (as tools do at load time) and drives instances through a safe [`Slave`] wrapper.
-//! It works for any FMI 2.0 CS FMU, not only ours.
+//! A general FMI 2.0 and FMI 3.0 co-simulation importer: unzips an `.fmu`, reads its model
+//! description ([`super::description`], [`super::description3`]), loads
+//! `binaries/linux64/<modelIdentifier>.so` (FMI 2.0) or `binaries/x86_64-linux/...` (FMI 3.0)
+//! with libloading, looks up the functions (as tools do at load time) and drives instances
+//! through one safe [`Slave`] wrapper whatever the version, so that masters mix both.
+//! It works for any FMI 2.0 or 3.0 CS FMU, not only ours.
 #![allow(non_snake_case)]
 
 pub use super::description::{
@@ -17,9 +19,11 @@ use std::path::{Path, PathBuf};
 use std::sync::{Arc, Mutex};
 
 mod api;
+mod api3;
 mod logging;
 mod slave;
 pub use api::*;
+pub use api3::Fmi3Api;
 pub use logging::*;
 pub use slave::*;
 
@@ -47,11 +51,18 @@ pub struct CallError {
 
 impl fmt::Display for CallError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let name = |s: Status| {
+            if self.function.starts_with("fmi3") {
+                crate::fmi::types3::status_name3(s)
+            } else {
+                s.name()
+            }
+        };
         write!(
             f,
             "{} returned {}",
             self.function,
-            self.status.map(|s| s.name()).unwrap_or("an invalid status")
+            self.status.map(name).unwrap_or("an invalid status")
         )?;
         if !self.messages.is_empty() {
             write!(f, ": {}", self.messages.join(" | "))?;
@@ -64,12 +75,19 @@ impl std::error::Error for CallError {}
 // ---------------------------------------------------------------------------------------------
 // The function table
 
+/// The function table of a loaded binary, of its FMI version.
+#[derive(Clone)]
+pub(super) enum Api {
+    V2(Arc<Fmi2Api>),
+    V3(Arc<Fmi3Api>),
+}
+
 /// An unzipped, loaded FMU. Instances made from it keep the library loaded.
 pub struct Fmu {
     pub path: PathBuf,
     pub description: ModelDescription,
     pub(super) dir: tempfile::TempDir,
-    pub(super) api: Arc<Fmi2Api>,
+    pub(super) api: Api,
     pub(super) lib: Arc<Library>,
 }
 
@@ -116,9 +134,10 @@ impl Fmu {
                 ImportError(format!("{}: no modelDescription.xml: {e}", path.display()))
             })?;
         let description = ModelDescription::parse(&xml).map_err(ImportError)?;
-        if description.fmi_version != "2.0" {
+        let fmi3 = description.is_fmi3();
+        if !(fmi3 || description.fmi_version == "2.0") {
             return Err(ImportError(format!(
-                "{}: fmiVersion {} (only 2.0 is supported)",
+                "{}: fmiVersion {} (2.0 and 3.0 are supported)",
                 path.display(),
                 description.fmi_version
             )));
@@ -132,26 +151,48 @@ impl Fmu {
                 ))
             })?
             .to_string();
+        // FMI 3.0 section 2.5.1: platform tuples; FMI 2.0: linux64
+        let platform = if fmi3 { "x86_64-linux" } else { "linux64" };
         let so = dir
             .path()
             .join("binaries")
-            .join("linux64")
+            .join(platform)
             .join(format!("{id}.so"));
         // SAFETY: loading a shared library runs its initialisers; that is what importing an FMU is.
         let lib = unsafe { Library::new(&so) }
             .map_err(|e| ImportError(format!("cannot load {}: {e}", so.display())))?;
-        let api = unsafe { Fmi2Api::load(&lib)? };
+        let api = if fmi3 {
+            Api::V3(Arc::new(unsafe { Fmi3Api::load(&lib)? }))
+        } else {
+            Api::V2(Arc::new(unsafe { Fmi2Api::load(&lib)? }))
+        };
         Ok(Fmu {
             path: path.to_path_buf(),
             description,
             dir,
-            api: Arc::new(api),
+            api,
             lib: Arc::new(lib),
         })
     }
 
-    pub fn api(&self) -> &Fmi2Api {
-        &self.api
+    /// The FMI 2.0 function table (`None` for an FMI 3.0 FMU).
+    pub fn api(&self) -> Option<&Fmi2Api> {
+        match &self.api {
+            Api::V2(a) => Some(a),
+            Api::V3(_) => None,
+        }
+    }
+
+    /// The FMI 3.0 function table (`None` for an FMI 2.0 FMU).
+    pub fn api3(&self) -> Option<&Fmi3Api> {
+        match &self.api {
+            Api::V3(a) => Some(a),
+            Api::V2(_) => None,
+        }
+    }
+
+    pub fn is_fmi3(&self) -> bool {
+        matches!(self.api, Api::V3(_))
     }
 
     /// The `fmuResourceLocation` URI of the unzipped `resources/` folder.
@@ -161,21 +202,43 @@ impl Fmu {
         u
     }
 
+    /// The resources folder as the FMU's version wants it: a file URI (FMI 2.0
+    /// `fmuResourceLocation`) or an absolute path with a trailing separator (FMI 3.0
+    /// `resourcePath`).
+    pub fn resource_location(&self) -> String {
+        if self.is_fmi3() {
+            let mut p = self.dir.path().join("resources").display().to_string();
+            p.push(std::path::MAIN_SEPARATOR);
+            p
+        } else {
+            self.resource_uri()
+        }
+    }
+
     pub fn unzipped_dir(&self) -> &Path {
         self.dir.path()
     }
 
     /// Value reference of a variable by name.
     pub fn vr(&self, name: &str) -> Result<u32, ImportError> {
-        self.description
-            .variable(name)
-            .map(|v| v.value_reference)
-            .ok_or_else(|| {
-                ImportError(format!(
-                    "{} has no variable '{name}'",
-                    self.description.model_name
-                ))
-            })
+        if let Some(v) = self.description.variable(name) {
+            return Ok(v.value_reference);
+        }
+        // FMI 3.0 arrays: `x0[3]` is an element of the array variable `x0`
+        if let Some(base) = name.split('[').next().filter(|b| b.len() < name.len()) {
+            if let Some(v) = self.description.variable(base) {
+                if let Some(n) = v.array_len {
+                    return Err(ImportError(format!(
+                        "{}: '{name}' is an element of the FMI 3.0 array variable '{base}' ({n} values, value reference {}); set or get the whole array",
+                        self.description.model_name, v.value_reference
+                    )));
+                }
+            }
+        }
+        Err(ImportError(format!(
+            "{} has no variable '{name}'",
+            self.description.model_name
+        )))
     }
 
     pub fn vrs(&self, names: &[&str]) -> Result<Vec<u32>, ImportError> {
@@ -187,12 +250,13 @@ impl Fmu {
         self.instantiate_with(
             name,
             &self.description.guid.clone(),
-            Some(&self.resource_uri()),
+            Some(&self.resource_location()),
             logging_on,
         )
     }
 
-    /// Instantiates with an explicit GUID and resource location (for testing an FMU's checks).
+    /// Instantiates with an explicit GUID (FMI 3.0: instantiation token) and resource location
+    /// (FMI 2.0: a file URI; FMI 3.0: a path), for testing an FMU's checks.
     pub fn instantiate_with(
         &self,
         name: &str,
@@ -201,6 +265,12 @@ impl Fmu {
         logging_on: bool,
     ) -> Result<Slave, ImportError> {
         let log = Arc::new(Mutex::new(Vec::new()));
+        let api = match &self.api {
+            Api::V2(a) => a.clone(),
+            Api::V3(a) => {
+                return self.instantiate3(a.clone(), log, name, guid, resource_uri, logging_on)
+            }
+        };
         let env = Box::new(LogEnv {
             sink: log_sink,
             user: Arc::as_ptr(&log) as *mut c_void,
@@ -219,7 +289,7 @@ impl Fmu {
             .map(|u| CString::new(u).map_err(|_| ImportError("URI has a NUL".into())))
             .transpose()?;
         let c = unsafe {
-            (self.api.fmi2Instantiate)(
+            (api.fmi2Instantiate)(
                 cname.as_ptr(),
                 FMI2_CO_SIMULATION,
                 cguid.as_ptr(),
@@ -242,11 +312,75 @@ impl Fmu {
             )));
         }
         Ok(Slave {
-            api: self.api.clone(),
+            api: SlaveApi::V2 {
+                api,
+                _env: env,
+                _callbacks: callbacks,
+            },
             _lib: self.lib.clone(),
             c,
-            _env: env,
-            _callbacks: callbacks,
+            log,
+        })
+    }
+
+    fn instantiate3(
+        &self,
+        api: Arc<Fmi3Api>,
+        log: Arc<Mutex<Vec<LogRecord>>>,
+        name: &str,
+        token: &str,
+        resource_path: Option<&str>,
+        logging_on: bool,
+    ) -> Result<Slave, ImportError> {
+        let env = Box::new(api3::Log3Env {
+            instance: name.to_string(),
+            log: log.clone(),
+        });
+        let cname =
+            CString::new(name).map_err(|_| ImportError("instance name has a NUL".into()))?;
+        let ctoken =
+            CString::new(token).map_err(|_| ImportError("instantiation token has a NUL".into()))?;
+        let cpath = resource_path
+            .map(|u| CString::new(u).map_err(|_| ImportError("resource path has a NUL".into())))
+            .transpose()?;
+        let c = unsafe {
+            (api.fmi3InstantiateCoSimulation)(
+                cname.as_ptr(),
+                ctoken.as_ptr(),
+                cpath
+                    .as_ref()
+                    .map(|u| u.as_ptr())
+                    .unwrap_or(std::ptr::null()),
+                0,
+                logging_on as u8,
+                0, // eventModeUsed: this importer steps without event handling
+                0, // earlyReturnAllowed
+                std::ptr::null(),
+                0,
+                &*env as *const api3::Log3Env as *mut c_void,
+                Some(api3::log3),
+                None,
+            )
+        };
+        if c.is_null() {
+            let msgs: Vec<String> = log
+                .lock()
+                .map(|l| l.iter().map(|r: &LogRecord| r.message.clone()).collect())
+                .unwrap_or_default();
+            return Err(ImportError(format!(
+                "fmi3InstantiateCoSimulation returned NULL: {}",
+                msgs.join(" | ")
+            )));
+        }
+        Ok(Slave {
+            api: SlaveApi::V3 {
+                api,
+                _env: env,
+                experiment: (None, 0.0, None),
+                last_step: (false, 0.0),
+            },
+            _lib: self.lib.clone(),
+            c,
             log,
         })
     }
