@@ -1,5 +1,5 @@
-"""A fixed-step co-simulation master on fmpy's FMU2Slave API, for any FMI 2.0 co-simulation
-FMUs, with the same semantics as the Rust master (`src/cosim/master.rs`), so the two give the
+"""A fixed-step co-simulation master on fmpy's FMU2Slave and FMU3Slave APIs, for any FMI 2.0
+and FMI 3.0 co-simulation FMUs (mixed in one system if need be), with the same semantics as the Rust master (`src/cosim/master.rs`), so the two give the
 same trace:
 
 - each FMU is named by its model identifier (a repeated one gets ``_2``, ...);
@@ -11,6 +11,9 @@ same trace:
   FMU; an FMU that ends the simulation itself (fmi2Discard from fmi2DoStep and
   fmi2GetBooleanStatus(fmi2Terminated) true) ends the run normally, the trace keeping every
   point up to the last completed one (``RunResult.terminated`` says who and when);
+- FMI 3.0 FMUs: ``Float64`` is Real and ``Int32`` Integer; the experiment goes to
+  fmi3EnterInitializationMode; termination is fmi3DoStep's ``terminateSimulation``; array
+  variables (e.g. a controller's ``x0``) are not set or recorded element by element;
 - parameters are set in the type of the variable (Real, Integer/Enumeration, Boolean, String); Propagation follows direct feedthrough (the
   FMUs' ``ModelStructure``): links out of an FMU whose outputs depend on its inputs come after
   the links into it, in one ordered pass; FMUs with feedthrough in a loop (an algebraic loop)
@@ -49,6 +52,13 @@ from fmpy.fmi2 import (
     fmi2ValueReference,
 )
 from fmpy.fmi1 import calloc, free
+from fmpy.fmi3 import (
+    FMU3Slave,
+    fmi3Boolean,
+    fmi3Float64,
+    fmi3Int32,
+    fmi3LogMessageCallback,
+)
 
 from .scenario import Scenario, load_scenario
 
@@ -72,8 +82,31 @@ class Participant:
     path: Path
     md: object
     unzipdir: str
-    slave: FMU2Slave
+    slave: FMU2Slave | FMU3Slave
     variables: dict = field(default_factory=dict)
+
+    @property
+    def fmi3(self) -> bool:
+        return self.md.fmiVersion.startswith("3.")
+
+    def ctype(self, bt: str):
+        return (_CTYPE3 if self.fmi3 else _CTYPE)[bt]
+
+    def getter(self, bt: str):
+        """The raw get of a base type as ``f(component, vr, n, values)``."""
+        s = self.slave
+        if not self.fmi3:
+            return {"Real": s.fmi2GetReal, "Integer": s.fmi2GetInteger, "Boolean": s.fmi2GetBoolean}[bt]
+        f = {"Real": s.fmi3GetFloat64, "Integer": s.fmi3GetInt32, "Boolean": s.fmi3GetBoolean}[bt]
+        return lambda c, vr, n, val: f(c, vr, n, val, n)
+
+    def setter(self, bt: str):
+        """The raw set of a base type as ``f(component, vr, n, values)``."""
+        s = self.slave
+        if not self.fmi3:
+            return {"Real": s.fmi2SetReal, "Integer": s.fmi2SetInteger, "Boolean": s.fmi2SetBoolean}[bt]
+        f = {"Real": s.fmi3SetFloat64, "Integer": s.fmi3SetInt32, "Boolean": s.fmi3SetBoolean}[bt]
+        return lambda c, vr, n, val: f(c, vr, n, val, n)
 
 
 @dataclass
@@ -103,8 +136,22 @@ class _Buffers:
         self.val = (ctype * self.n)()
 
 
+_FMI3_KIND = {"Float64": "Real", "Int32": "Integer", "Boolean": "Boolean", "String": "String"}
+
+
+def _kind(v) -> str:
+    """The variable's type in FMI 2.0 terms (FMI 3.0: Float64 is Real, Int32 Integer; the other
+    FMI 3.0 types keep their names and are refused where a transfer would need them)."""
+    return _FMI3_KIND.get(v.type, v.type) if v.type not in ("Real", "Integer", "Enumeration") else v.type
+
+
 def _base_type(v) -> str:
-    return v.type if v.type in ("Real", "Integer", "Boolean", "String") else "Integer"
+    k = _kind(v)
+    return k if k in ("Real", "Integer", "Boolean", "String") else "Integer"
+
+
+def _is_array(v) -> bool:
+    return bool(getattr(v, "dimensions", None))
 
 
 def load(paths, logging_on: bool = False, names=None) -> list[Participant]:
@@ -119,15 +166,16 @@ def load(paths, logging_on: bool = False, names=None) -> list[Participant]:
             md = read_model_description(str(p))
         except Exception as e:  # fmpy raises zipfile, XML and its own errors alike
             raise HarnessError(f"{p} is not an FMU ({type(e).__name__}: {e})") from None
-        if md.fmiVersion != "2.0" or md.coSimulation is None:
-            raise HarnessError(f"{p}: not an FMI 2.0 co-simulation FMU")
+        if md.fmiVersion not in ("2.0", "3.0") or md.coSimulation is None:
+            raise HarnessError(f"{p}: not an FMI 2.0 or 3.0 co-simulation FMU (fmiVersion {md.fmiVersion})")
         ident = md.coSimulation.modelIdentifier
         base = names[n] if names is not None else ident
         name, k = base, 2
         while any(q.name == name for q in ps):
             name, k = f"{base}_{k}", k + 1
         unzipdir = extract(str(p), unzipdir=tempfile.mkdtemp(prefix="clpv-harness-"))
-        slave = FMU2Slave(guid=md.guid, unzipDirectory=unzipdir, modelIdentifier=ident, instanceName=name)
+        kind = FMU3Slave if md.fmiVersion == "3.0" else FMU2Slave
+        slave = kind(guid=md.guid, unzipDirectory=unzipdir, modelIdentifier=ident, instanceName=name)
         ps.append(Participant(name, p, md, unzipdir, slave, {v.name: v for v in md.modelVariables}))
     return ps
 
@@ -146,6 +194,19 @@ _SIXTH_ARG_IS_FIRST_VARARG = sys.platform.startswith("linux") and __import__("pl
 def _instantiate(ps: list[Participant], messages: list[Message], clock: list[float], logging_on: bool):
     keep = []
     for p in ps:
+        if p.fmi3:
+            # FMI 3.0's logMessage is plain text: no format to interpret
+            def log3(env, status, category, message, _p=p):
+                messages.append(Message(clock[0], _p.name, status, (category or b"").decode(errors="replace"), (message or b"").decode(errors="replace")))
+
+            try:
+                p.slave.instantiate(loggingOn=logging_on, logMessage=log3)
+            except Exception as e:
+                why = "; ".join(m.message for m in messages if m.fmu == p.name)
+                raise HarnessError(f"{p.name}: fmi3InstantiateCoSimulation failed: {e} {why}") from None
+            keep.append(p.slave.logMessage)
+            continue
+
         def log(env, instance, status, category, fmt, arg0, _p=p):
             text = (fmt or b"").decode(errors="replace")
             if fmt == b"%s" and _SIXTH_ARG_IS_FIRST_VARARG and arg0:
@@ -185,7 +246,7 @@ def _plan(ps: list[Participant], sc: Scenario):
         for i, v in targets:
             if v.causality != "input":
                 raise HarnessError(f"signal '{sig}': {ps[i].name}.{v.name} is not an input (causality {v.causality})")
-            if v.type != "Real":
+            if _kind(v) != "Real" or _is_array(v):
                 raise HarnessError(f"signal '{sig}': {ps[i].name}.{v.name} is not a Real input")
             drives.append((i, v.valueReference, v.name, sig))
     driven = {(i, name) for i, _, name, _ in drives}
@@ -206,7 +267,7 @@ def _plan(ps: list[Participant], sc: Scenario):
             raise HarnessError(f"connection {frm} -> {to}: '{an}' is not an output (causality {va.causality})")
         if vb.causality != "input":
             raise HarnessError(f"connection {frm} -> {to}: '{bn}' is not an input (causality {vb.causality})")
-        if _base_type(va) != _base_type(vb) or va.type == "String":
+        if _base_type(va) != _base_type(vb) or _kind(va) == "String" or _is_array(va) or _is_array(vb):
             raise HarnessError(f"connection {frm} -> {to}: incompatible types ({va.type} output to {vb.type} input)")
         if taken(b, bn):
             raise HarnessError(f"connection {frm} -> {to}: {to} is already driven")
@@ -253,7 +314,9 @@ def _plan(ps: list[Participant], sc: Scenario):
             p = ps[i]
             if v.causality != "parameter":
                 raise HarnessError(f'parameters."{name}": {p.name}.{v.name} is not a parameter (causality {v.causality})')
-            params.append((i, v.valueReference, v.type, _setting(name, value, p.name, v)))
+            if _is_array(v):
+                raise HarnessError(f'parameters."{name}": {p.name}.{v.name} is an FMI 3.0 array; scenario parameters are scalars')
+            params.append((i, v.valueReference, _kind(v), _setting(name, value, p.name, v)))
     count = {}
     for p in ps:
         for v in p.md.modelVariables:
@@ -262,7 +325,7 @@ def _plan(ps: list[Participant], sc: Scenario):
     rec = []  # (participant, type, [vr], [column])
     for i, p in enumerate(ps):
         for v in p.md.modelVariables:
-            if v.causality != "output" or v.type == "String":
+            if v.causality != "output" or _kind(v) == "String" or _is_array(v):
                 continue
             col = f"{p.name}.{v.name}" if count[v.name] > 1 else v.name
             bt = _base_type(v)
@@ -285,7 +348,7 @@ def _show(value) -> str:
 
 def _setting(name: str, value, fmu: str, v):
     """The value of ``parameters."name" = value`` for the variable ``v``, in its type."""
-    t = v.type
+    t = _kind(v)
     article = "an" if t[0] in "AEIOU" else "a"
 
     def wrong(want):
@@ -350,6 +413,7 @@ def _order(ps, pairs):
 
 
 _CTYPE = {"Real": fmi2Real, "Integer": fmi2Integer, "Boolean": fmi2Boolean}
+_CTYPE3 = {"Real": fmi3Float64, "Integer": fmi3Int32, "Boolean": fmi3Boolean}
 
 
 def run(
@@ -396,22 +460,21 @@ def run(
             per_fmu.setdefault(i, ([], []))
             per_fmu[i][0].append(vr)
             per_fmu[i][1].append(sig_names.index(s))
-        setters = [(ps[i].slave, _Buffers(vrs, fmi2Real), idx) for i, (vrs, idx) in per_fmu.items()]
+        setters = [(ps[i].slave, ps[i].setter("Real"), _Buffers(vrs, fmi2Real), idx) for i, (vrs, idx) in per_fmu.items()]
         link_bufs = []
         for (a, b, bt), (fv, tv) in links.items():
-            ct = _CTYPE[bt]
-            src, dst = _Buffers(fv, ct), _Buffers(tv, ct)
-            dst.val = src.val  # the values got are the values set
-            get = {"Real": ps[a].slave.fmi2GetReal, "Integer": ps[a].slave.fmi2GetInteger, "Boolean": ps[a].slave.fmi2GetBoolean}[bt]
-            put = {"Real": ps[b].slave.fmi2SetReal, "Integer": ps[b].slave.fmi2SetInteger, "Boolean": ps[b].slave.fmi2SetBoolean}[bt]
-            link_bufs.append((get, ps[a].slave.component, put, ps[b].slave.component, src, dst))
+            src, dst = _Buffers(fv, ps[a].ctype(bt)), _Buffers(tv, ps[b].ctype(bt))
+            same = ps[a].ctype(bt) is ps[b].ctype(bt)
+            if same:
+                dst.val = src.val  # the values got are the values set
+            link_bufs.append((ps[a].getter(bt), ps[a].slave.component, ps[b].setter(bt), ps[b].slave.component, src, dst, same))
         columns = ["time"] + sig_names + [c for r in rec for c in r[3]]
         rec_bufs = []
         off = 1 + len(sig_names)
         for i, bt, vrs, cols in rec:
             s = ps[i].slave
-            get = {"Real": s.fmi2GetReal, "Integer": s.fmi2GetInteger, "Boolean": s.fmi2GetBoolean}[bt]
-            buf = _Buffers(vrs, _CTYPE[bt])
+            get = ps[i].getter(bt)
+            buf = _Buffers(vrs, ps[i].ctype(bt))
             view = np.ctypeslib.as_array(buf.val)
             rec_bufs.append((get, s.component, buf, view, off))
             off += len(vrs)
@@ -422,24 +485,33 @@ def run(
 
         def set_signals(t):
             vals = [s.at(t) for s in sig_objs]
-            for slave, buf, idx in setters:
+            for slave, put, buf, idx in setters:
                 for j, k in enumerate(idx):
                     buf.val[j] = vals[k]
-                slave.fmi2SetReal(slave.component, buf.vr, buf.n, buf.val)
+                put(slave.component, buf.vr, buf.n, buf.val)
             return vals
 
         def propagate():
             for _ in range(passes):
-                for get, ca, put, cb, src, dst in link_bufs:
+                for get, ca, put, cb, src, dst, same in link_bufs:
                     get(ca, src.vr, src.n, src.val)
+                    if not same:  # an FMI 2.0 / 3.0 pair of Booleans: int and bool
+                        for j in range(src.n):
+                            dst.val[j] = src.val[j]
                     put(cb, dst.vr, dst.n, dst.val)
 
         for i, vr, t, v in params:
             sl = ps[i].slave
-            {"Real": sl.setReal, "Integer": sl.setInteger, "Enumeration": sl.setInteger, "Boolean": sl.setBoolean, "String": sl.setString}[t]([vr], [v])
+            if ps[i].fmi3:
+                {"Real": sl.setFloat64, "Integer": sl.setInt32, "Boolean": sl.setBoolean, "String": sl.setString}[t]([vr], [v])
+            else:
+                {"Real": sl.setReal, "Integer": sl.setInteger, "Enumeration": sl.setInteger, "Boolean": sl.setBoolean, "String": sl.setString}[t]([vr], [v])
         for p in ps:
-            p.slave.setupExperiment(startTime=sc.start_time, stopTime=sc.stop_time)
-            p.slave.enterInitializationMode()
+            if p.fmi3:
+                p.slave.enterInitializationMode(startTime=sc.start_time, stopTime=sc.stop_time)
+            else:
+                p.slave.setupExperiment(startTime=sc.start_time, stopTime=sc.stop_time)
+                p.slave.enterInitializationMode()
         set_signals(sc.start_time)
         propagate()
         for p in ps:
@@ -453,6 +525,9 @@ def run(
         h = sc.step
         slaves = [p.slave for p in ps]
         terminated = None
+        # fmi3DoStep's output arguments, reused every step
+        ev, term, early, last3 = fmi3Boolean(), fmi3Boolean(), fmi3Boolean(), fmi3Float64()
+        out3 = (ctypes.byref(ev), ctypes.byref(term), ctypes.byref(early), ctypes.byref(last3))
 
         def record(t, vals):
             nonlocal rows
@@ -474,6 +549,27 @@ def run(
             if k == n:
                 break
             for p, s in zip(ps, slaves):
+                if p.fmi3:
+                    # as the Rust master: a step not taken (fmi3Discard) with terminateSimulation
+                    # ends the run; any other failure is an error
+                    term.value = False
+                    try:
+                        s.fmi3DoStep(s.component, t, h, True, *out3)
+                    except FMICallException as e:
+                        if e.status == fmi2Discard and term.value:
+                            terminated = Termination(p.name, t, last3.value)
+                            break
+                        why = "; ".join(m.message for m in messages[-5:])
+                        if e.status == fmi2Discard:
+                            raise HarnessError(
+                                f"{p.name} at t = {t}: fmi3DoStep returned fmi3Discard without asking to terminate "
+                                "(terminateSimulation is false); a fixed-step master cannot shorten the step"
+                            ) from None
+                        raise HarnessError(f"fmi3DoStep failed at t = {t}: {e} {why}") from None
+                    except Exception as e:
+                        why = "; ".join(m.message for m in messages[-5:])
+                        raise HarnessError(f"fmi3DoStep failed at t = {t}: {e} {why}") from None
+                    continue
                 try:
                     s.fmi2DoStep(s.component, t, h, 1)
                 except FMICallException as e:
