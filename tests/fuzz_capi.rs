@@ -5,8 +5,11 @@
 //!
 //! Properties: nothing crashes or hangs (every call returns); every call that the FMI 2.0
 //! co-simulation state machine forbids in the current state returns fmi2Error (the reference
-//! state machine below is written from the standard's table, independently of src/fmi); and
-//! after fmi2Reset the instance behaves exactly like a fresh one. Failing inputs are kept by
+//! state machines below, FMI 2.0 and FMI 3.0, are written from the standards' tables,
+//! independently of src/fmi); and after a reset the instance behaves exactly like a fresh one.
+//! The same sequences run against the FMI 3.0 FMUs: there `Setup` calls nothing (FMI 3.0 passes
+//! the experiment to fmi3EnterInitializationMode), `CancelStep` is fmi3EnterStepMode (only
+//! allowed in Event Mode, which these FMUs do not have), and there is no StepFailed state. Failing inputs are kept by
 //! proptest under tests/fuzz_capi.proptest-regressions and replayed first on every run.
 
 mod common;
@@ -119,6 +122,31 @@ fn allowed(op: &Op, s: St) -> bool {
     }
 }
 
+/// The reference for FMI 3.0 (standard, section 4.2.1 and each function's "allowed in"; Event,
+/// Configuration and Intermediate Update Mode are never entered by these FMUs).
+fn allowed3(op: &Op, s: St) -> bool {
+    use St::*;
+    match op {
+        Op::Setup { .. } => true, // no call: recorded for fmi3EnterInitializationMode
+        Op::EnterInit => s == Instantiated,
+        Op::ExitInit => s == Init,
+        Op::DoStep { .. } => s == StepComplete,
+        Op::SetReal { .. } | Op::SetBoolean { .. } => {
+            matches!(s, Instantiated | Init | StepComplete)
+        }
+        Op::GetReal { .. } | Op::GetBoolean { .. } => {
+            matches!(s, Init | StepComplete | Terminated | Error)
+        }
+        Op::Terminate => s == StepComplete,
+        Op::Reset
+        | Op::SaveState
+        | Op::RestoreState { .. }
+        | Op::FreeState { .. }
+        | Op::RoundTrip { .. } => true,
+        Op::CancelStep => false, // fmi3EnterStepMode: Event Mode only
+    }
+}
+
 struct Saved {
     state: cluster_lpv::cosim::importer::FmuState,
     st: St,
@@ -136,6 +164,9 @@ struct Harness {
     saved: Vec<Saved>,
     reals: Vec<u32>,
     bools: Vec<u32>,
+    /// FMI 3.0: the experiment recorded by `Setup`, used at `EnterInit`.
+    fmi3: bool,
+    pending: (f64, Option<f64>),
 }
 
 fn is_error(r: &Result<Status, cluster_lpv::cosim::CallError>) -> bool {
@@ -164,12 +195,18 @@ impl Harness {
             saved: vec![],
             reals,
             bools,
+            fmi3: fmu.is_fmi3(),
+            pending: (0.0, None),
         }
     }
 
     /// Applies one op; checks the state-machine property; updates the reference state.
     fn apply(&mut self, op: &Op) -> Result<(), String> {
-        let ok_state = allowed(op, self.st);
+        let ok_state = if self.fmi3 {
+            allowed3(op, self.st)
+        } else {
+            allowed(op, self.st)
+        };
         let vr_of = |list: &[u32], i: usize| list.get(i).copied().unwrap_or(10_000 + i as u32);
         let r: Result<Status, cluster_lpv::cosim::CallError> = match op {
             Op::Setup { start, stop } => self.slave.setup_experiment(None, *start, *stop),
@@ -264,9 +301,22 @@ impl Harness {
                     }
                 }
             }
+            Op::CancelStep if self.fmi3 => {
+                let c = self.slave.component();
+                let st = unsafe { (self.slave.api3().unwrap().fmi3EnterStepMode)(c) };
+                if st == 3 {
+                    Err(cluster_lpv::cosim::CallError {
+                        function: "fmi3EnterStepMode",
+                        status: Some(Status::Error),
+                        messages: vec![],
+                    })
+                } else {
+                    Ok(Status::Ok)
+                }
+            }
             Op::CancelStep => {
                 let c = self.slave.component();
-                let st = unsafe { (self.slave.api().fmi2CancelStep)(c) };
+                let st = unsafe { (self.slave.api().unwrap().fmi2CancelStep)(c) };
                 if st == 3 {
                     Err(cluster_lpv::cosim::CallError {
                         function: "fmi2CancelStep",
@@ -281,8 +331,9 @@ impl Harness {
         if !ok_state {
             if !is_error(&r) {
                 return Err(format!(
-                    "{op:?} in state {:?} must return fmi2Error, got {r:?}",
-                    self.st
+                    "{op:?} in state {:?} must return {}, got {r:?}",
+                    self.st,
+                    if self.fmi3 { "fmi3Error" } else { "fmi2Error" }
                 ));
             }
             self.st = St::Error;
@@ -296,7 +347,12 @@ impl Harness {
                     && self
                         .stop
                         .map_or(true, |s| self.time + h <= s + 1e-9 * s.abs().max(1.0));
-                self.st = if valid { St::StepFailed } else { St::Error };
+                // FMI 3.0 has no StepFailed: a failed step is fmi3Error, the Error state
+                self.st = if valid && !self.fmi3 {
+                    St::StepFailed
+                } else {
+                    St::Error
+                };
             }
             (Err(e), _) => {
                 if e.status != Some(Status::Error) {
@@ -304,12 +360,19 @@ impl Harness {
                 }
                 self.st = St::Error;
             }
+            (Ok(_), Op::Setup { start, stop }) if self.fmi3 => self.pending = (*start, *stop),
             (Ok(_), Op::Setup { start, stop }) => {
                 self.start = *start;
                 self.time = *start;
                 self.stop = *stop;
             }
-            (Ok(_), Op::EnterInit) => self.st = St::Init,
+            (Ok(_), Op::EnterInit) => {
+                if self.fmi3 {
+                    (self.start, self.stop) = self.pending;
+                    self.time = self.start;
+                }
+                self.st = St::Init
+            }
             (Ok(_), Op::ExitInit) => self.st = St::StepComplete,
             (Ok(_), Op::DoStep { h, .. }) => self.time += h,
             (Ok(_), Op::Terminate) => self.st = St::Terminated,
@@ -318,6 +381,7 @@ impl Harness {
                 self.time = 0.0;
                 self.start = 0.0;
                 self.stop = None;
+                self.pending = (0.0, None);
             }
             _ => {}
         }
@@ -422,6 +486,27 @@ proptest! {
     fn pi_survives_random_call_sequences(ops in sequence()) {
         static FMU: std::sync::OnceLock<Fmu> = std::sync::OnceLock::new();
         let fmu = FMU.get_or_init(|| Fmu::load(&controller_fmu("pi")).unwrap());
+        fuzz(fmu, &ops)?;
+    }
+
+    #[test]
+    fn fmi3_plant_survives_random_call_sequences(ops in sequence()) {
+        static FMU: std::sync::OnceLock<Fmu> = std::sync::OnceLock::new();
+        let fmu = FMU.get_or_init(|| Fmu::load(&fmi3(&plant_fmu())).unwrap());
+        fuzz(fmu, &ops)?;
+    }
+
+    #[test]
+    fn fmi3_controller_survives_random_call_sequences(ops in sequence()) {
+        static FMU: std::sync::OnceLock<Fmu> = std::sync::OnceLock::new();
+        let fmu = FMU.get_or_init(|| Fmu::load(&fmi3(&controller_fmu("lpv1"))).unwrap());
+        fuzz(fmu, &ops)?;
+    }
+
+    #[test]
+    fn fmi3_reference_survives_random_call_sequences(ops in sequence()) {
+        static FMU: std::sync::OnceLock<Fmu> = std::sync::OnceLock::new();
+        let fmu = FMU.get_or_init(|| Fmu::load(&fmi3(&reference_fmu())).unwrap());
         fuzz(fmu, &ops)?;
     }
 }

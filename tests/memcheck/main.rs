@@ -45,7 +45,24 @@ fn cosim() {
     )
     .expect("co-simulation with the reference FMU");
     assert_eq!(r.trace.rows(), sc.n_steps() + 1);
-    println!("cosim: {} paper co-simulations done", PRESETS.len() + 1);
+    // FMI 3.0: the same runtime behind the other C ABI, alone and mixed with FMI 2.0
+    for fmus in [
+        vec![
+            fmi3(&reference_fmu()),
+            fmi3(&controller_fmu("lpv2-any-heading")),
+            fmi3(&plant_fmu()),
+        ],
+        vec![fmi3(&controller_fmu("pi")), plant_fmu()],
+    ] {
+        let sc = if fmus.len() == 3 { &alone } else { &sc };
+        let r =
+            master::simulate(&fmus, sc, Default::default(), None).expect("FMI 3.0 co-simulation");
+        assert_eq!(r.trace.rows(), sc.n_steps() + 1);
+    }
+    println!(
+        "cosim: {} paper co-simulations done (2 of them FMI 3.0)",
+        PRESETS.len() + 3
+    );
 }
 
 /// 1000 instantiate/initialise/free cycles of each FMU.
@@ -55,6 +72,9 @@ fn cycles() {
         controller_fmu("lpv2"),
         controller_fmu("pi"),
         reference_fmu(),
+        fmi3(&plant_fmu()),
+        fmi3(&controller_fmu("lpv2")),
+        fmi3(&reference_fmu()),
     ] {
         let fmu = Fmu::load(&path).unwrap();
         for k in 0..1000 {
@@ -69,12 +89,16 @@ fn cycles() {
                 .is_err());
         }
     }
-    println!("cycles: 4 x 1000 instantiate/free");
+    println!("cycles: 7 x 1000 instantiate/free (3 of them FMI 3.0)");
 }
 
 /// 1000 get/set/serialise/deserialise/free cycles of FMU states.
 fn states() {
-    for path in [plant_fmu(), controller_fmu("lpv1")] {
+    for path in [
+        plant_fmu(),
+        controller_fmu("lpv1"),
+        fmi3(&controller_fmu("lpv1")),
+    ] {
         let fmu = Fmu::load(&path).unwrap();
         let mut s = fmu.instantiate("st", false).unwrap();
         s.initialize(0.0, None).unwrap();
@@ -93,7 +117,7 @@ fn states() {
             t += 1e-3;
         }
     }
-    println!("states: 2 x 1000 save/serialise/restore/free cycles");
+    println!("states: 3 x 1000 save/serialise/restore/free cycles (1 of them FMI 3.0)");
 }
 
 /// 10^6 steps of LPV2 + plant on the same two instances (references pulsing every 5 s so
