@@ -275,9 +275,17 @@ impl ModelDescription {
                 [
                     v.name.clone(),
                     v.causality.clone(),
-                    match v.array_len {
-                        Some(n) => format!("{}[{n}]", v.type_name()),
-                        None => v.type_name().to_string(),
+                    {
+                        // FMI 3.0 names its types Float64 and Int32
+                        let t = match (self.is_fmi3(), v.type_name()) {
+                            (true, "Real") => "Float64",
+                            (true, "Integer") => "Int32",
+                            (_, t) => t,
+                        };
+                        match v.array_len {
+                            Some(n) => format!("{t}[{n}]"),
+                            None => t.to_string(),
+                        }
                     },
                     v.variability.clone(),
                     t.and_then(|t| t.start.clone()).unwrap_or_default(),
