@@ -55,7 +55,7 @@ fn version_1_artifacts_are_still_read() {
     let v3 = committed()[0]
         .1
         .replacen(&format!("\"version\": {VERSION},"), "\"version\": 3,", 1);
-    let e = Artifact::from_json(&v3).unwrap_err();
+    let e = Artifact::from_json(&v3).unwrap_err().to_string();
     assert!(
         e.contains("version 3") && e.contains("versions 1 to 2"),
         "{e}"

@@ -276,6 +276,8 @@ fn master_reports_bad_scenarios_clearly() {
     )
     .err()
     .unwrap();
+    assert!(matches!(e, master::MasterError::Plan(_)), "{e:?}");
+    let e = e.to_string();
     assert!(e.contains("'c_ref.nope' drives no input"), "{e}");
 
     let mut sc = scenario("paper");
@@ -291,6 +293,8 @@ fn master_reports_bad_scenarios_clearly() {
     )
     .err()
     .unwrap();
+    assert!(matches!(e, master::MasterError::Plan(_)), "{e:?}");
+    let e = e.to_string();
     assert!(e.contains("is not an input"), "{e}");
 
     let mut sc = scenario("paper");
@@ -306,6 +310,8 @@ fn master_reports_bad_scenarios_clearly() {
     )
     .err()
     .unwrap();
+    assert!(matches!(e, master::MasterError::Plan(_)), "{e:?}");
+    let e = e.to_string();
     assert!(e.contains("incompatible types"), "{e}");
 
     let e = master::simulate(
@@ -316,14 +322,27 @@ fn master_reports_bad_scenarios_clearly() {
     )
     .err()
     .unwrap();
+    assert!(matches!(e, master::MasterError::Load(_)), "{e:?}");
+    let e = e.to_string();
     assert!(e.contains("/nonexistent.fmu"), "{e}");
 
-    assert!(Scenario::parse("name = 'x'\nstop_time = 1.0\nstep = 0.3\n")
-        .unwrap_err()
-        .contains("whole number of steps"));
-    assert!(Scenario::parse("name = 'x'\nstop_time = 1.0\nbogus = 1\n")
-        .unwrap_err()
-        .contains("bogus"));
+    // the scenario seam's typed errors: the kind and the field, with the message
+    use cluster_lpv::cosim::ScenarioError;
+    let e = Scenario::parse("name = 'x'\nstop_time = 1.0\nstep = 0.3\n").unwrap_err();
+    assert!(
+        matches!(&e, ScenarioError::Invalid { field, .. } if field == "step"),
+        "{e:?}"
+    );
+    assert!(e.to_string().contains("whole number of steps"), "{e}");
+    let e = Scenario::parse("name = 'x'\nstop_time = 1.0\nbogus = 1\n").unwrap_err();
+    assert!(matches!(e, ScenarioError::Syntax(_)), "{e:?}");
+    assert!(e.to_string().contains("bogus"), "{e}");
     let e = Scenario::parse("name = 'x'\nstop_time = 1.0\n[signals]\n\"a\" = { kind = \"pulses\", start = [0.1], width = -1.0, low = 0.0, high = 1.0 }\n").unwrap_err();
-    assert!(e.contains("width"), "{e}");
+    assert!(
+        matches!(&e, ScenarioError::Invalid { field, .. } if field == "signals.\"a\""),
+        "{e:?}"
+    );
+    assert!(e.to_string().contains("width"), "{e}");
+    let e = Scenario::load(std::path::Path::new("/nonexistent/s.toml")).unwrap_err();
+    assert!(matches!(e, ScenarioError::Read { .. }), "{e:?}");
 }

@@ -126,7 +126,12 @@ fn rotating_design_files_parse_and_old_artifacts_stay_world_frame() {
         "omega_max = 3.0\n",
         "omega_max = 3.0\ntheta_c_deg = [0.0, 15.0, 90.0]\n",
     );
-    assert!(parse(&both, "x").unwrap_err().contains("exactly one of"));
+    let e = parse(&both, "x").unwrap_err();
+    assert!(
+        matches!(&e, cluster_lpv::lpv::synthesis::design::DesignError::Invalid { field, .. } if field == "grid"),
+        "{e:?}"
+    );
+    assert!(e.to_string().contains("exactly one of"), "{e}");
     // the committed world-frame artifacts have no frame field and read as World
     let a = std::fs::read_to_string(concat!(
         env!("CARGO_MANIFEST_DIR"),

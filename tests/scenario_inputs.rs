@@ -10,7 +10,9 @@ use cluster_lpv::cosim::{master, RunOptions, Scenario};
 use common::*;
 
 fn err(text: &str) -> String {
-    let e = Scenario::parse(text).expect_err("must be refused");
+    let e = Scenario::parse(text)
+        .expect_err("must be refused")
+        .to_string();
     assert_eq!(e.lines().count(), 1, "one line: {e}");
     e
 }
@@ -96,6 +98,8 @@ fn a_boolean_parameter_reaches_the_fmu() {
     )
     .err()
     .expect("strict scheduling must stop the run");
+    assert!(matches!(e, master::MasterError::Call(_)), "{e:?}");
+    let e = e.to_string();
     assert!(e.contains("fmi2DoStep"), "{e}");
     sc.parameters
         .insert("strict_scheduling".into(), ParamValue::Boolean(false));
@@ -124,6 +128,8 @@ fn a_parameter_of_the_wrong_type_is_refused_by_name() {
     )
     .err()
     .unwrap();
+    assert!(matches!(e, master::MasterError::Plan(_)), "{e:?}");
+    let e = e.to_string();
     assert!(
         e.contains("parameters.\"strict_scheduling\" = 1.5: ClusterLpv_LPV2.strict_scheduling is a Boolean parameter, give true or false"),
         "{e}"
@@ -136,7 +142,8 @@ fn a_parameter_of_the_wrong_type_is_refused_by_name() {
         None,
     )
     .err()
-    .unwrap();
+    .unwrap()
+    .to_string();
     assert!(e.contains("is a Real parameter, give a number"), "{e}");
 }
 
@@ -211,7 +218,9 @@ fn shipped_scenarios_load_by_name() {
     let sc = Scenario::load(std::path::Path::new("turning")).unwrap();
     assert_eq!(sc.name, "turning");
     assert_eq!(sc, scenario("turning"));
-    let e = Scenario::load(std::path::Path::new("nosuch")).unwrap_err();
+    let e = Scenario::load(std::path::Path::new("nosuch"))
+        .unwrap_err()
+        .to_string();
     assert!(
         e.contains("no such scenario file (shipped scenarios: paper, turning)"),
         "{e}"

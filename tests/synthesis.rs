@@ -266,25 +266,26 @@ fn artifact_round_trip_and_rejections() {
     // rejections: version, format, dimensions, non-finite, garbage
     let current = format!("\"version\": {}", cluster_lpv::lpv::artifact::VERSION);
     assert!(text.contains(&current));
+    use cluster_lpv::lpv::artifact::ArtifactError;
     let bad_version = text.replace(&current, "\"version\": 99");
-    assert!(Artifact::from_json(&bad_version)
-        .unwrap_err()
-        .contains("version 99"));
+    let e = Artifact::from_json(&bad_version).unwrap_err();
+    assert_eq!(e, ArtifactError::Version { found: 99 });
+    assert!(e.to_string().contains("version 99"), "{e}");
     let bad_format = text.replace("cluster-lpv-controller", "something-else");
-    assert!(Artifact::from_json(&bad_format)
-        .unwrap_err()
-        .contains("format"));
-    assert!(Artifact::from_json("{ not json")
-        .unwrap_err()
-        .contains("JSON"));
+    let e = Artifact::from_json(&bad_format).unwrap_err();
+    assert!(matches!(e, ArtifactError::Format { .. }), "{e:?}");
+    assert!(e.to_string().contains("format"), "{e}");
+    let e = Artifact::from_json("{ not json").unwrap_err();
+    assert!(matches!(e, ArtifactError::NotJson(_)), "{e:?}");
+    assert!(e.to_string().contains("JSON"), "{e}");
     let mut v: serde_json::Value = serde_json::from_str(&text).unwrap();
     v["controller"]["pairs"][1]["r"]
         .as_array_mut()
         .unwrap()
         .pop();
-    assert!(Artifact::from_json(&v.to_string())
-        .unwrap_err()
-        .contains("expected 16 x 16"));
+    let e = Artifact::from_json(&v.to_string()).unwrap_err();
+    assert!(matches!(e, ArtifactError::Shape(_)), "{e:?}");
+    assert!(e.to_string().contains("expected 16 x 16"), "{e}");
     // --reuse keeps an up-to-date artifact
     let o2 = run_synth("--reuse", "lpv1.toml", &out);
     assert!(String::from_utf8_lossy(&o2.stdout).contains("reused"));
@@ -334,7 +335,7 @@ fn bad_design_files_name_the_field() {
         ),
     ];
     for (text, needle) in cases {
-        let e = design::parse(&text, "test.toml").unwrap_err();
+        let e = design::parse(&text, "test.toml").unwrap_err().to_string();
         assert!(e.contains(needle), "error '{e}' does not name '{needle}'");
         assert_eq!(e.lines().count(), 1, "one line: {e}");
     }

@@ -85,18 +85,46 @@ impl Default for RunOptions {
     }
 }
 
+/// Why a co-simulation did not run to its end (typed at the master's seam; the message says
+/// which FMU, when and why).
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum MasterError {
+    /// An FMU could not be loaded or instantiated.
+    #[error("{0}")]
+    Load(String),
+    /// The scenario does not fit the FMUs (a signal, connection or parameter refused).
+    #[error("{0}")]
+    Plan(String),
+    /// The run's options are invalid.
+    #[error("{0}")]
+    Options(String),
+    /// An FMU call failed during initialisation or a step.
+    #[error("{0}")]
+    Call(String),
+}
+
+impl From<MasterError> for String {
+    fn from(e: MasterError) -> String {
+        e.to_string()
+    }
+}
+
 /// Progress callback: `(steps done, steps in all)`.
 pub type Progress<'a> = &'a mut dyn FnMut(usize, usize);
 
 /// Loads and instantiates the FMUs (named by model identifier; a repeated one gets `_2`, ...).
-pub fn load(paths: &[impl AsRef<Path>]) -> Result<Vec<Participant>, String> {
+pub fn load(paths: &[impl AsRef<Path>]) -> Result<Vec<Participant>, MasterError> {
     let named: Vec<(Option<String>, &Path)> = paths.iter().map(|p| (None, p.as_ref())).collect();
     load_named(&named)
 }
 
 /// Loads and instantiates the FMUs, each under the given name (an SSP component's) or, for
 /// `None`, its model identifier.
-pub fn load_named(fmus: &[(Option<String>, &Path)]) -> Result<Vec<Participant>, String> {
+pub fn load_named(fmus: &[(Option<String>, &Path)]) -> Result<Vec<Participant>, MasterError> {
+    load_all(fmus).map_err(MasterError::Load)
+}
+
+fn load_all(fmus: &[(Option<String>, &Path)]) -> Result<Vec<Participant>, String> {
     let mut ps: Vec<Participant> = Vec::new();
     for (given, path) in fmus {
         let path: &Path = path;
@@ -384,10 +412,12 @@ pub fn run(
     ps: &mut [Participant],
     scenario: &Scenario,
     options: RunOptions,
-    mut progress: Option<Progress>,
-) -> Result<RunResult, String> {
+    progress: Option<Progress>,
+) -> Result<RunResult, MasterError> {
     if options.output_interval == 0 {
-        return Err("output interval = 0: record every k-th point with k >= 1".into());
+        return Err(MasterError::Options(
+            "output interval = 0: record every k-th point with k >= 1".into(),
+        ));
     }
     let members: Vec<Member> = ps
         .iter()
@@ -396,8 +426,19 @@ pub fn run(
             description: &p.fmu.description,
         })
         .collect();
-    let plan = plan(&members, scenario)?;
+    let plan = plan(&members, scenario).map_err(MasterError::Plan)?;
     drop(members);
+    execute(ps, &plan, scenario, options, progress).map_err(MasterError::Call)
+}
+
+/// Executes a plan: initialisation, the communication steps, termination.
+fn execute(
+    ps: &mut [Participant],
+    plan: &Plan,
+    scenario: &Scenario,
+    options: RunOptions,
+    mut progress: Option<Progress>,
+) -> Result<RunResult, String> {
     let jacobi = options.transfer == TransferOrder::Jacobi;
     let n = scenario.n_steps();
     let every = options.output_interval;
@@ -410,7 +451,7 @@ pub fn run(
     let mut now = vec![0.0; scenario.signals.len()];
 
     // --- initialisation
-    set_params(ps, &plan, t0)?;
+    set_params(ps, plan, t0)?;
     for p in ps.iter_mut() {
         p.slave
             .setup_experiment(None, t0, Some(stop))
@@ -419,8 +460,8 @@ pub fn run(
             .enter_initialization_mode()
             .map_err(|e| call_err(p, t0, e))?;
     }
-    set_signals(ps, &plan, scenario, t0, &mut now)?;
-    propagate(ps, &plan, t0, &mut buf)?;
+    set_signals(ps, plan, scenario, t0, &mut now)?;
+    propagate(ps, plan, t0, &mut buf)?;
     for p in ps.iter_mut() {
         p.slave
             .exit_initialization_mode()
@@ -429,33 +470,33 @@ pub fn run(
     take_messages(ps, t0, &mut messages);
 
     let mut terminated = None;
-    let mut jacobi_buf = JacobiBuffers::new(&plan);
+    let mut jacobi_buf = JacobiBuffers::new(plan);
     if jacobi {
         // the record at t_k is taken right after the step to t_k, before the transfer
-        set_signals(ps, &plan, scenario, t0, &mut now)?;
-        record(ps, &plan, t0, &now, &mut buf, &mut data)?;
+        set_signals(ps, plan, scenario, t0, &mut now)?;
+        record(ps, plan, t0, &now, &mut buf, &mut data)?;
     }
     for k in 0..=n {
         let t = scenario.time(k);
         if k == n {
             if !jacobi {
-                set_signals(ps, &plan, scenario, t, &mut now)?;
-                propagate(ps, &plan, t, &mut buf)?;
-                record(ps, &plan, t, &now, &mut buf, &mut data)?;
+                set_signals(ps, plan, scenario, t, &mut now)?;
+                propagate(ps, plan, t, &mut buf)?;
+                record(ps, plan, t, &now, &mut buf, &mut data)?;
             }
             break;
         }
-        set_signals(ps, &plan, scenario, t, &mut now)?;
+        set_signals(ps, plan, scenario, t, &mut now)?;
         if !jacobi {
-            propagate(ps, &plan, t, &mut buf)?;
+            propagate(ps, plan, t, &mut buf)?;
             if k % every == 0 {
-                record(ps, &plan, t, &now, &mut buf, &mut data)?;
+                record(ps, plan, t, &now, &mut buf, &mut data)?;
             }
         }
         if let Some(end) = step_all(ps, t, h, &mut messages)? {
             // keep the last completed point even when it falls between recorded ones
             if !jacobi && k % every != 0 {
-                record(ps, &plan, t, &now, &mut buf, &mut data)?;
+                record(ps, plan, t, &now, &mut buf, &mut data)?;
             }
             terminated = Some(end);
             break;
@@ -464,9 +505,9 @@ pub fn run(
             let t1 = scenario.time(k + 1);
             if (k + 1) % every == 0 || k + 1 == n {
                 // the signals' values recorded are those the FMUs stepped with
-                record(ps, &plan, t1, &now, &mut buf, &mut data)?;
+                record(ps, plan, t1, &now, &mut buf, &mut data)?;
             }
-            jacobi_buf.transfer(ps, &plan, t1)?;
+            jacobi_buf.transfer(ps, plan, t1)?;
         }
         take_messages(ps, t, &mut messages);
         if let Some(cb) = progress.as_mut() {
@@ -483,7 +524,7 @@ pub fn run(
     Ok(RunResult {
         connections: plan.connection_names(),
         trace: Trace {
-            columns: plan.columns,
+            columns: plan.columns.clone(),
             data,
         },
         algebraic_loop: plan.algebraic_loop,
@@ -498,7 +539,7 @@ pub fn simulate(
     scenario: &Scenario,
     options: RunOptions,
     progress: Option<Progress>,
-) -> Result<RunResult, String> {
+) -> Result<RunResult, MasterError> {
     let mut ps = load(paths)?;
     run(&mut ps, scenario, options, progress)
 }

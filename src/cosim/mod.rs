@@ -28,6 +28,6 @@ pub use description::ModelDescription;
 pub use importer::{CallError, Fmu, ImportError, LogRecord, Slave};
 #[cfg(feature = "host")]
 pub use master::{RunOptions, RunResult};
-pub use scenario::Scenario;
+pub use scenario::{Scenario, ScenarioError};
 #[cfg(feature = "host")]
 pub use trace::Trace;

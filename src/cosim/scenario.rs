@@ -24,6 +24,46 @@ use serde::Deserialize;
 use std::collections::BTreeMap;
 use std::path::Path;
 
+/// Why a scenario was refused. The message names the field, the value and the reason; the
+/// variant says what kind of problem it is.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum ScenarioError {
+    /// No such file (and no shipped scenario of that name), or it cannot be read.
+    #[error("{path}: {reason}")]
+    Read { path: String, reason: String },
+    /// Not TOML, or not the shape of a scenario file (an unknown or mistyped field).
+    #[error("scenario {0}")]
+    Syntax(String),
+    /// A field whose value is out of range or inconsistent with the others.
+    #[error("{message}")]
+    Invalid {
+        /// The field, as written in the file (`step`, `signals."c_ref.d"`, ...).
+        field: String,
+        message: String,
+    },
+    /// An error of the scenario read from `source_name` (a file, or a shipped scenario).
+    #[error("{source_name}: {error}")]
+    In {
+        source_name: String,
+        error: Box<ScenarioError>,
+    },
+}
+
+impl ScenarioError {
+    fn invalid(field: impl Into<String>, message: String) -> Self {
+        ScenarioError::Invalid {
+            field: field.into(),
+            message,
+        }
+    }
+}
+
+impl From<ScenarioError> for String {
+    fn from(e: ScenarioError) -> String {
+        e.to_string()
+    }
+}
+
 fn default_step() -> f64 {
     1e-3
 }
@@ -363,16 +403,20 @@ fn param_from_toml(name: &str, v: &toml::Value) -> Result<ParamValue, String> {
 }
 
 impl Scenario {
-    pub fn parse(text: &str) -> Result<Self, String> {
+    pub fn parse(text: &str) -> Result<Self, ScenarioError> {
         let raw: RawScenario = toml::from_str(text)
-            .map_err(|e| format!("scenario {}", crate::text::toml_error(text, &e)))?;
+            .map_err(|e| ScenarioError::Syntax(crate::text::toml_error(text, &e)))?;
         let mut signals = BTreeMap::new();
         for (k, v) in &raw.signals {
-            signals.insert(k.clone(), Signal::from_toml(k, v)?);
+            let sig = Signal::from_toml(k, v)
+                .map_err(|m| ScenarioError::invalid(format!("signals.\"{k}\""), m))?;
+            signals.insert(k.clone(), sig);
         }
         let mut parameters = BTreeMap::new();
         for (k, v) in &raw.parameters {
-            parameters.insert(k.clone(), param_from_toml(k, v)?);
+            let p = param_from_toml(k, v)
+                .map_err(|m| ScenarioError::invalid(format!("parameters.\"{k}\""), m))?;
+            parameters.insert(k.clone(), p);
         }
         let s = Scenario {
             name: raw.name,
@@ -391,20 +435,31 @@ impl Scenario {
 
     /// Reads a scenario file; a bare name that is not a file (`paper`, `turning`) is a
     /// scenario shipped with the tool.
-    pub fn load(path: &Path) -> Result<Self, String> {
+    pub fn load(path: &Path) -> Result<Self, ScenarioError> {
+        let within = |source_name: String| {
+            move |e| ScenarioError::In {
+                source_name,
+                error: Box::new(e),
+            }
+        };
         if !path.exists() {
             let name = path.to_string_lossy();
             if let Some((_, text)) = SHIPPED.iter().find(|(n, _)| *n == name) {
-                return Self::parse(text).map_err(|e| format!("shipped scenario {name}: {e}"));
+                return Self::parse(text).map_err(within(format!("shipped scenario {name}")));
             }
-            return Err(format!(
-                "{}: no such scenario file (shipped scenarios: {})",
-                path.display(),
-                SHIPPED.map(|s| s.0).join(", ")
-            ));
+            return Err(ScenarioError::Read {
+                path: path.display().to_string(),
+                reason: format!(
+                    "no such scenario file (shipped scenarios: {})",
+                    SHIPPED.map(|s| s.0).join(", ")
+                ),
+            });
         }
-        let text = std::fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))?;
-        Self::parse(&text).map_err(|e| format!("{}: {e}", path.display()))
+        let text = std::fs::read_to_string(path).map_err(|e| ScenarioError::Read {
+            path: path.display().to_string(),
+            reason: e.to_string(),
+        })?;
+        Self::parse(&text).map_err(within(path.display().to_string()))
     }
 
     /// Number of communication steps (the span must be a whole number of steps).
@@ -417,42 +472,57 @@ impl Scenario {
         self.start_time + k as f64 * self.step
     }
 
-    pub fn validate(&self) -> Result<(), String> {
+    pub fn validate(&self) -> Result<(), ScenarioError> {
+        let bad = |field: &str, message: String| Err(ScenarioError::invalid(field, message));
         if !self.start_time.is_finite() {
-            return Err(format!("start_time = {} must be finite", self.start_time));
+            return bad(
+                "start_time",
+                format!("start_time = {} must be finite", self.start_time),
+            );
         }
         if !(self.stop_time.is_finite() && self.stop_time > self.start_time) {
-            return Err(format!(
-                "stop_time = {} must be after start_time = {}",
-                self.stop_time, self.start_time
-            ));
+            return bad(
+                "stop_time",
+                format!(
+                    "stop_time = {} must be after start_time = {}",
+                    self.stop_time, self.start_time
+                ),
+            );
         }
         if !(self.step.is_finite() && self.step > 0.0) {
-            return Err(format!("step = {} must be positive", self.step));
+            return bad("step", format!("step = {} must be positive", self.step));
         }
         let n = (self.stop_time - self.start_time) / self.step;
         if (n - n.round()).abs() > 1e-6 * n.max(1.0) {
-            return Err(format!(
-                "step = {}: the span {} .. {} is not a whole number of steps ({n})",
-                self.step, self.start_time, self.stop_time
-            ));
+            return bad(
+                "step",
+                format!(
+                    "step = {}: the span {} .. {} is not a whole number of steps ({n})",
+                    self.step, self.start_time, self.stop_time
+                ),
+            );
         }
         for (k, s) in &self.signals {
-            s.validate(k)?;
+            s.validate(k)
+                .map_err(|m| ScenarioError::invalid(format!("signals.\"{k}\""), m))?;
         }
         for (k, v) in &self.parameters {
             if let ParamValue::Real(x) = v {
                 if !x.is_finite() {
-                    return Err(format!("parameters.\"{k}\" = {x} must be finite"));
+                    return bad(
+                        &format!("parameters.\"{k}\""),
+                        format!("parameters.\"{k}\" = {x} must be finite"),
+                    );
                 }
             }
         }
         for c in &self.connections {
             for end in c {
                 if !end.contains('.') {
-                    return Err(format!(
-                        "connection end '{end}' must be '<model identifier>.<variable>'"
-                    ));
+                    return bad(
+                        "connections",
+                        format!("connection end '{end}' must be '<model identifier>.<variable>'"),
+                    );
                 }
             }
         }

@@ -122,6 +122,34 @@ fn check_finite(what: &str, v: &[f64]) -> Result<(), String> {
     Ok(())
 }
 
+/// Why an artifact was refused (typed at the seam between the synthesis, which writes
+/// artifacts, and everything that reads them: the FMUs, the CLI, the tests).
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum ArtifactError {
+    #[error("controller artifact is not valid JSON: {0}")]
+    NotJson(String),
+    #[error("not a cluster-lpv controller artifact (format '{found}', expected '{FORMAT}')")]
+    Format { found: String },
+    #[error("controller artifact version {found}; this build reads versions {OLDEST_VERSION} to {VERSION}")]
+    Version { found: u64 },
+    /// A missing or mistyped field, or matrices of the wrong size.
+    #[error("{0}")]
+    Shape(String),
+    /// A value out of range: non-finite data, a bad name, gamma, the scheduling box, the
+    /// state scaling of another build.
+    #[error("{0}")]
+    Invalid(String),
+    /// The data are well formed but give no controller.
+    #[error("the controller cannot be built from the artifact: {0}")]
+    Unbuildable(String),
+}
+
+impl From<ArtifactError> for String {
+    fn from(e: ArtifactError) -> String {
+        e.to_string()
+    }
+}
+
 impl Artifact {
     pub fn to_json(&self) -> String {
         serde_json::to_string_pretty(self).expect("artifact serialises")
@@ -129,74 +157,74 @@ impl Artifact {
 
     /// Parses and validates: format, version, dimensions, finiteness, and that the LPV
     /// controller can be built from it.
-    pub fn from_json(text: &str) -> Result<Self, String> {
-        let v: serde_json::Value = serde_json::from_str(text)
-            .map_err(|e| format!("controller artifact is not valid JSON: {e}"))?;
+    pub fn from_json(text: &str) -> Result<Self, ArtifactError> {
+        use ArtifactError::*;
+        let v: serde_json::Value =
+            serde_json::from_str(text).map_err(|e| NotJson(e.to_string()))?;
         let format = v.get("format").and_then(|f| f.as_str()).unwrap_or("");
         if format != FORMAT {
-            return Err(format!(
-                "not a cluster-lpv controller artifact (format '{format}', expected '{FORMAT}')"
-            ));
+            return Err(Format {
+                found: format.to_string(),
+            });
         }
         let version = v.get("version").and_then(|f| f.as_u64()).unwrap_or(0);
         if !(OLDEST_VERSION as u64..=VERSION as u64).contains(&version) {
-            return Err(format!(
-                "controller artifact version {version}; this build reads versions {OLDEST_VERSION} to {VERSION}"
-            ));
+            return Err(Version { found: version });
         }
         let a: Artifact =
-            serde_json::from_value(v).map_err(|e| format!("controller artifact: {e}"))?;
+            serde_json::from_value(v).map_err(|e| Shape(format!("controller artifact: {e}")))?;
         if a.name.is_empty()
             || !a
                 .name
                 .chars()
                 .all(|c| c.is_ascii_alphanumeric() || c == '_' || c == '-')
         {
-            return Err(format!(
+            return Err(Invalid(format!(
                 "controller name '{}' must be non-empty ASCII letters, digits, '_' or '-'",
                 a.name
-            ));
+            )));
         }
         match &a.controller {
             ControllerData::Lpv(l) => {
                 if l.pairs.len() != 2 {
-                    return Err(format!(
+                    return Err(Shape(format!(
                         "LPV artifact has {} Lyapunov pairs, expected 2 (centre, shape)",
                         l.pairs.len()
-                    ));
+                    )));
                 }
                 for p in &l.pairs {
                     let n = p.subsystem.size() * 4;
                     if p.n != n || p.r.len() != n * n || p.s.len() != n * n {
-                        return Err(format!(
+                        return Err(Shape(format!(
                             "{:?} pair: expected {n} x {n} matrices",
                             p.subsystem
-                        ));
+                        )));
                     }
-                    check_finite("R", &p.r)?;
-                    check_finite("S", &p.s)?;
+                    check_finite("R", &p.r).map_err(Invalid)?;
+                    check_finite("S", &p.s).map_err(Invalid)?;
                 }
                 if l.state_scaling != super::augmented::STATE_SCALING {
-                    return Err(format!(
+                    return Err(Invalid(format!(
                         "the artifact's Lyapunov data are in state coordinates scaled by {:?}; this build uses {:?}: re-synthesise it",
                         l.state_scaling,
                         super::augmented::STATE_SCALING
-                    ));
+                    )));
                 }
                 if !(l.gamma.is_finite() && l.gamma > 0.0) {
-                    return Err(format!("gamma = {} must be finite and > 0", l.gamma));
+                    return Err(Invalid(format!(
+                        "gamma = {} must be finite and > 0",
+                        l.gamma
+                    )));
                 }
                 let b = &l.scheduling_box;
                 if !(b.d_min > 0.0 && b.d_max >= b.d_min && b.rho2_max >= b.rho2_min) {
-                    return Err("scheduling box is empty or has d_min <= 0".into());
+                    return Err(Invalid("scheduling box is empty or has d_min <= 0".into()));
                 }
-                l.controller().map_err(|e| {
-                    format!("the controller cannot be built from the artifact: {e}")
-                })?;
+                l.controller().map_err(Unbuildable)?;
             }
             ControllerData::Pi(p) => {
-                check_finite("kp", &p.kp)?;
-                check_finite("ki", &p.ki)?;
+                check_finite("kp", &p.kp).map_err(Invalid)?;
+                check_finite("ki", &p.ki).map_err(Invalid)?;
             }
         }
         Ok(a)

@@ -29,7 +29,7 @@ pub fn run_one(
     quiet: bool,
 ) -> Result<(master::RunResult, f64), String> {
     with_progress(label, quiet, |cb| {
-        master::simulate(fmus, scenario, options, Some(cb))
+        master::simulate(fmus, scenario, options, Some(cb)).map_err(String::from)
     })
 }
 
@@ -126,7 +126,7 @@ pub fn cosim_ssp(ssp: &Path, out: &Path, options: RunOptions, quiet: bool) -> Re
     let sys = cluster_lpv::cosim::ssp::read(ssp)?;
     let mut ps = sys.participants()?;
     let (r, wall) = with_progress(&sys.scenario.name, quiet, |cb| {
-        master::run(&mut ps, &sys.scenario, options, Some(cb))
+        master::run(&mut ps, &sys.scenario, options, Some(cb)).map_err(String::from)
     })?;
     r.trace.write_csv(out)?;
     println!("connections:");

@@ -26,7 +26,7 @@ impl SspSystem {
             .iter()
             .map(|(n, p)| (Some(n.clone()), p.as_path()))
             .collect();
-        crate::cosim::master::load_named(&named)
+        crate::cosim::master::load_named(&named).map_err(String::from)
     }
 }
 

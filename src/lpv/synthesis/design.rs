@@ -122,9 +122,37 @@ fn weight(w: &WeightToml) -> FirstOrderWeight {
 }
 
 /// Parses a design file's text (`source` names it in errors).
-pub fn parse(text: &str, source: &str) -> Result<Design, String> {
-    let t: DesignToml = toml::from_str(text)
-        .map_err(|e| format!("{source} {}", crate::text::toml_error(text, &e)))?;
+/// Why a design file was refused: its TOML, or a field (named, with the file, the value and
+/// the reason in the message).
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum DesignError {
+    #[error("{0}")]
+    Syntax(String),
+    #[error("{message}")]
+    Invalid {
+        /// The field or table, as written in the file (`solver.beta`, `grid`, ...).
+        field: String,
+        message: String,
+    },
+}
+
+impl From<DesignError> for String {
+    fn from(e: DesignError) -> String {
+        e.to_string()
+    }
+}
+
+fn invalid(field: &str, message: String) -> DesignError {
+    DesignError::Invalid {
+        field: field.to_string(),
+        message,
+    }
+}
+
+pub fn parse(text: &str, source: &str) -> Result<Design, DesignError> {
+    let t: DesignToml = toml::from_str(text).map_err(|e| {
+        DesignError::Syntax(format!("{source} {}", crate::text::toml_error(text, &e)))
+    })?;
     let hash = format!("{:x}", Sha256::digest(text.as_bytes()));
     if t.name.is_empty()
         || !t
@@ -132,43 +160,58 @@ pub fn parse(text: &str, source: &str) -> Result<Design, String> {
             .chars()
             .all(|c| c.is_ascii_alphanumeric() || c == '_' || c == '-')
     {
-        return Err(format!(
-            "{source}: field 'name' = '{}' must be ASCII letters, digits, '_' or '-'",
-            t.name
+        return Err(invalid(
+            "name",
+            format!(
+                "{source}: field 'name' = '{}' must be ASCII letters, digits, '_' or '-'",
+                t.name
+            ),
         ));
     }
     match t.kind.as_str() {
         "lpv" => {
-            let p = t
-                .plant
-                .ok_or_else(|| format!("{source}: kind = \"lpv\" needs a [plant] table with K"))?;
-            let w = t.weights.ok_or_else(|| {
-                format!("{source}: kind = \"lpv\" needs [weights.W1] and [weights.W2]")
+            let p = t.plant.ok_or_else(|| {
+                invalid(
+                    "plant",
+                    format!("{source}: kind = \"lpv\" needs a [plant] table with K"),
+                )
             })?;
-            let g = t
-                .grid
-                .ok_or_else(|| format!("{source}: kind = \"lpv\" needs a [grid] table"))?;
+            let w = t.weights.ok_or_else(|| {
+                invalid(
+                    "weights",
+                    format!("{source}: kind = \"lpv\" needs [weights.W1] and [weights.W2]"),
+                )
+            })?;
+            let g = t.grid.ok_or_else(|| {
+                invalid(
+                    "grid",
+                    format!("{source}: kind = \"lpv\" needs a [grid] table"),
+                )
+            })?;
             let (a, b, n) = g.d_logspace;
             if n == 0 || !(a.is_finite() && b.is_finite()) || b < a {
-                return Err(format!(
-                    "{source}: grid.d_logspace = [{a}, {b}, {n}] must have n >= 1 and a <= b"
+                return Err(invalid(
+                    "grid.d_logspace",
+                    format!(
+                        "{source}: grid.d_logspace = [{a}, {b}, {n}] must have n >= 1 and a <= b"
+                    ),
                 ));
             }
             let (second, frame) = match (g.theta_c_deg, g.omega_max) {
                 (Some((from, step, to)), None) => {
                     if !(step > 0.0) || to < from || !from.is_finite() || !to.is_finite() {
-                        return Err(format!("{source}: grid.theta_c_deg = [{from}, {step}, {to}] must have step > 0 and from <= to"));
+                        return Err(invalid("grid.theta_c_deg", format!("{source}: grid.theta_c_deg = [{from}, {step}, {to}] must have step > 0 and from <= to")));
                     }
                     (colon(from, step, to + 1e-9).iter().map(|x| x.to_radians()).collect(), Frame::World)
                 }
                 (None, Some(w)) => {
                     if !(w.is_finite() && w > 0.0) {
-                        return Err(format!("{source}: grid.omega_max = {w} must be finite and > 0 (rad/s)"));
+                        return Err(invalid("grid.omega_max", format!("{source}: grid.omega_max = {w} must be finite and > 0 (rad/s)")));
                     }
                     // A is affine in omega: the two vertices cover the whole interval
                     (vec![-w, w], Frame::Rotating)
                 }
-                _ => return Err(format!("{source}: [grid] needs exactly one of theta_c_deg (world frame) and omega_max (rotating frame)")),
+                _ => return Err(invalid("grid", format!("{source}: [grid] needs exactly one of theta_c_deg (world frame) and omega_max (rotating frame)"))),
             };
             let grid = Grid {
                 d: logspace(a, b, n),
@@ -182,43 +225,56 @@ pub fn parse(text: &str, source: &str) -> Result<Design, String> {
             };
             let (d0, d1) = grid.d_range();
             if d0 <= 0.0 {
-                return Err(format!(
-                    "{source}: grid.d_logspace gives d = {d0}; d must be > 0"
+                return Err(invalid(
+                    "grid.d_logspace",
+                    format!("{source}: grid.d_logspace gives d = {d0}; d must be > 0"),
                 ));
             }
             model
                 .validate(d0, d1)
-                .map_err(|e| format!("{source}: {e}"))?;
+                .map_err(|e| invalid("plant", format!("{source}: {e}")))?;
             let mut options = SynthOptions::default();
             if let Some(x) = t.solver.backoff {
                 if !(x >= 1.0 && x.is_finite()) {
-                    return Err(format!("{source}: solver.backoff = {x} must be >= 1"));
+                    return Err(invalid(
+                        "solver.backoff",
+                        format!("{source}: solver.backoff = {x} must be >= 1"),
+                    ));
                 }
                 options.backoff = x;
             }
             if let Some(x) = t.solver.eps {
                 if !(x > 0.0 && x.is_finite()) {
-                    return Err(format!("{source}: solver.eps = {x} must be > 0"));
+                    return Err(invalid(
+                        "solver.eps",
+                        format!("{source}: solver.eps = {x} must be > 0"),
+                    ));
                 }
                 options.eps = x;
             }
             if let Some(x) = t.solver.beta {
                 if !(x > 1.0 && x.is_finite()) {
-                    return Err(format!("{source}: solver.beta = {x} must be > 1"));
+                    return Err(invalid(
+                        "solver.beta",
+                        format!("{source}: solver.beta = {x} must be > 1"),
+                    ));
                 }
                 options.beta = x;
             }
             if let Some(x) = t.solver.backoff_beta {
                 if !(x > 1.0 && x.is_finite()) {
-                    return Err(format!("{source}: solver.backoff_beta = {x} must be > 1"));
+                    return Err(invalid(
+                        "solver.backoff_beta",
+                        format!("{source}: solver.backoff_beta = {x} must be > 1"),
+                    ));
                 }
                 options.backoff_beta = x;
             }
             if let Some(x) = t.solver.gamma_tol {
                 if !(1e-6..=1e-2).contains(&x) {
-                    return Err(format!(
+                    return Err(invalid("solver.gamma_tol", format!(
                         "{source}: solver.gamma_tol = {x} must be in [1e-6, 1e-2] (relative bracket width)"
-                    ));
+                    )));
                 }
                 options.gamma_tol = x;
             }
@@ -233,12 +289,16 @@ pub fn parse(text: &str, source: &str) -> Result<Design, String> {
         }
         "pi" => {
             let p = t.pi.ok_or_else(|| {
-                format!("{source}: kind = \"pi\" needs a [pi] table with kp, ki, tuning")
+                invalid(
+                    "pi",
+                    format!("{source}: kind = \"pi\" needs a [pi] table with kp, ki, tuning"),
+                )
             })?;
             for (field, v) in [("pi.kp", &p.kp), ("pi.ki", &p.ki)] {
                 if let Some(x) = v.iter().find(|x| !(x.is_finite() && **x >= 0.0)) {
-                    return Err(format!(
-                        "{source}: {field} has {x}; gains must be finite and >= 0"
+                    return Err(invalid(
+                        field,
+                        format!("{source}: {field} has {x}; gains must be finite and >= 0"),
                     ));
                 }
             }
@@ -251,8 +311,9 @@ pub fn parse(text: &str, source: &str) -> Result<Design, String> {
                 hash,
             })
         }
-        other => Err(format!(
-            "{source}: field 'kind' = '{other}' must be \"lpv\" or \"pi\""
+        other => Err(invalid(
+            "kind",
+            format!("{source}: field 'kind' = '{other}' must be \"lpv\" or \"pi\""),
         )),
     }
 }

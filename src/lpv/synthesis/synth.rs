@@ -84,11 +84,14 @@ pub struct SynthResult {
     pub coupling_min_eig: f64,
 }
 
-#[derive(Debug, Clone, PartialEq)]
+/// Why a synthesis gave no controller (typed at the library seam; the CLI prints the message).
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum SynthError {
     /// The LMIs have no solution on the grid.
+    #[error("infeasible: {reason}")]
     Infeasible { reason: String },
     /// The solver did not reach a solution: a failure, never a result.
+    #[error("solver failure in the {phase} solve: Clarabel stopped with {status:?} after {iterations} iterations (no result is reported)")]
     Solver {
         phase: &'static str,
         status: SolverStatus,
@@ -96,42 +99,18 @@ pub enum SynthError {
     },
     /// The bisection found feasible levels far below the minimum-gamma solve's answer: that
     /// solve is not to be trusted (never seen on the presets).
+    #[error("{phase}: the minimum-gamma solve ended at {gamma0}, but {feasible} is feasible on every grid point: that solve is wrong")]
     Bracket {
         phase: &'static str,
         gamma0: f64,
         feasible: f64,
     },
     /// Bad design data.
+    #[error("design: {0}")]
     Design(String),
     /// The active-set loop did not converge.
+    #[error("the active-set loop did not converge in {rounds} rounds (worst violation {worst:e})")]
     NotConverged { rounds: usize, worst: f64 },
-}
-
-impl std::fmt::Display for SynthError {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        match self {
-            SynthError::Infeasible { reason } => write!(f, "infeasible: {reason}"),
-            SynthError::Solver {
-                phase,
-                status,
-                iterations,
-            } => {
-                write!(f, "solver failure in the {phase} solve: Clarabel stopped with {status:?} after {iterations} iterations (no result is reported)")
-            }
-            SynthError::Bracket {
-                phase,
-                gamma0,
-                feasible,
-            } => write!(
-                f,
-                "{phase}: the minimum-gamma solve ended at {gamma0}, but {feasible} is feasible on every grid point: that solve is wrong"
-            ),
-            SynthError::Design(e) => write!(f, "design: {e}"),
-            SynthError::NotConverged { rounds, worst } => {
-                write!(f, "the active-set loop did not converge in {rounds} rounds (worst violation {worst:e})")
-            }
-        }
-    }
 }
 
 /// Progress events for a progress bar.
