@@ -248,6 +248,9 @@ pub struct Instance {
     pub(crate) version: FmiVersion,
     /// FMI 3.0 only: the variables as FMI 3.0 numbers them (arrays grouped).
     pub(crate) layout3: Option<Layout3>,
+    /// FMI 3.0: the table slots of a get or set, kept between calls so that the per-step calls
+    /// do not allocate.
+    pub(crate) slot_buffer: Vec<u32>,
     pub(crate) logger: Logger,
     pub(crate) state: FmiState,
     pub(crate) model: Box<dyn Model>,
@@ -280,6 +283,7 @@ impl Instance {
         Instance {
             version,
             layout3,
+            slot_buffer: Vec::new(),
             logger,
             state: FmiState::Instantiated,
             model,

@@ -30,12 +30,15 @@ fn slots(
     vrs: &[u32],
     n_values: usize,
 ) -> Result<(Vec<u32>, Vec<usize>), Status> {
+    // the instance's buffer: the getters and setters hand it back ([`give_back`])
+    let mut out = std::mem::take(&mut inst.slot_buffer);
+    out.clear();
+    out.reserve(n_values);
     let layout = inst
         .layout3
         .as_ref()
         .expect("FMI 3.0 instances carry their layout");
     let table = &inst.model.info().variables;
-    let mut out = Vec::with_capacity(n_values);
     let mut time_at = Vec::new();
     let mut bad = None;
     for &vr in vrs {
@@ -87,6 +90,11 @@ fn slots(
         Some(msg) => Err(inst.fail(&msg)),
         None => Ok((out, time_at)),
     }
+}
+
+/// Returns a slot list to the instance for the next call.
+fn give_back(inst: &mut Instance, slots: Vec<u32>) {
+    inst.slot_buffer = slots;
 }
 
 /// [`slots`] for a set: the independent variable cannot be set.
@@ -196,7 +204,9 @@ pub unsafe extern "C" fn fmi3GetFloat64(
             Err(s) => return s,
         };
         if time_at.is_empty() {
-            return inst.get_real(f, &sl, out);
+            let s = inst.get_real(f, &sl, out);
+            give_back(inst, sl);
+            return s;
         }
         let mut vals = vec![0.0; sl.len()];
         let s = inst.get_real(f, &sl, &mut vals);
@@ -242,7 +252,11 @@ pub unsafe extern "C" fn fmi3SetFloat64(
             return s;
         }
         match set_slots(inst, f, VarType::Real, vrs, nValues) {
-            Ok(sl) => inst.set_real(f, &sl, vals),
+            Ok(sl) => {
+                let s = inst.set_real(f, &sl, vals);
+                give_back(inst, sl);
+                s
+            }
             Err(s) => s,
         }
     })
