@@ -279,3 +279,72 @@ fn do_step_reports_its_outputs_and_self_termination() {
         (0..=9).map(f64::from).collect::<Vec<_>>()
     );
 }
+
+/// FMI 3.0 lets a completed step ask to end the run (fmi3OK with `terminateSimulation`): the
+/// master records the point the step reached and ends there, with the same trace as when the
+/// next step is refused (FMI 2.0's only way, and `Terminating`'s default).
+#[test]
+fn a_completed_step_that_asks_to_end_ends_the_run_after_it() {
+    let fmu3 = fmi3(&fmu_dir().join("Terminating.fmu"));
+    let fmu = Fmu::load(&fmu3).unwrap();
+    let api = fmu.api3().unwrap();
+    let mut s = fmu.instantiate("complete", false).unwrap();
+    let (end, mode) = (
+        fmu.vr("end_time").unwrap(),
+        fmu.vr("complete_last_step").unwrap(),
+    );
+    s.set_real(&[end], &[0.03]).unwrap();
+    s.set_boolean(&[mode], &[true]).unwrap();
+    s.initialize(0.0, None).unwrap();
+    let (mut ev, mut term, mut early, mut last) = (0u8, 0u8, 0u8, 0.0);
+    let mut statuses = vec![];
+    for k in 0..3 {
+        let st = unsafe {
+            (api.fmi3DoStep)(
+                s.component(),
+                k as f64 * 0.01,
+                0.01,
+                1,
+                &mut ev,
+                &mut term,
+                &mut early,
+                &mut last,
+            )
+        };
+        statuses.push((st, term, last));
+    }
+    assert_eq!(statuses[2].0, Status::Ok as i32, "{statuses:?}");
+    assert_eq!(
+        statuses[2].1, 1,
+        "the step reaching end_time asks to end: {statuses:?}"
+    );
+    assert!((statuses[2].2 - 0.03).abs() < 1e-15);
+    assert_eq!(
+        s.get_real(&[fmu.vr("y").unwrap()]).unwrap(),
+        vec![statuses[2].2]
+    );
+
+    let run = |path: PathBuf, complete: bool| {
+        let mut sc = cluster_lpv::cosim::Scenario::parse(&format!(
+            "name = 'end'\nstop_time = 20.0\nstep = 1.0\n[parameters]\nend_time = 9\ncomplete_last_step = {complete}\n"
+        ))
+        .unwrap();
+        sc.signals.clear();
+        master::simulate(&[path], &sc, Default::default(), None).unwrap()
+    };
+    let base = run(fmu_dir().join("Terminating.fmu"), false);
+    for (path, complete) in [(fmu3.clone(), true), (fmu3, false)] {
+        let r = run(path.clone(), complete);
+        let end = r.terminated.as_ref().expect("the run reports who ended it");
+        assert_eq!(
+            (end.fmu.as_str(), end.time),
+            ("Terminating", 9.0),
+            "{path:?} {complete}"
+        );
+        assert_same(&base.trace, &r.trace, "self-terminated run");
+    }
+    // FMI 2.0 has no way to say so on a completed step: that run goes on to its stop time
+    let r = run(fmu_dir().join("Terminating.fmu"), true);
+    assert!(r.terminated.is_none());
+    assert_eq!(r.trace.rows(), 21);
+}

@@ -12,7 +12,9 @@ same trace:
   fmi2GetBooleanStatus(fmi2Terminated) true) ends the run normally, the trace keeping every
   point up to the last completed one (``RunResult.terminated`` says who and when);
 - FMI 3.0 FMUs: ``Float64`` is Real and ``Int32`` Integer; the experiment goes to
-  fmi3EnterInitializationMode; termination is fmi3DoStep's ``terminateSimulation``; array
+  fmi3EnterInitializationMode; termination is fmi3DoStep's ``terminateSimulation`` (after
+  fmi3Discard the run ends at the step's start; after a completed step, at the point it
+  reached, which is recorded); array
   variables (e.g. a controller's ``x0``) are not set or recorded element by element;
 - parameters are set in the type of the variable (Real, Integer/Enumeration, Boolean, String); Propagation follows direct feedthrough (the
   FMUs' ``ModelStructure``): links out of an FMU whose outputs depend on its inputs come after
@@ -528,6 +530,7 @@ def run(
         # fmi3DoStep's output arguments, reused every step
         ev, term, early, last3 = fmi3Boolean(), fmi3Boolean(), fmi3Boolean(), fmi3Float64()
         out3 = (ctypes.byref(ev), ctypes.byref(term), ctypes.byref(early), ctypes.byref(last3))
+        end_after = None  # an FMI 3.0 step completed and asked to end the run after it
 
         def record(t, vals):
             nonlocal rows
@@ -569,6 +572,8 @@ def run(
                     except Exception as e:
                         why = "; ".join(m.message for m in messages[-5:])
                         raise HarnessError(f"fmi3DoStep failed at t = {t}: {e} {why}") from None
+                    if term.value and end_after is None:
+                        end_after = Termination(p.name, t + h, last3.value)
                     continue
                 try:
                     s.fmi2DoStep(s.component, t, h, 1)
@@ -593,6 +598,15 @@ def run(
             if terminated is not None:
                 if k % output_interval != 0:
                     record(t, vals)
+                break
+            if end_after is not None:
+                # every FMU took the step; the point it reached is the run's last
+                t1 = sc.time(k + 1)
+                clock[0] = t1
+                vals = set_signals(t1)
+                propagate()
+                record(t1, vals)
+                terminated = end_after
                 break
             if bar is not None and k % 250 == 0:
                 bar.update(250 if k + 250 <= n else n - k)

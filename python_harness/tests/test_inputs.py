@@ -58,6 +58,27 @@ def test_a_self_terminating_fmu_ends_the_run_with_the_trace_so_far(terminating):
     assert list(r.trace["y"]) == list(r.trace["time"])
 
 
+@pytest.fixture(scope="module")
+def terminating3(tool, tmp_path_factory):
+    d = tmp_path_factory.mktemp("diag3")
+    subprocess.run([str(tool), "build-fmus", "--terminating", "--fmi-version", "3", "--out", str(d)], check=True, capture_output=True)
+    return d / "Terminating-fmi3.fmu"
+
+
+@pytest.mark.parametrize("complete", [False, True])
+def test_an_fmi3_fmu_ending_the_run_gives_the_same_trace(terminating, terminating3, complete):
+    """FMI 3.0: refusing the next step (fmi3Discard) or completing the last one with
+    terminateSimulation both end the run at end_time with the FMI 2.0 trace (in the second mode
+    the FMU would go on stepping: a master that ignored the request would record past 9 s)."""
+    sc = parse_scenario(f"name = 'end'\nstop_time = 20.0\nstep = 1.0\n[parameters]\nend_time = 9\ncomplete_last_step = {str(complete).lower()}\n")
+    base = run([terminating], _ending(1)[0])
+    r = run([terminating3], sc)
+    assert r.terminated is not None and r.terminated.fmu == "Terminating" and r.terminated.time == 9.0
+    assert r.trace.dtype.names == base.trace.dtype.names
+    for k in base.trace.dtype.names:
+        assert np.array_equal(r.trace[k], base.trace[k]), k
+
+
 def test_output_interval_matches_the_native_master(terminating, tool, tmp_path, plant, controller_fmus):
     sc, _ = _ending(4)
     assert list(run([terminating], sc, output_interval=4).trace["time"]) == [0.0, 4.0, 8.0, 9.0]

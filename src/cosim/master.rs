@@ -367,16 +367,37 @@ impl JacobiBuffers {
 }
 
 /// Steps every FMU from `t`; `Ok(Some(..))` when one of them ended the simulation.
+/// How a communication step ended.
+enum Stepped {
+    /// Every FMU took its step.
+    Done,
+    /// Every FMU took its step, and one asked to end the run after it (FMI 3.0
+    /// `terminateSimulation` on a completed step): the point reached is recorded, then the run ends.
+    DoneThenEnd(Termination),
+    /// An FMU did not take its step and asked to end the run (fmi2Discard + fmi2Terminated,
+    /// fmi3Discard + terminateSimulation).
+    Ended(Termination),
+}
+
 fn step_all(
     ps: &mut [Participant],
     t: f64,
     h: f64,
     messages: &mut Vec<RunMessage>,
-) -> Result<Option<Termination>, String> {
+) -> Result<Stepped, String> {
+    let mut end_after = None;
     for i in 0..ps.len() {
         let p = &mut ps[i];
         match p.slave.do_step(t, h) {
-            Ok(Status::Ok) | Ok(Status::Warning) => {}
+            Ok(Status::Ok) | Ok(Status::Warning) => {
+                if end_after.is_none() && p.slave.terminate_requested() {
+                    end_after = Some(Termination {
+                        fmu: p.name.clone(),
+                        time: t + h,
+                        last_successful_time: Some(t + h),
+                    });
+                }
+            }
             Ok(s) => return Err(call_err(p, t, format!("fmi2DoStep returned {}", s.name()))),
             Err(e) if e.status == Some(Status::Discard) => {
                 let ended = p
@@ -392,7 +413,7 @@ fn step_all(
                     ));
                 }
                 let last = p.slave.get_real_status(FMI2_LAST_SUCCESSFUL_TIME).ok();
-                return Ok(Some(Termination {
+                return Ok(Stepped::Ended(Termination {
                     fmu: p.name.clone(),
                     time: t,
                     last_successful_time: last,
@@ -400,11 +421,11 @@ fn step_all(
             }
             Err(e) => {
                 take_messages(ps, t, messages);
-                return Err(format!("fmi2DoStep failed at t = {t}: {e}"));
+                return Err(format!("{} failed at t = {t}: {e}", e.function));
             }
         }
     }
-    Ok(None)
+    Ok(end_after.map_or(Stepped::Done, Stepped::DoneThenEnd))
 }
 
 /// Runs `scenario` over the loaded FMUs.
@@ -493,13 +514,29 @@ fn execute(
                 record(ps, plan, t, &now, &mut buf, &mut data)?;
             }
         }
-        if let Some(end) = step_all(ps, t, h, &mut messages)? {
-            // keep the last completed point even when it falls between recorded ones
-            if !jacobi && k % every != 0 {
-                record(ps, plan, t, &now, &mut buf, &mut data)?;
+        match step_all(ps, t, h, &mut messages)? {
+            Stepped::Done => {}
+            Stepped::Ended(end) => {
+                // keep the last completed point even when it falls between recorded ones
+                if !jacobi && k % every != 0 {
+                    record(ps, plan, t, &now, &mut buf, &mut data)?;
+                }
+                terminated = Some(end);
+                break;
             }
-            terminated = Some(end);
-            break;
+            Stepped::DoneThenEnd(end) => {
+                // the point the step reached is the run's last: record it, then end
+                let t1 = scenario.time(k + 1);
+                if jacobi {
+                    record(ps, plan, t1, &now, &mut buf, &mut data)?;
+                } else {
+                    set_signals(ps, plan, scenario, t1, &mut now)?;
+                    propagate(ps, plan, t1, &mut buf)?;
+                    record(ps, plan, t1, &now, &mut buf, &mut data)?;
+                }
+                terminated = Some(end);
+                break;
+            }
         }
         if jacobi {
             let t1 = scenario.time(k + 1);

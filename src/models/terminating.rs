@@ -1,8 +1,10 @@
 //! `Terminating`: a diagnostic model that ends the simulation itself, as the Reference-FMUs'
 //! `Stair` does: `y = t` while `t < end_time`; the step that would go past `end_time` is not
 //! taken, `fmi2DoStep` returns fmi2Discard and `fmi2GetBooleanStatus(fmi2Terminated)` answers
-//! true (`fmi2LastSuccessfulTime` = the step's start). Not shipped in `dist/`: the masters'
-//! handling of self-terminating FMUs is tested on it.
+//! true (`fmi2LastSuccessfulTime` = the step's start). With `complete_last_step = true` every
+//! step is taken, and from the one that reaches `end_time` on each asks to end the run after it
+//! (FMI 3.0: fmi3OK with `terminateSimulation = true`); FMI 2.0 has no such signal, so there the
+//! run goes on to its stop time. Not shipped in `dist/`: the masters' handling of self-terminating FMUs is tested on it.
 
 use crate::fmi::model::{DefaultExperiment, Values, Variable, VariableTable};
 use crate::fmi::unload::UnloadCell;
@@ -11,9 +13,10 @@ use std::path::Path;
 
 pub const MODEL_IDENTIFIER: &str = "Terminating";
 
-/// Slots in the Real values: the parameter, then the output.
+/// Slots in the Real values: the parameter, then the output; in the Boolean values, the mode.
 const END_TIME: usize = 0;
 const Y: usize = 1;
+const COMPLETE: usize = 0;
 
 fn build_info() -> ModelInfo {
     let mut y = Variable::real_output("y", None, "the simulation time, until the FMU ends the run");
@@ -27,6 +30,11 @@ fn build_info() -> ModelInfo {
             "the FMU ends the simulation at the first step that would pass this time",
         ),
         y,
+        Variable::boolean_parameter(
+            "complete_last_step",
+            false,
+            "if true, every step is taken and, from the one reaching end_time on, asks to end the run after it (FMI 3.0 terminateSimulation; FMI 2.0 has no such signal)",
+        ),
     ];
     ModelInfo {
         model_identifier: MODEL_IDENTIFIER.into(),
@@ -81,7 +89,23 @@ impl Model for Terminating {
     }
     fn do_step(&mut self, t: f64, h: f64, log: &Logger) -> Result<Status, String> {
         let end = self.values.real[END_TIME];
-        if t + h > end + 1e-12 * end.abs().max(1.0) {
+        let tol = 1e-12 * end.abs().max(1.0);
+        if self.values.boolean[COMPLETE] {
+            // every step is taken; from the one reaching end_time on, each asks to end the run
+            // (a master that ignores the request runs on, and its trace shows it)
+            self.values.real[Y] = t + h;
+            if !self.ended && t + h >= end - tol {
+                self.ended = true;
+                log.call(|| {
+                    format!(
+                        "the step to t = {} reaches end_time = {end}: the simulation ends after it",
+                        t + h
+                    )
+                });
+            }
+            return Ok(Status::Ok);
+        }
+        if t + h > end + tol {
             self.ended = true;
             log.call(|| {
                 format!(

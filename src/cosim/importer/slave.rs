@@ -389,6 +389,18 @@ impl Slave {
         }
     }
 
+    /// Whether the last step, although it completed, asked to end the simulation after it
+    /// (FMI 3.0 `terminateSimulation` with fmi3OK or fmi3Warning; FMI 2.0 has no such signal).
+    pub fn terminate_requested(&self) -> bool {
+        matches!(
+            self.api,
+            SlaveApi::V3 {
+                last_step: (true, _),
+                ..
+            }
+        )
+    }
+
     pub fn get_fmu_state(&mut self) -> Result<FmuState, CallError> {
         let mut s: *mut c_void = std::ptr::null_mut();
         call!(self, fmi2GetFMUstate(&mut s), fmi3GetFMUState(&mut s)).map(|_| FmuState(s))
