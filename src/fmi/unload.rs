@@ -32,12 +32,20 @@ impl<T: Send + Sync + 'static> UnloadCell<T> {
     }
 
     /// The value, built on first use. `release` must be a function freeing this very cell
-    /// (`|| unsafe { CELL.release() }`); it is registered with [`release_all`].
+    /// (`|| unsafe { CELL.release() }`); it is registered with [`release_all`]. The built case is
+    /// one atomic load, inlined into the caller (models ask for their tables on every step).
+    #[inline(always)]
     pub fn get(&'static self, release: Releaser) -> &'static T {
         let p = self.ptr.load(Ordering::Acquire);
         if !p.is_null() {
             return unsafe { &*p };
         }
+        self.build(release)
+    }
+
+    #[cold]
+    #[inline(never)]
+    fn build(&'static self, release: Releaser) -> &'static T {
         let _g = self.lock.lock().unwrap_or_else(|e| e.into_inner());
         let p = self.ptr.load(Ordering::Acquire);
         if !p.is_null() {

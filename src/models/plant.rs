@@ -293,7 +293,8 @@ pub struct TwoRoverPlant {
     sensor: Sensor,
     /// Measurements taken so far (the sample of initialisation is number 0).
     samples: u64,
-    /// The last `delay + 1` samples, oldest first: the outputs show the oldest.
+    /// The last `delay + 1` samples, oldest first: the outputs show the oldest (empty when
+    /// `delay_steps` = 0: each sample is shown at once).
     history: std::collections::VecDeque<Sample>,
     /// Set by `initialize`: only then have the parameters been validated (a state saved
     /// before, with a parameter not yet checked, must restore without checking it).
@@ -407,11 +408,17 @@ impl TwoRoverPlant {
         sample[..6].copy_from_slice(&r);
         sample[6..12].copy_from_slice(&self.state.v);
         sample[12..].copy_from_slice(&c);
-        self.history.push_back(sample);
-        while self.history.len() > sn.delay + 1 {
-            self.history.pop_front();
-        }
-        let shown = *self.history.front().expect("just pushed");
+        let shown = if sn.delay == 0 {
+            // no delay: the sample is shown at once, nothing is kept for later
+            self.history.clear();
+            sample
+        } else {
+            self.history.push_back(sample);
+            while self.history.len() > sn.delay + 1 {
+                self.history.pop_front();
+            }
+            *self.history.front().expect("just pushed")
+        };
         let vrs = &plant_info().vrs;
         for k in 0..6 {
             self.values.real[vrs.r[k]] = shown[k];
@@ -486,8 +493,9 @@ impl Model for TwoRoverPlant {
             }
         };
         let mut u = [0.0; 6];
+        let v_cmd = &plant_info().vrs.v_cmd;
         for k in 0..6 {
-            u[k] = self.values.real[plant_info().vrs.v_cmd[k]];
+            u[k] = self.values.real[v_cmd[k]];
         }
         let next = step_with(&self.params, &coeffs, &self.state, &u);
         if !next.r.iter().chain(next.v.iter()).all(|x| x.is_finite()) {

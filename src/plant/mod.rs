@@ -212,6 +212,8 @@ pub struct StepCoefficients {
     pub e: [f64; 6],
     pub g1: [f64; 6],
     pub g2: [f64; 6],
+    /// No speed and no acceleration limit is set: every channel is the plain linear step.
+    pub unlimited: bool,
 }
 
 impl StepCoefficients {
@@ -224,6 +226,7 @@ impl StepCoefficients {
             e: [0.0; 6],
             g1: [0.0; 6],
             g2: [0.0; 6],
+            unlimited: !(params.v_max.iter().any(|&x| x > 0.0) || params.limits_acceleration()),
         };
         for k in 0..6 {
             let x = -a[k] * h;
@@ -245,6 +248,16 @@ pub fn step_with(
     v_cmd: &[f64; 6],
 ) -> PlantState {
     let mut next = *state;
+    if coeffs.unlimited {
+        // the same arithmetic as the general loop below with its clamps and branches gone
+        // (clamping to +-infinity is the identity), so that it vectorises
+        for k in 0..6 {
+            let ku = coeffs.k[k] * v_cmd[k];
+            next.v[k] = coeffs.e[k] * state.v[k] + coeffs.g1[k] * ku;
+            next.r[k] = state.r[k] + coeffs.g1[k] * state.v[k] + coeffs.g2[k] * ku;
+        }
+        return next;
+    }
     for k in 0..6 {
         let (vmax, amax) = params.limits(k);
         let ku = coeffs.k[k] * v_cmd[k].clamp(-vmax, vmax);
