@@ -45,7 +45,12 @@ fn cosim() {
     )
     .expect("co-simulation with the reference FMU");
     assert_eq!(r.trace.rows(), sc.n_steps() + 1);
-    // FMI 3.0: the same runtime behind the other C ABI, alone and mixed with FMI 2.0
+    // FMI 3.0: the same runtime behind the other C ABI, alone and mixed with FMI 2.0; 6 s of the
+    // scenario (the paths are those of the full run; valgrind's time is the test command's)
+    let mut short = sc.clone();
+    short.stop_time = 6.0;
+    let mut short_alone = alone.clone();
+    short_alone.stop_time = 6.0;
     for fmus in [
         vec![
             fmi3(&reference_fmu()),
@@ -54,13 +59,17 @@ fn cosim() {
         ],
         vec![fmi3(&controller_fmu("pi")), plant_fmu()],
     ] {
-        let sc = if fmus.len() == 3 { &alone } else { &sc };
+        let sc = if fmus.len() == 3 {
+            &short_alone
+        } else {
+            &short
+        };
         let r =
             master::simulate(&fmus, sc, Default::default(), None).expect("FMI 3.0 co-simulation");
         assert_eq!(r.trace.rows(), sc.n_steps() + 1);
     }
     println!(
-        "cosim: {} paper co-simulations done (2 of them FMI 3.0)",
+        "cosim: {} paper co-simulations done (2 of them FMI 3.0, over 6 s)",
         PRESETS.len() + 3
     );
 }
