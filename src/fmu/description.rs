@@ -70,13 +70,13 @@ struct Cs {
 }
 
 #[derive(Serialize)]
-struct Units {
+pub(super) struct Units {
     #[serde(rename = "Unit")]
     unit: Vec<UnitXml>,
 }
 
 #[derive(Serialize)]
-struct UnitXml {
+pub(super) struct UnitXml {
     #[serde(rename = "@name")]
     name: &'static str,
     #[serde(rename = "BaseUnit")]
@@ -84,7 +84,7 @@ struct UnitXml {
 }
 
 #[derive(Serialize)]
-struct BaseUnit {
+pub(super) struct BaseUnit {
     #[serde(rename = "@kg", skip_serializing_if = "is_zero")]
     kg: i32,
     #[serde(rename = "@m", skip_serializing_if = "is_zero")]
@@ -100,13 +100,13 @@ fn is_zero(x: &i32) -> bool {
 }
 
 #[derive(Serialize)]
-struct LogCats {
+pub(super) struct LogCats {
     #[serde(rename = "Category")]
     category: Vec<Cat>,
 }
 
 #[derive(Serialize)]
-struct Cat {
+pub(super) struct Cat {
     #[serde(rename = "@name")]
     name: &'static str,
     #[serde(rename = "@description")]
@@ -114,7 +114,7 @@ struct Cat {
 }
 
 #[derive(Serialize)]
-struct DefExp {
+pub(super) struct DefExp {
     #[serde(rename = "@startTime")]
     start_time: f64,
     #[serde(rename = "@stopTime")]
@@ -195,7 +195,7 @@ struct Unknown {
     dependencies: String,
 }
 
-fn causality(c: Causality) -> &'static str {
+pub(super) fn causality(c: Causality) -> &'static str {
     match c {
         Causality::Parameter => "parameter",
         Causality::CalculatedParameter => "calculatedParameter",
@@ -205,7 +205,7 @@ fn causality(c: Causality) -> &'static str {
     }
 }
 
-fn variability(v: Variability) -> &'static str {
+pub(super) fn variability(v: Variability) -> &'static str {
     match v {
         Variability::Constant => "constant",
         Variability::Fixed => "fixed",
@@ -215,7 +215,7 @@ fn variability(v: Variability) -> &'static str {
     }
 }
 
-fn initial(i: Initial) -> &'static str {
+pub(super) fn initial(i: Initial) -> &'static str {
     match i {
         Initial::Exact => "exact",
         Initial::Approx => "approx",
@@ -286,6 +286,48 @@ fn deps(list: &[usize]) -> String {
         .join(" ")
 }
 
+/// `UnitDefinitions` with the used units (none: omitted, the schema wants at least one).
+pub(super) fn units_xml(used: &std::collections::BTreeSet<&str>) -> Option<Units> {
+    (!used.is_empty()).then(|| Units {
+        unit: UNITS
+            .iter()
+            .filter(|u| used.contains(u.name))
+            .map(|u| UnitXml {
+                name: u.name,
+                base: BaseUnit {
+                    kg: u.kg,
+                    m: u.m,
+                    s: u.s,
+                    rad: u.rad,
+                },
+            })
+            .collect(),
+    })
+}
+
+/// `LogCategories`: the categories every model of this runtime declares.
+pub(super) fn log_categories() -> LogCats {
+    LogCats {
+        category: LOG_CATEGORIES
+            .iter()
+            .map(|c| Cat {
+                name: c.name,
+                description: c.description,
+            })
+            .collect(),
+    }
+}
+
+pub(super) fn default_experiment(info: &ModelInfo) -> DefExp {
+    let d = &info.default_experiment;
+    DefExp {
+        start_time: d.start_time,
+        stop_time: d.stop_time,
+        tolerance: d.tolerance,
+        step_size: d.step_size,
+    }
+}
+
 /// The complete `modelDescription.xml` text of a model.
 pub fn model_description_xml(info: &ModelInfo) -> String {
     let vars = info.variables.variables();
@@ -342,36 +384,9 @@ pub fn model_description_xml(info: &ModelInfo) -> String {
             serialize_state: true,
             directional_derivative: false,
         },
-        units: (!used_units.is_empty()).then(|| Units {
-            unit: UNITS
-                .iter()
-                .filter(|u| used_units.contains(u.name))
-                .map(|u| UnitXml {
-                    name: u.name,
-                    base: BaseUnit {
-                        kg: u.kg,
-                        m: u.m,
-                        s: u.s,
-                        rad: u.rad,
-                    },
-                })
-                .collect(),
-        }),
-        log_categories: LogCats {
-            category: LOG_CATEGORIES
-                .iter()
-                .map(|c| Cat {
-                    name: c.name,
-                    description: c.description,
-                })
-                .collect(),
-        },
-        default_experiment: DefExp {
-            start_time: info.default_experiment.start_time,
-            stop_time: info.default_experiment.stop_time,
-            tolerance: info.default_experiment.tolerance,
-            step_size: info.default_experiment.step_size,
-        },
+        units: units_xml(&used_units),
+        log_categories: log_categories(),
+        default_experiment: default_experiment(info),
         model_variables: ModelVariables {
             vars: vars.iter().map(scalar).collect(),
         },

@@ -8,11 +8,11 @@
 //! Element order follows `fmi3ModelDescription.xsd`: CoSimulation, UnitDefinitions,
 //! LogCategories, DefaultExperiment, ModelVariables, ModelStructure.
 
-use super::description::GENERATION_TOOL;
-use crate::fmi::model::{
-    Causality, Initial, Layout3, ModelInfo, Start, VarType, Variability, Variable, LOG_CATEGORIES,
-    UNITS,
+use super::description::{
+    causality, default_experiment, initial, log_categories, units_xml, variability, DefExp,
+    LogCats, Units, GENERATION_TOOL,
 };
+use crate::fmi::model::{Causality, Initial, Layout3, ModelInfo, Start, VarType, Variable};
 use serde::Serialize;
 
 #[derive(Serialize)]
@@ -74,62 +74,6 @@ struct Cs {
     event_mode: bool,
     #[serde(rename = "@providesEvaluateDiscreteStates")]
     evaluate_discrete_states: bool,
-}
-
-#[derive(Serialize)]
-struct Units {
-    #[serde(rename = "Unit")]
-    unit: Vec<UnitXml>,
-}
-
-#[derive(Serialize)]
-struct UnitXml {
-    #[serde(rename = "@name")]
-    name: &'static str,
-    #[serde(rename = "BaseUnit")]
-    base: BaseUnit,
-}
-
-#[derive(Serialize)]
-struct BaseUnit {
-    #[serde(rename = "@kg", skip_serializing_if = "is_zero")]
-    kg: i32,
-    #[serde(rename = "@m", skip_serializing_if = "is_zero")]
-    m: i32,
-    #[serde(rename = "@s", skip_serializing_if = "is_zero")]
-    s: i32,
-    #[serde(rename = "@rad", skip_serializing_if = "is_zero")]
-    rad: i32,
-}
-
-fn is_zero(x: &i32) -> bool {
-    *x == 0
-}
-
-#[derive(Serialize)]
-struct LogCats {
-    #[serde(rename = "Category")]
-    category: Vec<Cat>,
-}
-
-#[derive(Serialize)]
-struct Cat {
-    #[serde(rename = "@name")]
-    name: &'static str,
-    #[serde(rename = "@description")]
-    description: &'static str,
-}
-
-#[derive(Serialize)]
-struct DefExp {
-    #[serde(rename = "@startTime")]
-    start_time: f64,
-    #[serde(rename = "@stopTime")]
-    stop_time: f64,
-    #[serde(rename = "@tolerance", skip_serializing_if = "Option::is_none")]
-    tolerance: Option<f64>,
-    #[serde(rename = "@stepSize")]
-    step_size: f64,
 }
 
 #[derive(Serialize)]
@@ -203,34 +147,6 @@ struct Unknown {
     vr: u32,
     #[serde(rename = "@dependencies")]
     dependencies: String,
-}
-
-fn causality(c: Causality) -> &'static str {
-    match c {
-        Causality::Parameter => "parameter",
-        Causality::CalculatedParameter => "calculatedParameter",
-        Causality::Input => "input",
-        Causality::Output => "output",
-        Causality::Local => "local",
-    }
-}
-
-fn variability(v: Variability) -> &'static str {
-    match v {
-        Variability::Constant => "constant",
-        Variability::Fixed => "fixed",
-        Variability::Tunable => "tunable",
-        Variability::Discrete => "discrete",
-        Variability::Continuous => "continuous",
-    }
-}
-
-fn initial(i: Initial) -> &'static str {
-    match i {
-        Initial::Exact => "exact",
-        Initial::Approx => "approx",
-        Initial::Calculated => "calculated",
-    }
 }
 
 fn start_text(s: &Start) -> Option<String> {
@@ -385,36 +301,9 @@ pub fn model_description_xml3(info: &ModelInfo) -> String {
             event_mode: false,
             evaluate_discrete_states: false,
         },
-        units: (!used_units.is_empty()).then(|| Units {
-            unit: UNITS
-                .iter()
-                .filter(|u| used_units.contains(u.name))
-                .map(|u| UnitXml {
-                    name: u.name,
-                    base: BaseUnit {
-                        kg: u.kg,
-                        m: u.m,
-                        s: u.s,
-                        rad: u.rad,
-                    },
-                })
-                .collect(),
-        }),
-        log_categories: LogCats {
-            category: LOG_CATEGORIES
-                .iter()
-                .map(|c| Cat {
-                    name: c.name,
-                    description: c.description,
-                })
-                .collect(),
-        },
-        default_experiment: DefExp {
-            start_time: info.default_experiment.start_time,
-            stop_time: info.default_experiment.stop_time,
-            tolerance: info.default_experiment.tolerance,
-            step_size: info.default_experiment.step_size,
-        },
+        units: units_xml(&used_units),
+        log_categories: log_categories(),
+        default_experiment: default_experiment(info),
         model_variables: ModelVariables { vars },
         model_structure: ModelStructure {
             outputs,
