@@ -6,10 +6,12 @@
 
 use super::instance::{FmiVersion, Instance, SavedState};
 use super::types::Status;
+use std::cell::Cell;
 use std::collections::HashSet;
 use std::ffi::CStr;
 use std::os::raw::{c_char, c_void};
 use std::panic::{catch_unwind, AssertUnwindSafe};
+use std::sync::atomic::{AtomicU64, Ordering};
 use std::sync::{LazyLock, RwLock};
 
 type Ptr = *mut c_void;
@@ -41,12 +43,45 @@ extern "C" fn on_unload() {
 /// Largest array an importer may pass in one call; anything larger is a corrupt count.
 pub(super) const MAX_ARRAY: usize = 1 << 20;
 
+/// Bumped (under the registry's write lock) whenever an instance is freed: the per-thread
+/// caches of live addresses taken before are then stale.
+static GENERATION: AtomicU64 = AtomicU64::new(0);
+
+thread_local! {
+    /// The last few addresses this thread found live, and the generation they were found in.
+    /// Every call of the interface validates its component; taking the registry's read lock
+    /// (two atomic read-modify-writes) cost a tenth of a controller step at fixed `rho`, a
+    /// load of `GENERATION` and a look here cost a few plain loads.
+    static RECENT: Cell<([usize; 4], u64, usize)> = const { Cell::new(([0; 4], u64::MAX, 0)) };
+}
+
 pub(super) fn is_live(c: Ptr) -> bool {
-    !c.is_null()
-        && LIVE
-            .read()
-            .map(|s| s.contains(&(c as usize)))
-            .unwrap_or(false)
+    if c.is_null() {
+        return false;
+    }
+    let addr = c as usize;
+    let generation = GENERATION.load(Ordering::Acquire);
+    let cached = RECENT
+        .try_with(|r| {
+            let (seen, g, _) = r.get();
+            g == generation && seen.contains(&addr)
+        })
+        .unwrap_or(false);
+    if cached {
+        return true;
+    }
+    let live = LIVE.read().map(|s| s.contains(&addr)).unwrap_or(false);
+    if live {
+        let _ = RECENT.try_with(|r| {
+            let (mut seen, g, next) = r.get();
+            if g != generation {
+                seen = [0; 4];
+            }
+            seen[next] = addr;
+            r.set((seen, generation, (next + 1) % 4));
+        });
+    }
+    live
 }
 
 pub(super) fn panic_message(p: Box<dyn std::any::Any + Send>) -> String {
@@ -173,7 +208,11 @@ pub(super) unsafe fn free_instance(c: Ptr, fn_name: &str) {
     let removed = !c.is_null()
         && LIVE
             .write()
-            .map(|mut s| s.remove(&(c as usize)))
+            .map(|mut s| {
+                let removed = s.remove(&(c as usize));
+                GENERATION.fetch_add(1, Ordering::Release);
+                removed
+            })
             .unwrap_or(false);
     if removed {
         let _ = catch_unwind(AssertUnwindSafe(|| {
