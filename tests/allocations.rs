@@ -1,9 +1,10 @@
 //! K(rho) at run time allocates nothing (issue 3: "it must allocate nothing after
-//! construction"): counted with a counting global allocator, for every LPV preset, the full
-//! 24-state evaluation and the per-subsystem one the controller FMU uses, at rho values it has
-//! not seen. The exact-ZOH step that follows is not allocation-free: its matrix products go
-//! through nalgebra's gemm, which hands them to matrixmultiply, and that allocates packing
-//! buffers per product (counted and printed here, not asserted).
+//! construction"), and neither does the controller's step with rho moving every step nor at
+//! fixed rho (issue 13): counted with a counting global allocator, for every LPV preset, the
+//! full 24-state evaluation and the per-subsystem one the controller FMU uses, at rho values it
+//! has not seen, then the exact-ZOH steps. Forming the discrete pair (the second step with the
+//! same matrices) goes through nalgebra's gemm, which hands its products to matrixmultiply,
+//! and that allocates packing buffers per product: counted and printed, not asserted.
 
 mod common;
 
@@ -60,15 +61,31 @@ fn controller_evaluation_allocates_nothing() {
         assert_eq!(n, 0, "{name}: K(rho) allocated {n} times in 40 evaluations");
         assert!(km.ak.iter().all(|x| x.is_finite()) && km.ak.abs().max() > 0.0);
         let mut s = cluster_lpv::lpv::sampled::SampledLpv::new(l.controller().unwrap(), 1e-4);
+        // two steps at one rho: a part that never changes (LPV1's centre) forms its pair
         s.schedule(2.0, 0.3).unwrap();
         s.step(&[0.1; 6], 1e-3).unwrap();
-        let steps = count(|| {
-            for i in 0..10 {
+        s.step(&[0.1; 6], 1e-3).unwrap();
+        let moving = count(|| {
+            for i in 1..=10 {
                 s.schedule(2.0 + 0.01 * i as f64, 0.3 + 0.01 * i as f64)
                     .unwrap();
                 s.step(&[0.1; 6], 1e-3).unwrap();
             }
         });
-        println!("{name}: 10 steps with rho moving (K and the exponentials recomputed): {steps} allocations, all in matrixmultiply");
+        assert_eq!(
+            moving, 0,
+            "{name}: 10 steps with rho moving (K recomputed, the exponential applied) allocated"
+        );
+        let forming = count(|| s.step(&[0.1; 6], 1e-3).unwrap());
+        let fixed = count(|| {
+            for _ in 0..10 {
+                s.schedule(2.1, 0.4).unwrap();
+                s.step(&[0.1; 6], 1e-3).unwrap();
+            }
+        });
+        assert_eq!(fixed, 0, "{name}: 10 steps at fixed rho allocated");
+        println!(
+            "{name}: forming the discrete pair once: {forming} allocations, all in matrixmultiply"
+        );
     }
 }

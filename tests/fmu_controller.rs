@@ -334,7 +334,9 @@ fn discretisation_matches_the_continuous_controller_at_any_step() {
 
 #[test]
 fn state_save_restore_is_bit_identical() {
-    for name in ["lpv1", "pi"] {
+    // LPV1: its centre part never changes, so its discrete pair is formed and kept while the
+    // shape part's exponential is applied; the restore must continue on the same paths
+    for name in ["lpv1", "lpv2-any-heading", "pi"] {
         let fmu = load(name);
         let run = |s: &mut Slave, from: usize, to: usize| -> Vec<f64> {
             let mut out = Vec::new();

@@ -1,6 +1,8 @@
 //! One measurement per communication step: the controller FMU reads and checks its inputs,
 //! schedules and computes the error and the Jacobian once per set of inputs, when the instance
-//! refreshes the outputs of a get after a set, and the step that follows reuses it. Driven
+//! refreshes the outputs of a get after a set, and the step that follows reuses it; with `rho`
+//! moving every step, `K(rho)` is evaluated once per step and no discrete matrices are formed
+//! (the exponential is applied to the state), at fixed `rho` they are formed once. Driven
 //! through the FMI runtime's own instance (the state machine the C ABI calls), with the model
 //! wrapped only to read its counters. Also: an FMU-state restore swaps the state, not the law
 //! (the law is never rebuilt from the artifact), and the run continues bit for bit.
@@ -133,10 +135,28 @@ fn each_communication_step_measures_once() {
                 n as u64 - 1,
                 "{preset}"
             );
+            // both parts change with d (LPV2's weights): every step applies the exponential
+            // to each part's state, none forms Phi, Gamma
+            assert_eq!(
+                end.law.actions - after_init.law.actions,
+                2 * n as u64,
+                "{preset}"
+            );
+            assert_eq!(
+                end.law.discretisations, after_init.law.discretisations,
+                "{preset}"
+            );
         }
-        // a step without a new set reuses the measurement too
+        // a step without a new set reuses the measurement too; it is the second step with the
+        // same matrices, so each part forms its discrete pair, and the next ones reuse it
         let t = n as f64 * h;
         assert_eq!(inst.do_step(t, h, true), Status::Ok);
+        assert_eq!(inst.do_step(t + h, h, true), Status::Ok);
+        if preset != "pi" {
+            let now = seen.lock().unwrap().law;
+            assert_eq!(now.discretisations - end.law.discretisations, 2, "{preset}");
+            assert_eq!(now.actions, end.law.actions, "{preset}");
+        }
         assert_eq!(
             seen.lock().unwrap().measurements,
             end.measurements,

@@ -134,52 +134,106 @@ pub fn jacobian(r: &[f64; 6]) -> Result<Matrix6<f64>, KinematicsError> {
     jacobian_at(c[idx::D], c[idx::THETA_C])
 }
 
+/// The Jacobian at one `rho = (d, theta_c)`, kept as the three numbers it is made of (small to
+/// copy; [`Self::matrix`] and [`Self::inverse`] build `J` and `J^-1`).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Jacobian {
+    d: f64,
+    sin: f64,
+    cos: f64,
+}
+
+impl Jacobian {
+    /// Checks `d` against the kinematic limit and takes `sin, cos` of `theta_c` once.
+    pub fn at(d: f64, thc: f64) -> Result<Self, KinematicsError> {
+        if !d.is_finite() || !thc.is_finite() {
+            return Err(KinematicsError::NonFinite);
+        }
+        if d < D_MIN {
+            return Err(KinematicsError::Singular { d });
+        }
+        let (sin, cos) = thc.sin_cos();
+        Ok(Jacobian { d, sin, cos })
+    }
+
+    /// The same heading at another `d` (checked as in [`Self::at`]), without the trigonometry.
+    pub fn with_d(&self, d: f64) -> Result<Self, KinematicsError> {
+        if !d.is_finite() {
+            return Err(KinematicsError::NonFinite);
+        }
+        if d < D_MIN {
+            return Err(KinematicsError::Singular { d });
+        }
+        Ok(Jacobian { d, ..*self })
+    }
+
+    /// `(sin, cos)` of the heading.
+    pub fn sin_cos(&self) -> (f64, f64) {
+        (self.sin, self.cos)
+    }
+
+    /// `J`: rows `[xc, yc, theta_c, d, phi1, phi2]`, columns `[x1, y1, th1, x2, y2, th2]`.
+    pub fn matrix(&self) -> Matrix6<f64> {
+        let (s, c, d) = (self.sin, self.cos, self.d);
+        let a = s / (2.0 * d);
+        let b = c / (2.0 * d);
+        #[rustfmt::skip]
+        let j = Matrix6::new(
+            0.5,      0.0,      0.0, 0.5,      0.0,      0.0,
+            0.0,      0.5,      0.0, 0.0,      0.5,      0.0,
+            -a,       b,        0.0, a,        -b,       0.0,
+            0.5 * c,  0.5 * s,  0.0, -0.5 * c, -0.5 * s, 0.0,
+            a,        -b,       1.0, -a,       b,        0.0,
+            a,        -b,       0.0, -a,       b,        1.0,
+        );
+        j
+    }
+
+    /// `J v` without building `J` (its zeros skipped, the other terms summed in `J`'s column
+    /// order, so equal to `matrix() * v`).
+    pub fn apply(&self, v: &[f64; 6]) -> [f64; 6] {
+        let (s, c, d) = (self.sin, self.cos, self.d);
+        let a = s / (2.0 * d);
+        let b = c / (2.0 * d);
+        [
+            0.5 * v[0] + 0.5 * v[3],
+            0.5 * v[1] + 0.5 * v[4],
+            -a * v[0] + b * v[1] + a * v[3] + -b * v[4],
+            0.5 * c * v[0] + 0.5 * s * v[1] + -0.5 * c * v[3] + -0.5 * s * v[4],
+            a * v[0] + -b * v[1] + v[2] + -a * v[3] + b * v[4],
+            a * v[0] + -b * v[1] + -a * v[3] + b * v[4] + v[5],
+        ]
+    }
+
+    /// `J^-1 = d f^-1 / dc`, from the closed-form inverse kinematics. Rows `[x1, y1, th1, x2,
+    /// y2, th2]`, columns `[xc, yc, theta_c, d, phi1, phi2]`.
+    pub fn inverse(&self) -> Matrix6<f64> {
+        let (s, c, d) = (self.sin, self.cos, self.d);
+        #[rustfmt::skip]
+        let ji = Matrix6::new(
+            1.0, 0.0, -d * s, c,   0.0, 0.0,
+            0.0, 1.0, d * c,  s,   0.0, 0.0,
+            0.0, 0.0, 1.0,    0.0, 1.0, 0.0,
+            1.0, 0.0, d * s,  -c,  0.0, 0.0,
+            0.0, 1.0, -d * c, -s,  0.0, 0.0,
+            0.0, 0.0, 1.0,    0.0, 0.0, 1.0,
+        );
+        ji
+    }
+}
+
 /// Jacobian as a function of the scheduling parameters `rho = (d, theta_c)` only: `J` depends
 /// on `r` through them alone (eq. 10's observation, section II.B).
 ///
 /// Rows `[xc, yc, theta_c, d, phi1, phi2]`, columns `[x1, y1, th1, x2, y2, th2]`.
 pub fn jacobian_at(d: f64, thc: f64) -> Result<Matrix6<f64>, KinematicsError> {
-    if !d.is_finite() || !thc.is_finite() {
-        return Err(KinematicsError::NonFinite);
-    }
-    if d < D_MIN {
-        return Err(KinematicsError::Singular { d });
-    }
-    let (s, c) = thc.sin_cos();
-    let a = s / (2.0 * d);
-    let b = c / (2.0 * d);
-    #[rustfmt::skip]
-    let j = Matrix6::new(
-        0.5,      0.0,      0.0, 0.5,      0.0,      0.0,
-        0.0,      0.5,      0.0, 0.0,      0.5,      0.0,
-        -a,       b,        0.0, a,        -b,       0.0,
-        0.5 * c,  0.5 * s,  0.0, -0.5 * c, -0.5 * s, 0.0,
-        a,        -b,       1.0, -a,       b,        0.0,
-        a,        -b,       0.0, -a,       b,        1.0,
-    );
-    Ok(j)
+    Ok(Jacobian::at(d, thc)?.matrix())
 }
 
 /// Inverse Jacobian `J^-1 = d f^-1 / dc`, from the closed-form inverse kinematics.
 /// Rows `[x1, y1, th1, x2, y2, th2]`, columns `[xc, yc, theta_c, d, phi1, phi2]`.
 pub fn jacobian_inverse_at(d: f64, thc: f64) -> Result<Matrix6<f64>, KinematicsError> {
-    if !d.is_finite() || !thc.is_finite() {
-        return Err(KinematicsError::NonFinite);
-    }
-    if d < D_MIN {
-        return Err(KinematicsError::Singular { d });
-    }
-    let (s, c) = thc.sin_cos();
-    #[rustfmt::skip]
-    let ji = Matrix6::new(
-        1.0, 0.0, -d * s, c,   0.0, 0.0,
-        0.0, 1.0, d * c,  s,   0.0, 0.0,
-        0.0, 0.0, 1.0,    0.0, 1.0, 0.0,
-        1.0, 0.0, d * s,  -c,  0.0, 0.0,
-        0.0, 1.0, -d * c, -s,  0.0, 0.0,
-        0.0, 0.0, 1.0,    0.0, 0.0, 1.0,
-    );
-    Ok(ji)
+    Ok(Jacobian::at(d, thc)?.inverse())
 }
 
 #[cfg(test)]
@@ -193,6 +247,22 @@ mod tests {
         assert!((wrap_angle(3.0 * PI) - PI).abs() < 1e-12);
         assert!((wrap_angle(0.5) - 0.5).abs() < 1e-15);
         assert!((wrap_angle(-0.5 - 4.0 * PI) + 0.5).abs() < 1e-12);
+    }
+
+    #[test]
+    fn jacobian_apply_is_the_matrix_product() {
+        for (d, th) in [(1.0, 0.0), (2.5, 0.7), (0.3, -2.9)] {
+            let j = Jacobian::at(d, th).unwrap();
+            let v = [0.3, -1.2, 0.8, 2.0, -0.4, 1.5];
+            let want = j.matrix() * nalgebra::Vector6::from_row_slice(&v);
+            let got = j.apply(&v);
+            for k in 0..6 {
+                assert!(
+                    (got[k] - want[k]).abs() <= 1e-15 * want[k].abs().max(1.0),
+                    "{k}"
+                );
+            }
+        }
     }
 
     #[test]

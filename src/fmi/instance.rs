@@ -30,8 +30,16 @@ pub trait Model: Send {
     fn update_outputs(&mut self, _log: &Logger) -> Result<(), String> {
         Ok(())
     }
-    /// Advances from `t` to `t + h` with inputs held. `Ok(Status::Warning)` after a logged
-    /// warning. On `Err` the model's values must be those from before the call.
+    /// Called before a step when inputs were set since the outputs were last brought up to
+    /// date: takes in what the step needs of the new inputs. The step writes every output at
+    /// `t + h`, so a model may skip writing them here (the default brings them up to date,
+    /// [`Self::update_outputs`]); if the step is not taken, the next get refreshes them.
+    fn prepare_step(&mut self, log: &Logger) -> Result<(), String> {
+        self.update_outputs(log)
+    }
+    /// Advances from `t` to `t + h` with inputs held, and writes the outputs at `t + h`.
+    /// `Ok(Status::Warning)` after a logged warning. On `Err` the model's values must be those
+    /// from before the call.
     fn do_step(&mut self, t: f64, h: f64, log: &Logger) -> Result<Status, String>;
     /// Internal state beyond the variable values (for FMU state save/restore/serialise).
     fn internal_state(&self) -> Vec<f64>;
@@ -697,7 +705,10 @@ impl Instance {
             }
         }
         if self.outputs_dirty {
-            if let Err(s) = self.refresh_outputs() {
+            // the outputs stay marked stale: the step writes them, a discarded step does not
+            if let Err(e) = self.model.prepare_step(&self.logger) {
+                let get = self.version.names().get;
+                let s = self.fail(&format!("{get}: {e}"));
                 return report(s, self);
             }
         }
@@ -717,6 +728,7 @@ impl Instance {
             }
             Ok(status) => {
                 self.time += h;
+                self.outputs_dirty = false;
                 self.last_step_status = status;
                 StepReport {
                     status,

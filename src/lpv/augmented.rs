@@ -12,7 +12,7 @@
 //! and `W1`'s pole at `-0.01` (not 0) keeps every weight state stable, so no mode of the
 //! augmented plant on the imaginary axis is uncontrollable or unobservable.
 
-use super::weights::FirstOrderWeight;
+use super::weights::{FirstOrderWeight, WeightSs};
 use crate::cluster;
 use nalgebra::DMatrix;
 use serde::{Deserialize, Serialize};
@@ -169,6 +169,25 @@ impl GenPlant {
     }
 }
 
+/// The scheduled values of one subsystem's plant, in this order: the Jacobian block
+/// `J~(rho)` of the subsystem (`m x m`, column-major, `m <= 4`, the rest zero), the weights'
+/// state-space numbers `W1 (a, c, d)` and `W2 (a, c, d)` at `d`, and the frame's rotation rate
+/// `omega` (zero in the world frame). [`DesignModel::fill_values`] makes the plant of them.
+pub type PlantValues = [f64; N_VALUES];
+
+/// Length of [`PlantValues`].
+pub const N_VALUES: usize = 23;
+
+/// Positions in [`PlantValues`] after the Jacobian block.
+pub mod value {
+    /// `W1`'s `(a, c, d)`.
+    pub const W1: usize = 16;
+    /// `W2`'s `(a, c, d)`.
+    pub const W2: usize = 19;
+    /// The rotation rate `omega` of a rotating-frame design.
+    pub const OMEGA: usize = 22;
+}
+
 /// Diagonal state scaling of the subsystem plants, per block `[c, v, x_W1, x_W2]`: `x = T x~`.
 /// It balances the Lyapunov pair: without it the constant pair needs entries spanning five
 /// decades (the integrator-like `W1` states and the cluster states in `S`, the velocities in
@@ -267,7 +286,7 @@ impl DesignModel {
         let rotating = self.frame == Frame::Rotating;
         let j = cluster::jacobian_at(d, if rotating { 0.0 } else { rho2 })?;
         let mut g = GenPlant::zeros(6);
-        self.fill(d, |r, c| j[(r, c)], &mut g);
+        self.fill(|r, c| j[(r, c)], self.w1.ss(d), self.w2.ss(d), &mut g);
         if rotating {
             subtract_rotation(&mut g.a, rotation_pairs(None), rho2);
         }
@@ -295,13 +314,49 @@ impl DesignModel {
         rho2: f64,
         g: &mut GenPlant,
     ) -> Result<(), cluster::KinematicsError> {
+        let v = self.subsystem_values(sub, d, rho2)?;
+        self.fill_values(sub, &v, g);
+        Ok(())
+    }
+
+    /// The scheduled values a subsystem's plant is made of at `rho = (d, rho2)` (see
+    /// [`PlantValues`]): the plant is affine in them ([`Self::fill_values`]).
+    pub fn subsystem_values(
+        &self,
+        sub: Subsystem,
+        d: f64,
+        rho2: f64,
+    ) -> Result<PlantValues, cluster::KinematicsError> {
         let rotating = self.frame == Frame::Rotating;
         let jt = transformed_jacobian(d, if rotating { 0.0 } else { rho2 })?;
         let (rows, cols) = sub.channels();
-        self.fill(d, |r, c| jt[(rows[r], cols[c])], g);
+        let m = rows.len();
+        let mut v = [0.0; N_VALUES];
+        for c in 0..m {
+            for r in 0..m {
+                v[r + c * m] = jt[(rows[r], cols[c])];
+            }
+        }
+        let (w1, w2) = (self.w1.ss(d), self.w2.ss(d));
+        v[value::W1..value::W1 + 3].copy_from_slice(&[w1.a, w1.c, w1.d]);
+        v[value::W2..value::W2 + 3].copy_from_slice(&[w2.a, w2.c, w2.d]);
+        v[value::OMEGA] = if rotating { rho2 } else { 0.0 };
+        Ok(v)
+    }
+
+    /// Writes a subsystem's plant made of the values `v` into `g` (sized by
+    /// [`GenPlant::zeros`]); no allocation. Every entry is a constant or one value times a
+    /// constant, so `g` is affine in `v`. The states are scaled by [`STATE_SCALING`].
+    pub fn fill_values(&self, sub: Subsystem, v: &PlantValues, g: &mut GenPlant) {
+        let m = sub.size();
+        let w = |at: usize| WeightSs {
+            a: v[at],
+            c: v[at + 1],
+            d: v[at + 2],
+        };
+        self.fill(|r, c| v[r + c * m], w(value::W1), w(value::W2), g);
         // x = T x~ with T diagonal: A~ = T^-1 A T, B~ = T^-1 B, C~ = C T (column-major slices:
         // this runs at every controller evaluation).
-        let m = rows.len();
         let n = 4 * m;
         let t = |i: usize| STATE_SCALING[i / m];
         let mut ti = [0.0; 24];
@@ -330,19 +385,16 @@ impl DesignModel {
                 }
             }
         }
-        if rotating {
+        if self.frame == Frame::Rotating {
             // both states of a rotating pair are in the same block, so share a scale factor:
             // S is the same in the scaled coordinates
-            subtract_rotation(&mut g.a, rotation_pairs(Some(sub)), rho2);
+            subtract_rotation(&mut g.a, rotation_pairs(Some(sub)), v[value::OMEGA]);
         }
-        Ok(())
     }
 
     /// Fills the augmented plant of `m = g.b2.ncols()` channels with Jacobian block `j(r, c)`.
-    fn fill(&self, d: f64, j: impl Fn(usize, usize) -> f64, g: &mut GenPlant) {
+    fn fill(&self, j: impl Fn(usize, usize) -> f64, w1: WeightSs, w2: WeightSs, g: &mut GenPlant) {
         let m = g.b2.ncols();
-        let w1 = self.w1.ss(d);
-        let w2 = self.w2.ss(d);
         let (ic, iv, iw1, iw2) = (0, m, 2 * m, 3 * m);
         let GenPlant {
             a,

@@ -60,3 +60,32 @@ pub fn balance_in_place(n: usize, a: &mut [f64], scale: &mut [f64]) {
         }
     }
 }
+
+/// [`balance_in_place`] warm-started: `dst = D^-1 src D` with the `D = diag(scale)` of the
+/// previous call (reset to ones if it is not usable), then balanced further, `scale` updated.
+/// Matrices that change little between calls (the controller from step to step) then need one
+/// or two sweeps. `inv_scale` receives `1 / scale` (exact: powers of two).
+pub fn balance_warm(
+    n: usize,
+    src: &[f64],
+    dst: &mut [f64],
+    scale: &mut [f64],
+    inv_scale: &mut [f64],
+) {
+    if !scale.iter().all(|s| s.is_finite() && *s > 0.0) {
+        scale.fill(1.0);
+    }
+    for (r, s) in inv_scale.iter_mut().zip(scale.iter()) {
+        *r = 1.0 / s;
+    }
+    for (j, (d, s)) in dst.chunks_exact_mut(n).zip(src.chunks_exact(n)).enumerate() {
+        let sj = scale[j];
+        for ((d, s), ri) in d.iter_mut().zip(s).zip(inv_scale.iter()) {
+            *d = s * sj * ri;
+        }
+    }
+    balance_in_place(n, dst, scale);
+    for (r, s) in inv_scale.iter_mut().zip(scale.iter()) {
+        *r = 1.0 / s;
+    }
+}

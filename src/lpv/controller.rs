@@ -37,8 +37,9 @@
 //! change (weights independent of `d`) the last two terms are constant too. `B_K = N^-1 B^` is
 //! constant. [`CentralController::evaluate_dense`] keeps the direct formula for the tests.
 
+use super::affine::AffineK;
 use super::augmented::{
-    robot_transform, state_transform, DesignModel, GenPlant, Subsystem, NU, NX, NY,
+    robot_transform, state_transform, DesignModel, GenPlant, PlantValues, Subsystem, NU, NX, NY,
 };
 use nalgebra::DMatrix;
 
@@ -65,6 +66,21 @@ impl std::fmt::Display for FormulaError {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         f.write_str(&self.0)
     }
+}
+
+/// The constant pieces of one subsystem's formula, for the blocks of [`super::affine`].
+pub(crate) struct FormulaPieces<'a> {
+    pub gamma: f64,
+    pub r: &'a DMatrix<f64>,
+    pub n_inv: &'a DMatrix<f64>,
+    pub nis: &'a DMatrix<f64>,
+    pub nisb2: &'a DMatrix<f64>,
+    pub c_hat_c1: &'a DMatrix<f64>,
+    pub k0: &'a DMatrix<f64>,
+    pub c_hat_0: &'a DMatrix<f64>,
+    pub bk0: &'a DMatrix<f64>,
+    pub a0: &'a DMatrix<f64>,
+    pub c10: &'a DMatrix<f64>,
 }
 
 /// The rho-independent data of one subsystem's controller, and scratch buffers.
@@ -112,40 +128,11 @@ pub struct CentralController {
     dar_rows: Vec<bool>,
 }
 
-/// `c += alpha a b` (column-major, column axpys), allocation-free.
+/// `c += alpha a b` (column-major), allocation-free.
 fn mul_add(c: &mut DMatrix<f64>, alpha: f64, a: &DMatrix<f64>, b: &DMatrix<f64>) {
     let (m, k) = (a.nrows(), a.ncols());
     debug_assert_eq!((b.nrows(), c.nrows(), c.ncols()), (k, m, b.ncols()));
-    #[cfg(target_arch = "x86_64")]
-    {
-        if super::cpu::has_avx2_fma() {
-            // SAFETY: the CPU supports the features the function is compiled for.
-            return unsafe {
-                mul_add_avx2(c.as_mut_slice(), alpha, a.as_slice(), b.as_slice(), m, k)
-            };
-        }
-    }
-    mul_add_impl(c.as_mut_slice(), alpha, a.as_slice(), b.as_slice(), m, k)
-}
-
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx2,fma")]
-unsafe fn mul_add_avx2(c: &mut [f64], alpha: f64, a: &[f64], b: &[f64], m: usize, k: usize) {
-    mul_add_impl(c, alpha, a, b, m, k)
-}
-
-#[inline(always)]
-fn mul_add_impl(c: &mut [f64], alpha: f64, a: &[f64], b: &[f64], m: usize, k: usize) {
-    for (j, cj) in c.chunks_exact_mut(m).enumerate() {
-        for p in 0..k {
-            let f = alpha * b[p + j * k];
-            if f != 0.0 {
-                for (x, y) in cj.iter_mut().zip(&a[p * m..(p + 1) * m]) {
-                    *x += f * y;
-                }
-            }
-        }
-    }
+    super::kernels::mul_add(c.as_mut_slice(), alpha, a.as_slice(), b.as_slice(), m, k)
 }
 
 impl CentralController {
@@ -220,6 +207,22 @@ impl CentralController {
         cc.k0 = k0;
         cc.c_hat_0 = ch;
         Ok(cc)
+    }
+
+    pub(crate) fn pieces(&self) -> FormulaPieces<'_> {
+        FormulaPieces {
+            gamma: self.gamma,
+            r: &self.r,
+            n_inv: &self.n_inv,
+            nis: &self.nis,
+            nisb2: &self.nisb2,
+            c_hat_c1: &self.c_hat_c1,
+            k0: &self.k0,
+            c_hat_0: &self.c_hat_0,
+            bk0: &self.bk0,
+            a0: &self.a0,
+            c10: &self.c10,
+        }
     }
 
     /// Adds the `C1`-dependent terms `-(N^-1 C1' (C1 R + D12 C^)) / gamma - (N^-1 S B2) C^` to
@@ -413,9 +416,11 @@ pub struct LpvController {
     parts: Vec<(Subsystem, CentralController)>,
     plants: Vec<GenPlant>,
     kmats: Vec<ControllerMatrices>,
-    /// The plant each part's `kmats` were computed for, and whether the last
+    /// Each part's blocks ([`super::affine`]; shared by clones: they never change).
+    affine: Vec<std::sync::Arc<AffineK>>,
+    /// The plant values each part's `kmats` were computed for, and whether the last
     /// [`LpvController::evaluate_parts`] changed them.
-    evaluated: Vec<GenPlant>,
+    evaluated: Vec<PlantValues>,
     evaluated_valid: Vec<bool>,
     changed: Vec<bool>,
     t_v: nalgebra::Matrix6<f64>,
@@ -436,6 +441,8 @@ impl LpvController {
         let mut parts = Vec::new();
         let mut plants = Vec::new();
         let mut kmats = Vec::new();
+        let mut affine = Vec::new();
+        let mut evaluated = Vec::new();
         for (sub, r, s) in pairs {
             let n = sub.size() * 4;
             if r.shape() != (n, n) || s.shape() != (n, n) {
@@ -444,19 +451,25 @@ impl LpvController {
             let g = model
                 .subsystem_plant(*sub, 1.0, 0.0)
                 .map_err(|e| FormulaError(e.to_string()))?;
-            parts.push((*sub, CentralController::new(r, s, gamma, &g)?));
+            let cc = CentralController::new(r, s, gamma, &g)?;
+            let v0 = model
+                .subsystem_values(*sub, 1.0, 0.0)
+                .map_err(|e| FormulaError(e.to_string()))?;
+            affine.push(std::sync::Arc::new(AffineK::new(model, *sub, &cc, &v0)?));
+            evaluated.push(v0);
+            parts.push((*sub, cc));
             plants.push(g);
             kmats.push(ControllerMatrices::zeros_sized(n, sub.size(), sub.size()));
         }
         let np = parts.len();
-        let evaluated_init = plants.clone();
         Ok(LpvController {
             model: model.clone(),
             gamma,
             parts,
             plants,
             kmats,
-            evaluated: evaluated_init,
+            affine,
+            evaluated,
             evaluated_valid: vec![false; np],
             changed: vec![true; np],
             t_v: robot_transform(),
@@ -492,25 +505,15 @@ impl LpvController {
         rho2: f64,
     ) -> Result<&[ControllerMatrices], crate::cluster::KinematicsError> {
         for (k, (sub, cc)) in self.parts.iter_mut().enumerate() {
-            self.model
-                .fill_subsystem(*sub, d, rho2, &mut self.plants[k])?;
-            let same = self.evaluated_valid[k] && self.evaluated[k] == self.plants[k];
+            let v = self.model.subsystem_values(*sub, d, rho2)?;
+            let same = self.evaluated_valid[k] && self.evaluated[k] == v;
             self.changed[k] = !same;
             if !same {
-                cc.evaluate(&self.plants[k], &mut self.kmats[k]);
-                let (g, src) = (&mut self.evaluated[k], &self.plants[k]);
-                for (dst, src) in [
-                    (&mut g.a, &src.a),
-                    (&mut g.b1, &src.b1),
-                    (&mut g.b2, &src.b2),
-                    (&mut g.c1, &src.c1),
-                    (&mut g.c2, &src.c2),
-                    (&mut g.d11, &src.d11),
-                    (&mut g.d12, &src.d12),
-                    (&mut g.d21, &src.d21),
-                ] {
-                    dst.copy_from(src);
+                if !self.affine[k].evaluate(&v, &mut self.kmats[k]) {
+                    self.model.fill_values(*sub, &v, &mut self.plants[k]);
+                    cc.evaluate(&self.plants[k], &mut self.kmats[k]);
                 }
+                self.evaluated[k] = v;
                 self.evaluated_valid[k] = true;
             }
         }
@@ -607,8 +610,9 @@ mod tests {
     use super::*;
     use crate::lpv::artifact::{Artifact, ControllerData};
 
-    /// The rearranged formula equals the direct one for every committed preset (world and
-    /// rotating frame, constant and d-dependent weights), across the box and beyond it.
+    /// The rearranged formula and the assembled blocks ([`super::super::affine`]) equal the
+    /// direct formula for every committed preset (world and rotating frame, constant and
+    /// d-dependent weights), across the box and beyond it.
     #[test]
     fn fast_evaluation_equals_the_direct_formula() {
         for name in ["lpv1", "lpv2", "lpv1-any-heading", "lpv2-any-heading"] {
@@ -621,11 +625,13 @@ mod tests {
                 panic!()
             };
             let k = l.controller().unwrap();
-            for (sub, mut cc) in k.parts.clone() {
+            for (idx, (sub, mut cc)) in k.parts.clone().into_iter().enumerate() {
                 let m = sub.size();
                 let mut g = GenPlant::zeros(m);
                 let mut fast = ControllerMatrices::zeros_sized(4 * m, m, m);
                 let mut dense = fast.clone();
+                let mut blocks = fast.clone();
+                assert!(k.affine[idx].blocks() > 0, "{name} {sub:?}: no blocks");
                 let mut worst: f64 = 0.0;
                 for (d, second) in [
                     (1.0, 0.0),
@@ -638,10 +644,15 @@ mod tests {
                     l.model.fill_subsystem(sub, d, second, &mut g).unwrap();
                     cc.evaluate(&g, &mut fast);
                     cc.evaluate_dense(&g, &mut dense);
+                    let v = l.model.subsystem_values(sub, d, second).unwrap();
+                    assert!(k.affine[idx].evaluate(&v, &mut blocks), "{name} {sub:?}");
                     for (a, b) in [
                         (&fast.ak, &dense.ak),
                         (&fast.bk, &dense.bk),
                         (&fast.ck, &dense.ck),
+                        (&blocks.ak, &dense.ak),
+                        (&blocks.bk, &dense.bk),
+                        (&blocks.ck, &dense.ck),
                     ] {
                         let scale = b.abs().max().max(1.0);
                         worst = worst.max((a - b).abs().max() / scale);

@@ -177,29 +177,13 @@ impl Expm {
         }
         // Balance, warm-started from the previous call's scaling (the controller changes
         // little between calls, so one or two sweeps suffice).
-        if !self.scale.iter().all(|s| s.is_finite() && *s > 0.0) {
-            self.scale.fill(1.0);
-        }
-        // the scale factors are powers of two: their reciprocals are exact
-        for (r, s) in self.inv_scale.iter_mut().zip(&self.scale) {
-            *r = 1.0 / s;
-        }
-        for (j, (dst, src)) in self
-            .a
-            .as_mut_slice()
-            .chunks_exact_mut(n)
-            .zip(m.as_slice().chunks_exact(n))
-            .enumerate()
-        {
-            let sj = self.scale[j];
-            for ((d, s), ri) in dst.iter_mut().zip(src).zip(&self.inv_scale) {
-                *d = s * sj * ri;
-            }
-        }
-        super::balance::balance_in_place(n, self.a.as_mut_slice(), &mut self.scale);
-        for (r, s) in self.inv_scale.iter_mut().zip(&self.scale) {
-            *r = 1.0 / s;
-        }
+        super::balance::balance_warm(
+            n,
+            m.as_slice(),
+            self.a.as_mut_slice(),
+            &mut self.scale,
+            &mut self.inv_scale,
+        );
         let norm = self
             .a
             .as_slice()

@@ -13,7 +13,7 @@ use super::pi::PiLaw;
 use super::rotating;
 use super::sampled::{SampledLpv, DEFAULT_RHO_TOLERANCE};
 use crate::cluster;
-use nalgebra::{Matrix6, Vector6};
+use nalgebra::Vector6;
 use std::f64::consts::PI;
 
 /// `J^-1` of the PI (and the heading-rate measurement) is evaluated at `d` floored to this (m):
@@ -110,14 +110,8 @@ pub struct Measurement {
     pub schedule: Schedule,
     /// The wrapped cluster error `r - c`.
     pub e: [f64; 6],
-    /// `J` at the heading in use (for the cluster-space command).
-    pub j: Matrix6<f64>,
-    /// The error the law's state equation takes (rotating frame: turned by `-theta_c`).
-    e_law: [f64; 6],
-    /// The measured heading.
-    theta_c: f64,
-    /// The PI's `J^-1`.
-    jinv: Option<Matrix6<f64>>,
+    /// `J` at the heading in use (for the cluster-space command; the PI's `J^-1` too).
+    pub j: cluster::Jacobian,
 }
 
 /// How much work a law did (for the tests that count it).
@@ -125,8 +119,11 @@ pub struct Measurement {
 pub struct LawCounts {
     /// Evaluations of the scheduled matrices (`K(rho)`).
     pub evaluations: u64,
-    /// Discretisations over a step (matrix exponentials per subsystem).
+    /// Discretisations over a step (matrix exponentials `Phi, Gamma` formed, per subsystem).
     pub discretisations: u64,
+    /// Subsystem steps taken by the exponential's action on the state, without forming the
+    /// discrete matrices (the first step after `K(rho)` changed).
+    pub actions: u64,
 }
 
 /// One run-time control law. Errors are one-line messages naming the value and the reason.
@@ -150,6 +147,23 @@ pub trait ControlLaw: Send {
     /// Sets the state and forgets the scheduled matrices (the next measurement re-evaluates
     /// them, as a fresh law would): the FMU-state restore swaps the state, not the law.
     fn set_state(&mut self, x: &[f64]) -> Result<(), String>;
+    /// What decides the next steps besides [`Self::state`] (the scheduled point, the steps
+    /// taken with the current matrices), so that an FMU state restored in another instance
+    /// continues bit for bit; fixed length per law (none for the PI).
+    fn memory(&self) -> Vec<f64> {
+        Vec::new()
+    }
+    /// Takes back [`Self::memory`] (after [`Self::set_state`]).
+    fn set_memory(&mut self, m: &[f64]) -> Result<(), String> {
+        if m.is_empty() {
+            Ok(())
+        } else {
+            Err(format!(
+                "this law keeps no schedule memory, got {} values",
+                m.len()
+            ))
+        }
+    }
     /// The relative change of `rho` below which the matrices are kept (LPV only).
     fn set_rho_tolerance(&mut self, _tolerance: f64) {}
     fn counts(&self) -> LawCounts {
@@ -213,49 +227,44 @@ impl ControlLaw for LpvLaw {
 
     fn measure(&mut self, inp: &Inputs, box_tolerance: f64) -> Result<Measurement, String> {
         let (d, theta_c) = (inp.c[cluster::idx::D], inp.c[cluster::idx::THETA_C]);
-        let schedule = if self.rotating {
-            let w = rotating::heading_rate(d.max(PI_D_MIN), theta_c, &inp.v)
+        let (schedule, j) = if self.rotating {
+            // one sin/cos of the measured heading for the heading rate, the Jacobian and both
+            // rotations
+            let jm = cluster::Jacobian::at(d.max(PI_D_MIN), theta_c)
                 .map_err(|e| format!("the heading rate cannot be measured: {e}"))?;
-            schedule_rate(&self.sbox, d, w, box_tolerance)
+            let w = rotating::heading_rate_of(&jm, &inp.v);
+            let schedule = schedule_rate(&self.sbox, d, w, box_tolerance);
+            (schedule, jm.with_d(schedule.d).map_err(|e| e.to_string())?)
         } else {
-            schedule(&self.sbox, d, theta_c, box_tolerance)
+            let schedule = schedule(&self.sbox, d, theta_c, box_tolerance);
+            // the Jacobian at the heading the law uses: the scheduled one
+            let j = cluster::Jacobian::at(schedule.d, schedule.rho2).map_err(|e| e.to_string())?;
+            (schedule, j)
         };
         self.k
             .schedule(schedule.d, schedule.rho2)
             .map_err(|e| e.to_string())?;
         let e = cluster::cluster_error(&inp.r, &inp.c);
-        // the Jacobian at the heading the law uses: measured (rotating) or scheduled (world)
-        let j_theta = if self.rotating {
-            theta_c
-        } else {
-            schedule.rho2
-        };
-        let j = cluster::jacobian_at(schedule.d, j_theta).map_err(|e| e.to_string())?;
-        Ok(Measurement {
-            schedule,
-            e,
-            j,
-            e_law: if self.rotating {
-                rotating::error_to_rotating(&e, theta_c)
-            } else {
-                e
-            },
-            theta_c,
-            jinv: None,
-        })
+        Ok(Measurement { schedule, e, j })
     }
 
     fn command(&self, m: &Measurement) -> [f64; 6] {
         let mut v_cmd = [0.0; 6];
         self.k.output(&mut v_cmd);
         if self.rotating {
-            v_cmd = rotating::command_to_world(&v_cmd, m.theta_c);
+            v_cmd = rotating::command_to_world(&v_cmd, m.j.sin_cos());
         }
         v_cmd
     }
 
     fn step(&mut self, m: &Measurement, h: f64) -> Result<(), String> {
-        self.k.step(&m.e_law, h).map_err(|e| e.to_string())
+        // the error the state equation takes: in the rotating frame turned by -theta_c
+        let e_law = if self.rotating {
+            rotating::error_to_rotating(&m.e, m.j.sin_cos())
+        } else {
+            m.e
+        };
+        self.k.step(&e_law, h).map_err(|e| e.to_string())
     }
 
     fn undo_step(&mut self) {
@@ -272,15 +281,24 @@ impl ControlLaw for LpvLaw {
         Ok(())
     }
 
+    fn memory(&self) -> Vec<f64> {
+        self.k.memory()
+    }
+
+    fn set_memory(&mut self, m: &[f64]) -> Result<(), String> {
+        self.k.set_memory(m).map_err(|e| e.to_string())
+    }
+
     fn set_rho_tolerance(&mut self, tolerance: f64) {
         self.k.set_tolerance(tolerance);
     }
 
     fn counts(&self) -> LawCounts {
-        let (evaluations, discretisations) = self.k.counts();
+        let (evaluations, discretisations, actions) = self.k.counts();
         LawCounts {
             evaluations,
             discretisations,
+            actions,
         }
     }
 
@@ -312,23 +330,13 @@ impl ControlLaw for PiControlLaw {
         let (d, theta_c) = (inp.c[cluster::idx::D], inp.c[cluster::idx::THETA_C]);
         let schedule = schedule(&self.sbox, d, theta_c, box_tolerance);
         let e = cluster::cluster_error(&inp.r, &inp.c);
-        let jinv =
-            cluster::jacobian_inverse_at(schedule.d, schedule.rho2).map_err(|e| e.to_string())?;
-        let j = cluster::jacobian_at(schedule.d, schedule.rho2).map_err(|e| e.to_string())?;
-        Ok(Measurement {
-            schedule,
-            e,
-            j,
-            e_law: e,
-            theta_c,
-            jinv: Some(jinv),
-        })
+        let j = cluster::Jacobian::at(schedule.d, schedule.rho2).map_err(|e| e.to_string())?;
+        Ok(Measurement { schedule, e, j })
     }
 
     fn command(&self, m: &Measurement) -> [f64; 6] {
         let vc = self.pi.v_cluster(&m.e);
-        let jinv = m.jinv.as_ref().expect("the PI's measurement holds J^-1");
-        let v = jinv * Vector6::from_row_slice(&vc);
+        let v = m.j.inverse() * Vector6::from_row_slice(&vc);
         let mut v_cmd = [0.0; 6];
         v_cmd.copy_from_slice(v.as_slice());
         v_cmd
@@ -336,7 +344,7 @@ impl ControlLaw for PiControlLaw {
 
     fn step(&mut self, m: &Measurement, h: f64) -> Result<(), String> {
         let old = self.pi.q;
-        self.pi.step(&m.e_law, h);
+        self.pi.step(&m.e, h);
         if let Some(v) = self.pi.q.iter().copied().find(|v| !v.is_finite()) {
             self.pi.q = old;
             return Err(format!("the integrator state {v} left the finite range"));

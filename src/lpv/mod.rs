@@ -2,22 +2,26 @@
 //!
 //! The run-time room (this folder): what a controller FMU runs, and all the FMU runtime
 //! compiles: the controller artifact ([`artifact`]), the augmented design plant
-//! ([`augmented`]), the explicit controller at any `rho` ([`controller`]), its sampled-data
-//! stepping ([`sampled`], [`expm`], [`balance`], [`cpu`]), the rotating frame ([`rotating`]),
-//! the weights ([`weights`]), grids ([`grid`]), the PI ([`pi`]) and the control-law seam
-//! ([`law`]).
+//! ([`augmented`]), the explicit controller at any `rho` ([`controller`]; assembled from
+//! precomputed blocks at run time, [`affine`]), its sampled-data stepping ([`sampled`]: the
+//! exponential formed, [`expm`], or applied to the state, [`expmv`]; [`balance`], the small
+//! kernels [`kernels`] and [`cpu`]), the rotating frame ([`rotating`]), the weights
+//! ([`weights`]), grids ([`grid`]), the PI ([`pi`]) and the control-law seam ([`law`]).
 //!
 //! The design room ([`synthesis`], feature `host`; the SDP behind `synth`): the synthesis
 //! LMIs and solver, design files, analysis and the independent verification. Their old paths
 //! (`lpv::synth`, `lpv::verify`, ...) are kept as re-exports. The numerics know nothing of FMI.
 
+pub mod affine;
 pub mod artifact;
 pub mod augmented;
 pub mod balance;
 pub mod controller;
 pub mod cpu;
 pub mod expm;
+pub mod expmv;
 pub mod grid;
+pub mod kernels;
 pub mod law;
 pub mod pi;
 pub mod rotating;

@@ -35,36 +35,42 @@ pub fn rotation(n: usize, pairs: &[(usize, usize)], th: f64) -> DMatrix<f64> {
     t
 }
 
-fn rotate(v: &mut [f64; 6], i: usize, j: usize, th: f64) {
-    let (s, c) = th.sin_cos();
+/// Turns the pair `(i, j)` of `v` by the angle whose `(sin, cos)` is `(s, c)`.
+fn rotate(v: &mut [f64; 6], i: usize, j: usize, (s, c): (f64, f64)) {
     let (x, y) = (v[i], v[j]);
     v[i] = c * x - s * y;
     v[j] = s * x + c * y;
 }
 
-/// The cluster-space error in the rotating frame: `(xc, yc)` turned by `-theta_c`.
-pub fn error_to_rotating(e: &[f64; 6], theta_c: f64) -> [f64; 6] {
+/// The cluster-space error in the rotating frame: `(xc, yc)` turned by `-theta_c`, given
+/// `(sin, cos)` of `theta_c` (taken once per measurement).
+pub fn error_to_rotating(e: &[f64; 6], (s, c): (f64, f64)) -> [f64; 6] {
     let mut r = *e;
     for &(i, j) in CLUSTER_PAIRS {
-        rotate(&mut r, i, j, -theta_c);
+        rotate(&mut r, i, j, (-s, c));
     }
     r
 }
 
-/// The robot-space command in the world frame: each rover's `(x, y)` turned by `+theta_c`.
-pub fn command_to_world(u: &[f64; 6], theta_c: f64) -> [f64; 6] {
+/// The robot-space command in the world frame: each rover's `(x, y)` turned by `+theta_c`,
+/// given `(sin, cos)` of `theta_c`.
+pub fn command_to_world(u: &[f64; 6], sc: (f64, f64)) -> [f64; 6] {
     let mut w = *u;
     for &(i, j) in ROBOT_PAIRS {
-        rotate(&mut w, i, j, theta_c);
+        rotate(&mut w, i, j, sc);
     }
     w
 }
 
 /// The heading rate `omega = theta_c'` of the formation moving with robot velocities `v`
-/// (`[x1', y1', theta1', x2', y2', theta2']`): the `theta_c` row of the Jacobian (eq. 8).
+/// (`[x1', y1', theta1', x2', y2', theta2']`): the `theta_c` row of the Jacobian `j` (eq. 8).
+pub fn heading_rate_of(j: &cluster::Jacobian, v: &[f64; 6]) -> f64 {
+    j.apply(v)[cluster::idx::THETA_C]
+}
+
+/// [`heading_rate_of`] the Jacobian at `(d, theta_c)`.
 pub fn heading_rate(d: f64, theta_c: f64, v: &[f64; 6]) -> Result<f64, KinematicsError> {
-    let j = cluster::jacobian_at(d, theta_c)?;
-    Ok((0..6).map(|k| j[(cluster::idx::THETA_C, k)] * v[k]).sum())
+    Ok(heading_rate_of(&cluster::Jacobian::at(d, theta_c)?, v))
 }
 
 #[cfg(test)]
@@ -74,14 +80,14 @@ mod tests {
     #[test]
     fn rotations_are_inverse_and_touch_only_planar_pairs() {
         let e = [1.0, 2.0, 3.0, 4.0, 5.0, 6.0];
-        let r = error_to_rotating(&e, 0.7);
+        let r = error_to_rotating(&e, 0.7f64.sin_cos());
         assert_eq!(&r[2..], &e[2..]);
         assert!(((r[0] * r[0] + r[1] * r[1]) - 5.0).abs() < 1e-12);
-        let u = command_to_world(&e, 0.3);
+        let u = command_to_world(&e, 0.3f64.sin_cos());
         assert_eq!((u[2], u[5]), (3.0, 6.0));
         let mut back = u;
-        rotate(&mut back, 0, 1, -0.3);
-        rotate(&mut back, 3, 4, -0.3);
+        rotate(&mut back, 0, 1, (-0.3f64).sin_cos());
+        rotate(&mut back, 3, 4, (-0.3f64).sin_cos());
         assert!(back.iter().zip(&e).all(|(a, b)| (a - b).abs() < 1e-12));
     }
 

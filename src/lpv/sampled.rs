@@ -22,15 +22,44 @@
 //!
 //! Each decoupled subsystem (see [`super::augmented::robot_transform`]) is discretised on its own:
 //! two exponentials of 10 x 10 and 20 x 20 instead of one of 30 x 30.
+//!
+//! When `K(rho)` was just re-evaluated, the first step with it does not form `Phi, Gamma`: it
+//! applies the exponential to `[x_K; e]` directly ([`super::expmv`], a Taylor series of about
+//! twenty matrix-vector products, accurate to the unit roundoff like the Pade pair). With `rho`
+//! moving every step, that is every step, and the pair would have served once. A second step
+//! with the same matrices and `h` forms the pair and keeps it, so at fixed `rho` a step is two
+//! matrix-vector products as before.
 
 use super::augmented::Subsystem;
 use super::controller::LpvController;
 use super::expm::Expm;
+use super::expmv::{ActionError, ZohAction};
+use super::kernels;
 use crate::cluster::KinematicsError;
 use nalgebra::{DMatrix, DVector};
 
 /// Default scheduling tolerance (relative in `d`, radians in `theta_c`).
 pub const DEFAULT_RHO_TOLERANCE: f64 = 1e-4;
+
+/// Fills `aug` with Van Loan's augmented argument `[A h  B h; 0 0]` (column-major, bottom rows
+/// zero) of `x' = A x + B u` over `h`.
+pub fn augmented_argument(aug: &mut DMatrix<f64>, a: &DMatrix<f64>, b: &DMatrix<f64>, h: f64) {
+    let (n, m) = (a.nrows(), b.ncols());
+    let nm = n + m;
+    assert_eq!(aug.shape(), (nm, nm), "augmented argument size");
+    let (dst, src_a, src_b) = (aug.as_mut_slice(), a.as_slice(), b.as_slice());
+    for (j, col) in dst.chunks_exact_mut(nm).enumerate() {
+        let src = if j < n {
+            &src_a[j * n..(j + 1) * n]
+        } else {
+            &src_b[(j - n) * n..(j - n + 1) * n]
+        };
+        for (d, x) in col[..n].iter_mut().zip(src) {
+            *d = x * h;
+        }
+        col[n..].fill(0.0);
+    }
+}
 
 /// The exact zero-order-hold pair of `x' = A x + B u` over `h`, into `phi`, `gam`, using the
 /// workspace `ex` (from [`Expm::with_zero_rows`]`(n + m, n)`) and `aug`. `false` if the exponential is not finite.
@@ -44,20 +73,7 @@ pub fn zoh_with(
     gam: &mut DMatrix<f64>,
 ) -> bool {
     let (n, m) = (a.nrows(), b.ncols());
-    let nm = n + m;
-    // column-major: [A h; 0] then [B h; 0], bottom rows zero
-    let (dst, src_a, src_b) = (aug.as_mut_slice(), a.as_slice(), b.as_slice());
-    for (j, col) in dst.chunks_exact_mut(nm).enumerate() {
-        let src = if j < n {
-            &src_a[j * n..(j + 1) * n]
-        } else {
-            &src_b[(j - n) * n..(j - n + 1) * n]
-        };
-        for (d, x) in col[..n].iter_mut().zip(src) {
-            *d = x * h;
-        }
-        col[n..].fill(0.0);
-    }
+    augmented_argument(aug, a, b, h);
     match ex.compute(aug) {
         Some(e) => {
             phi.copy_from(&e.view((0, 0), (n, n)));
@@ -91,10 +107,14 @@ pub fn zoh(
 #[derive(Debug, Clone)]
 struct Part {
     inputs: &'static [usize],
-    outputs: &'static [usize],
     ak: DMatrix<f64>,
     bk: DMatrix<f64>,
     ck: DMatrix<f64>,
+    /// `T_v' C_K` on this part's output channels with two zero rows below (`8 x n`): the part's
+    /// share of `v_cmd` is `cv x`, each column two vector multiply-adds.
+    cv: DMatrix<f64>,
+    /// `T_v'` on this part's output channels with two zero rows below (`8 x m`).
+    tv: DMatrix<f64>,
     phi: DMatrix<f64>,
     gam: DMatrix<f64>,
     x: DVector<f64>,
@@ -102,8 +122,35 @@ struct Part {
     e: DVector<f64>,
     expm: Expm,
     aug: DMatrix<f64>,
+    action: ZohAction,
     /// `h` at which this part's `Phi, Gamma` are valid (None: stale).
     zoh_h: Option<f64>,
+    /// `h` of a step already taken by the exponential's action with the current matrices:
+    /// a second step with them forms `Phi, Gamma` (None: none taken).
+    acted_h: Option<f64>,
+}
+
+impl Part {
+    /// The matrices changed: the discrete pair and the action's record are stale.
+    fn invalidate(&mut self) {
+        self.zoh_h = None;
+        self.acted_h = None;
+    }
+
+    /// Forms `Phi, Gamma` over `h`.
+    fn discretise(&mut self, h: f64) -> bool {
+        let ok = zoh_with(
+            &mut self.expm,
+            &mut self.aug,
+            &self.ak,
+            &self.bk,
+            h,
+            &mut self.phi,
+            &mut self.gam,
+        );
+        self.zoh_h = ok.then_some(h);
+        ok
+    }
 }
 
 #[derive(Debug, Clone, PartialEq)]
@@ -132,10 +179,14 @@ pub struct SampledLpv {
     tolerance: f64,
     /// `rho` at which the matrices are evaluated.
     rho_k: Option<(f64, f64)>,
-    /// `h` at which `Phi, Gamma` are valid for `rho_k` (None: stale).
-    zoh_h: Option<f64>,
     evaluations: u64,
     discretisations: u64,
+    actions: u64,
+    /// The last [`Self::output`], while neither the state nor `C_K` changed: with `D_K = 0`
+    /// the command does not depend on the error, so the output refreshed for new inputs at an
+    /// unchanged `rho` is the one written after the step.
+    output_cache: std::cell::Cell<[f64; 6]>,
+    output_cached: std::cell::Cell<bool>,
 }
 
 impl SampledLpv {
@@ -149,10 +200,17 @@ impl SampledLpv {
                 let (inputs, outputs) = sub.channels();
                 Part {
                     inputs,
-                    outputs,
                     ak: DMatrix::zeros(n, n),
                     bk: DMatrix::zeros(n, m),
                     ck: DMatrix::zeros(m, n),
+                    cv: DMatrix::zeros(8, n),
+                    tv: DMatrix::from_fn(8, m, |r, ii| {
+                        if r < 6 {
+                            ctrl.robot_transform()[(outputs[ii], r)]
+                        } else {
+                            0.0
+                        }
+                    }),
                     phi: DMatrix::zeros(n, n),
                     gam: DMatrix::zeros(n, m),
                     x: DVector::zeros(n),
@@ -160,7 +218,9 @@ impl SampledLpv {
                     e: DVector::zeros(m),
                     expm: Expm::with_zero_rows(n + m, n),
                     aug: DMatrix::zeros(n + m, n + m),
+                    action: ZohAction::new(n, m),
                     zoh_h: None,
+                    acted_h: None,
                 }
             })
             .collect();
@@ -169,9 +229,11 @@ impl SampledLpv {
             parts,
             tolerance,
             rho_k: None,
-            zoh_h: None,
             evaluations: 0,
             discretisations: 0,
+            actions: 0,
+            output_cache: std::cell::Cell::new([0.0; 6]),
+            output_cached: std::cell::Cell::new(false),
         }
     }
 
@@ -208,6 +270,7 @@ impl SampledLpv {
             p.x.as_mut_slice().copy_from_slice(&x[off..off + n]);
             off += n;
         }
+        self.output_cached.set(false);
         Ok(())
     }
 
@@ -216,7 +279,53 @@ impl SampledLpv {
     /// same), without rebuilding the controller from its artifact.
     pub fn forget_schedule(&mut self) {
         self.rho_k = None;
-        self.zoh_h = None;
+    }
+
+    /// What decides the next steps besides the state, for an FMU state that is restored in
+    /// another instance: the scheduled `rho` (NaN, NaN if none) and, per part, the `h` of the
+    /// step already taken with its current matrices (NaN if none; a second step at that `h`
+    /// forms the discrete pair). `2 + parts` values.
+    pub fn memory(&self) -> Vec<f64> {
+        let (d, r) = self.rho_k.unwrap_or((f64::NAN, f64::NAN));
+        let mut m = vec![d, r];
+        m.extend(
+            self.parts
+                .iter()
+                .map(|p| p.zoh_h.or(p.acted_h).unwrap_or(f64::NAN)),
+        );
+        m
+    }
+
+    /// Takes back [`Self::memory`]: `K` evaluated at the saved `rho` and each part's step
+    /// record, so that the run continues as the saved one would, bit for bit (a part whose
+    /// pair was formed forms it again at its next step).
+    pub fn set_memory(&mut self, m: &[f64]) -> Result<(), SampledError> {
+        if m.len() != 2 + self.parts.len() {
+            return Err(SampledError::NotFinite(format!(
+                "controller schedule memory has {} values, got {}",
+                2 + self.parts.len(),
+                m.len()
+            )));
+        }
+        self.rho_k = None;
+        if m[0].is_finite() && m[1].is_finite() {
+            self.schedule(m[0], m[1])?;
+        } else if !(m[0].is_nan() && m[1].is_nan()) {
+            return Err(SampledError::NotFinite(format!(
+                "scheduled rho ({}, {}) must be finite or both NaN",
+                m[0], m[1]
+            )));
+        }
+        for (p, &h) in self.parts.iter_mut().zip(&m[2..]) {
+            p.zoh_h = None;
+            p.acted_h = if h.is_finite() && h > 0.0 {
+                Some(h)
+            } else {
+                None
+            };
+        }
+        self.output_cached.set(false);
+        Ok(())
     }
 
     /// The relative change of `rho` below which `K` is kept.
@@ -225,9 +334,10 @@ impl SampledLpv {
         self.forget_schedule();
     }
 
-    /// How many times `K(rho)` was evaluated and how many subsystem exponentials were computed.
-    pub fn counts(&self) -> (u64, u64) {
-        (self.evaluations, self.discretisations)
+    /// How many times `K(rho)` was evaluated, how many subsystem exponentials were formed
+    /// (`Phi, Gamma`), and how many subsystem steps were taken by the exponential's action.
+    pub fn counts(&self) -> (u64, u64, u64) {
+        (self.evaluations, self.discretisations, self.actions)
     }
 
     /// Schedules on `rho = (d, rho2)`: `(d, theta_c)`, or `(d, omega)` for a rotating-frame design (the
@@ -247,34 +357,57 @@ impl SampledLpv {
         self.ctrl
             .evaluate_parts(d, rho2)
             .map_err(SampledError::Schedule)?;
-        let changed = self.ctrl.last_changed().to_vec();
-        let mats = self.ctrl.evaluate_parts_cached();
-        for ((p, k), ch) in self.parts.iter_mut().zip(mats).zip(changed) {
+        let (mats, changed) = (self.ctrl.evaluate_parts_cached(), self.ctrl.last_changed());
+        for ((p, k), &ch) in self.parts.iter_mut().zip(mats).zip(changed) {
             if ch {
                 p.ak.copy_from(&k.ak);
                 p.bk.copy_from(&k.bk);
                 p.ck.copy_from(&k.ck);
-                p.zoh_h = None;
+                let m = p.ck.nrows();
+                p.cv.fill(0.0);
+                kernels::mul_add(
+                    p.cv.as_mut_slice(),
+                    1.0,
+                    p.tv.as_slice(),
+                    p.ck.as_slice(),
+                    8,
+                    m,
+                );
+                p.invalidate();
+                self.output_cached.set(false);
             }
         }
         self.rho_k = Some((d, rho2));
-        self.zoh_h = None;
         self.evaluations += 1;
         Ok(true)
     }
 
     /// `v_cmd = T_v' C_K x_K` (`D_K = 0`) at the scheduled `rho`.
     pub fn output(&self, v_cmd: &mut [f64; 6]) {
-        let mut u = [0.0; 6];
-        for p in &self.parts {
-            for (ii, &ch) in p.outputs.iter().enumerate() {
-                u[ch] = (0..p.x.len()).map(|j| p.ck[(ii, j)] * p.x[j]).sum();
+        if self.output_cached.get() {
+            *v_cmd = self.output_cache.get();
+            return;
+        }
+        let mut v = [0.0; 8];
+        match &self.parts[..] {
+            [p1, p2] => kernels::mat_vec2(
+                &mut v,
+                p1.cv.as_slice(),
+                p1.x.as_slice(),
+                p2.cv.as_slice(),
+                p2.x.as_slice(),
+            ),
+            parts => {
+                for p in parts {
+                    let mut share = [0.0; 8];
+                    kernels::mat_vec(&mut share, p.cv.as_slice(), p.x.as_slice());
+                    v.iter_mut().zip(share).for_each(|(v, s)| *v += s);
+                }
             }
         }
-        let t = self.ctrl.robot_transform();
-        for (r, v) in v_cmd.iter_mut().enumerate() {
-            *v = (0..6).map(|k| t[(k, r)] * u[k]).sum();
-        }
+        v_cmd.copy_from_slice(&v[..6]);
+        self.output_cache.set(*v_cmd);
+        self.output_cached.set(true);
     }
 
     /// Advances the state over `h` with the error `e` (cluster space, wrapped) held.
@@ -295,41 +428,57 @@ impl SampledLpv {
                 "tracking error {v} is not finite"
             )));
         }
-        if self.zoh_h != Some(h) {
-            for p in &mut self.parts {
-                if p.zoh_h != Some(h) {
-                    if !zoh_with(
-                        &mut p.expm,
-                        &mut p.aug,
-                        &p.ak,
-                        &p.bk,
-                        h,
-                        &mut p.phi,
-                        &mut p.gam,
-                    ) {
-                        p.zoh_h = None;
-                        self.zoh_h = None;
-                        return Err(SampledError::NotFinite(format!(
-                            "the discretisation over h = {h} s is not finite"
-                        )));
-                    }
-                    p.zoh_h = Some(h);
-                    self.discretisations += 1;
-                }
-            }
-            self.zoh_h = Some(h);
-        }
+        // Per part: the formed pair when it is valid for h; else, on the first step with these
+        // matrices, the exponential's action on [x; e] (the pair would serve this one step when
+        // rho moves every step); on the second, the pair is formed and kept.
         for p in &mut self.parts {
             for (ii, &ch) in p.inputs.iter().enumerate() {
                 p.e[ii] = e[ch];
             }
-            p.xn.gemv(1.0, &p.phi, &p.x, 0.0);
-            p.xn.gemv(1.0, &p.gam, &p.e, 1.0);
+            if p.zoh_h != Some(h) && p.acted_h != Some(h) {
+                augmented_argument(&mut p.aug, &p.ak, &p.bk, h);
+                match p
+                    .action
+                    .apply(&p.aug, p.x.as_slice(), p.e.as_slice(), p.xn.as_mut_slice())
+                {
+                    Ok(()) => {
+                        p.acted_h = Some(h);
+                        self.actions += 1;
+                        continue;
+                    }
+                    Err(ActionError::TooCostly { .. }) => {}
+                    Err(ActionError::NotFinite) => {
+                        return Err(SampledError::NotFinite(format!(
+                            "the discretisation over h = {h} s is not finite"
+                        )));
+                    }
+                    Err(ActionError::ResultNotFinite) => {
+                        return Err(SampledError::NotFinite(
+                            "the controller state left the finite range".into(),
+                        ));
+                    }
+                }
+            }
+            if p.zoh_h != Some(h) {
+                if !p.discretise(h) {
+                    return Err(SampledError::NotFinite(format!(
+                        "the discretisation over h = {h} s is not finite"
+                    )));
+                }
+                self.discretisations += 1;
+            }
+            kernels::mat_vec2(
+                p.xn.as_mut_slice(),
+                p.phi.as_slice(),
+                p.x.as_slice(),
+                p.gam.as_slice(),
+                p.e.as_slice(),
+            );
         }
         if self
             .parts
             .iter()
-            .any(|p| !p.xn.iter().all(|v| v.is_finite()))
+            .any(|p| !p.xn.as_slice().iter().all(|v| v.is_finite()))
         {
             return Err(SampledError::NotFinite(
                 "the controller state left the finite range".into(),
@@ -338,6 +487,7 @@ impl SampledLpv {
         for p in &mut self.parts {
             std::mem::swap(&mut p.x, &mut p.xn);
         }
+        self.output_cached.set(false);
         Ok(())
     }
 
@@ -346,5 +496,6 @@ impl SampledLpv {
         for p in &mut self.parts {
             std::mem::swap(&mut p.x, &mut p.xn);
         }
+        self.output_cached.set(false);
     }
 }

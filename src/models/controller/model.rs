@@ -8,6 +8,9 @@ pub struct ControllerModel {
     spec: Arc<ControllerSpec>,
     values: Values,
     law: Box<dyn ControlLaw>,
+    /// The inputs of the last measurement, read in place (a struct of 18 values returned
+    /// through a `Result` was copied three times per step).
+    inputs: Inputs,
     /// The measurement of the current inputs, if it is still valid: taken when the instance
     /// refreshes the outputs (a get after a set) and reused by the step that follows, so each
     /// communication step measures once ([`Self::counts`]).
@@ -23,6 +26,7 @@ impl Clone for ControllerModel {
             spec: self.spec.clone(),
             values: self.values.clone(),
             law: self.law.clone_law(),
+            inputs: self.inputs,
             measurement: self.measurement,
             measurements: self.measurements,
             outside: self.outside,
@@ -45,6 +49,11 @@ impl ControllerModel {
             values: spec.info.variables.start_values(),
             spec,
             law,
+            inputs: Inputs {
+                r: [0.0; 6],
+                c: [0.0; 6],
+                v: [0.0; 6],
+            },
             measurement: None,
             measurements: 0,
             outside: false,
@@ -58,56 +67,47 @@ impl ControllerModel {
         }
     }
 
-    /// The measured robot velocities (rotating frame; zeros otherwise).
-    fn velocities(&self) -> Result<[f64; 6], String> {
-        let mut v = [0.0; 6];
-        if let Some(idx) = &self.spec.vrs.v {
+    /// Reads and checks the inputs into `self.inputs` (the robot velocities only for a
+    /// rotating-frame law; zeros otherwise).
+    fn read_inputs(&mut self) -> Result<(), String> {
+        let (v, x, inp) = (&self.spec.vrs, &self.values.real, &mut self.inputs);
+        for (k, (n, ..)) in CLUSTER.iter().enumerate() {
+            inp.r[k] = x[v.c_ref[k]];
+            inp.c[k] = x[v.c[k]];
+            if !inp.r[k].is_finite() {
+                return Err(format!("input c_ref.{n} = {} is not finite", inp.r[k]));
+            }
+            if !inp.c[k].is_finite() {
+                return Err(format!("input c.{n} = {} is not finite", inp.c[k]));
+            }
+        }
+        if let Some(idx) = &v.v {
             for k in 0..6 {
-                v[k] = self.values.real[idx[k]];
-                if !v[k].is_finite() {
-                    return Err(format!("input v.{} = {} is not finite", ROBOT[k].0, v[k]));
+                inp.v[k] = x[idx[k]];
+                if !inp.v[k].is_finite() {
+                    return Err(format!(
+                        "input v.{} = {} is not finite",
+                        ROBOT[k].0, inp.v[k]
+                    ));
                 }
             }
         }
-        Ok(v)
-    }
-
-    fn inputs(&self) -> Result<Inputs, String> {
-        let v = &self.spec.vrs;
-        let mut r = [0.0; 6];
-        let mut c = [0.0; 6];
-        for k in 0..6 {
-            r[k] = self.values.real[v.c_ref[k]];
-            c[k] = self.values.real[v.c[k]];
-        }
-        for (k, (n, ..)) in CLUSTER.iter().enumerate() {
-            if !r[k].is_finite() {
-                return Err(format!("input c_ref.{n} = {} is not finite", r[k]));
-            }
-            if !c[k].is_finite() {
-                return Err(format!("input c.{n} = {} is not finite", c[k]));
-            }
-        }
-        Ok(Inputs {
-            r,
-            c,
-            v: self.velocities()?,
-        })
+        Ok(())
     }
 
     /// Reads and checks the inputs and lets the law measure (it re-evaluates its matrices if
     /// `rho` moved).
     fn measure(&mut self) -> Result<Measurement, String> {
-        let inputs = self.inputs()?;
+        self.read_inputs()?;
         let tol = self.values.real[self.spec.vrs.box_tolerance];
         self.measurements += 1;
-        self.law.measure(&inputs, tol)
+        self.law.measure(&self.inputs, tol)
     }
 
     /// Writes every output from a measurement and the law's current state.
     fn write_outputs(&mut self, m: &Measurement) -> Result<(), String> {
         let v_cmd = self.law.command(m);
-        let vcl = m.j * nalgebra::Vector6::from_row_slice(&v_cmd);
+        let vcl = m.j.apply(&v_cmd);
         if !(v_cmd.iter().all(|x| x.is_finite()) && vcl.iter().all(|x| x.is_finite())) {
             return Err("the controller output is not finite".into());
         }
@@ -202,6 +202,14 @@ impl Model for ControllerModel {
         self.evaluate().map(|_| ())
     }
 
+    /// Measures the new inputs for the step without writing the outputs: the step writes them.
+    fn prepare_step(&mut self, _log: &Logger) -> Result<(), String> {
+        self.measurement = None;
+        let m = self.measure()?;
+        self.measurement = Some(m);
+        Ok(())
+    }
+
     fn do_step(&mut self, t: f64, h: f64, log: &Logger) -> Result<Status, String> {
         // The instance refreshes the outputs of new inputs before the step, so the kept
         // measurement is that of the current inputs; measured here only if none is kept (after
@@ -238,18 +246,28 @@ impl Model for ControllerModel {
         Ok(status)
     }
 
+    /// `[law state, law memory, outside flag]`.
     fn internal_state(&self) -> Vec<f64> {
         let mut s = self.law.state();
+        s.extend(self.law.memory());
         s.push(if self.outside { 1.0 } else { 0.0 });
         s
     }
 
     fn set_internal_state(&mut self, s: &[f64]) -> Result<(), String> {
-        let (flag, x) = s.split_last().ok_or("empty controller state")?;
-        // the state is swapped, not the law; its matrices are re-evaluated at the next call
-        self.law.set_state(x)?;
+        let (nx, nm) = (self.law.state().len(), self.law.memory().len());
+        if s.len() != nx + nm + 1 {
+            return Err(format!(
+                "controller state has {} values ({nx} states, {nm} of schedule memory, 1 flag), got {}",
+                nx + nm + 1,
+                s.len()
+            ));
+        }
+        // the state is swapped, not the law; its matrices are re-evaluated at the saved rho
+        self.law.set_state(&s[..nx])?;
+        self.law.set_memory(&s[nx..nx + nm])?;
         self.measurement = None;
-        self.outside = *flag != 0.0;
+        self.outside = s[nx + nm] != 0.0;
         Ok(())
     }
 
