@@ -61,7 +61,18 @@ pub fn wrap_angle(a: f64) -> f64 {
     if !a.is_finite() {
         return a;
     }
-    let mut w = a.rem_euclid(2.0 * PI); // [0, 2 pi)
+    // For |a| < 2 pi the remainder is exact, so rem_euclid is a itself or a + 2 pi: the same
+    // operations without the division's remainder, which costs more than the rest of a plant
+    // step's kinematics.
+    let mut w = if a.abs() < 2.0 * PI {
+        if a < 0.0 {
+            a + 2.0 * PI
+        } else {
+            a
+        }
+    } else {
+        a.rem_euclid(2.0 * PI) // [0, 2 pi)
+    };
     if w > PI {
         w -= 2.0 * PI;
     }
@@ -239,6 +250,28 @@ pub fn jacobian_inverse_at(d: f64, thc: f64) -> Result<Matrix6<f64>, KinematicsE
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The short path for |a| < 2 pi gives rem_euclid's bits.
+    #[test]
+    fn wrap_short_path_is_rem_euclid() {
+        let general = |a: f64| {
+            let mut w = a.rem_euclid(2.0 * PI);
+            if w > PI {
+                w -= 2.0 * PI;
+            }
+            w
+        };
+        let mut a = -2.0 * PI;
+        while a < 2.0 * PI {
+            for x in [a, -a, a.next_up(), a.next_down()] {
+                assert_eq!(wrap_angle(x).to_bits(), general(x).to_bits(), "{x:e}");
+            }
+            a += 0.0137;
+        }
+        for x in [0.0, -0.0, PI, -PI, 2.0 * PI, -2.0 * PI, 1e-300, -1e-300] {
+            assert_eq!(wrap_angle(x).to_bits(), general(x).to_bits(), "{x:e}");
+        }
+    }
 
     #[test]
     fn wrap_is_half_open() {

@@ -191,6 +191,11 @@ fn build_info() -> PlantInfo {
         v: names("v"),
         c: cnames("c"),
     };
+    // the step reads the six commands as one slice where the set left them
+    assert!(
+        vrs.v_cmd.windows(2).all(|w| w[1] == w[0] + 1),
+        "the v_cmd inputs must be consecutive in the table"
+    );
     let info = ModelInfo {
         model_identifier: MODEL_IDENTIFIER.into(),
         model_name: "TwoRoverPlant".into(),
@@ -404,26 +409,31 @@ impl TwoRoverPlant {
                 Some(format!("cluster variables not updated: {e}")),
             ),
         };
+        let vrs = &plant_info().vrs;
+        let x = &mut self.values.real;
+        if sn.delay == 0 {
+            // no delay: the sample is shown at once, nothing is kept for later
+            self.history.clear();
+            for k in 0..6 {
+                x[vrs.r[k]] = r[k];
+                x[vrs.v[k]] = self.state.v[k];
+                x[vrs.c[k]] = c[k];
+            }
+            return warn;
+        }
         let mut sample = [0.0; 18];
         sample[..6].copy_from_slice(&r);
         sample[6..12].copy_from_slice(&self.state.v);
         sample[12..].copy_from_slice(&c);
-        let shown = if sn.delay == 0 {
-            // no delay: the sample is shown at once, nothing is kept for later
-            self.history.clear();
-            sample
-        } else {
-            self.history.push_back(sample);
-            while self.history.len() > sn.delay + 1 {
-                self.history.pop_front();
-            }
-            *self.history.front().expect("just pushed")
-        };
-        let vrs = &plant_info().vrs;
+        self.history.push_back(sample);
+        while self.history.len() > sn.delay + 1 {
+            self.history.pop_front();
+        }
+        let shown = self.history.front().expect("just pushed");
         for k in 0..6 {
-            self.values.real[vrs.r[k]] = shown[k];
-            self.values.real[vrs.v[k]] = shown[6 + k];
-            self.values.real[vrs.c[k]] = shown[12 + k];
+            x[vrs.r[k]] = shown[k];
+            x[vrs.v[k]] = shown[6 + k];
+            x[vrs.c[k]] = shown[12 + k];
         }
         warn
     }
@@ -484,20 +494,18 @@ impl Model for TwoRoverPlant {
     }
 
     fn do_step(&mut self, _t: f64, h: f64, log: &Logger) -> Result<Status, String> {
-        let coeffs = match self.coeffs {
-            Some(c) if c.h == h => c,
-            _ => {
-                let c = StepCoefficients::new(&self.params, h);
-                self.coeffs = Some(c);
-                c
-            }
-        };
-        let mut u = [0.0; 6];
-        let v_cmd = &plant_info().vrs.v_cmd;
-        for k in 0..6 {
-            u[k] = self.values.real[v_cmd[k]];
+        if !matches!(&self.coeffs, Some(c) if c.h == h) {
+            self.coeffs = Some(StepCoefficients::new(&self.params, h));
         }
-        let next = step_with(&self.params, &coeffs, &self.state, &u);
+        let coeffs = self.coeffs.as_ref().expect("just set");
+        // the commands where the set left them (consecutive, checked with the table): a copy
+        // to the stack made of scalar stores, read back by the step's vector loads, stalled on
+        // store forwarding and cost a fifth of the step
+        let first = plant_info().vrs.v_cmd[0];
+        let u: &[f64; 6] = self.values.real[first..first + 6]
+            .try_into()
+            .expect("six commands");
+        let next = step_with(&self.params, coeffs, &self.state, u);
         if !next.r.iter().chain(next.v.iter()).all(|x| x.is_finite()) {
             return Err(format!(
                 "the state left the finite range over a step of {h} s (inputs too large?)"

@@ -241,6 +241,7 @@ impl StepCoefficients {
 
 /// Advances the state exactly over one step with `v_cmd` held (zero-order hold), the command
 /// clamped to the speed limit.
+#[inline]
 pub fn step_with(
     params: &PlantParams,
     coeffs: &StepCoefficients,
