@@ -1,8 +1,7 @@
 //! Cost of one controller `fmi2DoStep` through the C ABI, and wall time of the paper's 25 s
 //! scenario at 1 ms with the native master (two FMUs, CSV included).
-//! Targets on the 2-core development machine: < 2 us per step at fixed rho, < 20 us with rho
-//! changing every step (beyond rho_tolerance, so K(rho) and its exponential are recomputed
-//! every step), < 1 s for the scenario.
+//! Absolute figures, to be read against a baseline measured in the same run: for the ratio to
+//! an older commit's FMU, `scripts/bench-baseline.sh COMMIT` (benches/controller_vs_baseline.rs).
 //! Run: `cargo bench --bench controller_step` (needs the FMU runtime: scripts/build-runtime.sh).
 
 use cluster_lpv::cosim::{master, Fmu, Scenario};
