@@ -31,7 +31,7 @@
 //! matrix-vector products as before.
 
 use super::augmented::Subsystem;
-use super::controller::LpvController;
+use super::controller::{ControllerMatrices, LpvController};
 use super::expm::Expm;
 use super::expmv::{ActionError, ZohAction};
 use super::kernels;
@@ -105,11 +105,10 @@ pub fn zoh(
 }
 
 #[derive(Debug, Clone)]
+/// One subsystem's sampled state and buffers; its `K(rho)` stays where the controller
+/// evaluated it ([`LpvController::evaluate_parts_cached`]), in one place.
 struct Part {
     inputs: &'static [usize],
-    ak: DMatrix<f64>,
-    bk: DMatrix<f64>,
-    ck: DMatrix<f64>,
     /// `T_v' C_K` on this part's output channels with two zero rows below (`8 x n`): the part's
     /// share of `v_cmd` is `cv x`, each column two vector multiply-adds.
     cv: DMatrix<f64>,
@@ -137,13 +136,13 @@ impl Part {
         self.acted_h = None;
     }
 
-    /// Forms `Phi, Gamma` over `h`.
-    fn discretise(&mut self, h: f64) -> bool {
+    /// Forms `Phi, Gamma` of `k` over `h`.
+    fn discretise(&mut self, k: &ControllerMatrices, h: f64) -> bool {
         let ok = zoh_with(
             &mut self.expm,
             &mut self.aug,
-            &self.ak,
-            &self.bk,
+            &k.ak,
+            &k.bk,
             h,
             &mut self.phi,
             &mut self.gam,
@@ -200,9 +199,6 @@ impl SampledLpv {
                 let (inputs, outputs) = sub.channels();
                 Part {
                     inputs,
-                    ak: DMatrix::zeros(n, n),
-                    bk: DMatrix::zeros(n, m),
-                    ck: DMatrix::zeros(m, n),
                     cv: DMatrix::zeros(8, n),
                     tv: DMatrix::from_fn(8, m, |r, ii| {
                         if r < 6 {
@@ -360,16 +356,13 @@ impl SampledLpv {
         let (mats, changed) = (self.ctrl.evaluate_parts_cached(), self.ctrl.last_changed());
         for ((p, k), &ch) in self.parts.iter_mut().zip(mats).zip(changed) {
             if ch {
-                p.ak.copy_from(&k.ak);
-                p.bk.copy_from(&k.bk);
-                p.ck.copy_from(&k.ck);
-                let m = p.ck.nrows();
+                let m = k.ck.nrows();
                 p.cv.fill(0.0);
                 kernels::mul_add(
                     p.cv.as_mut_slice(),
                     1.0,
                     p.tv.as_slice(),
-                    p.ck.as_slice(),
+                    k.ck.as_slice(),
                     8,
                     m,
                 );
@@ -431,12 +424,13 @@ impl SampledLpv {
         // Per part: the formed pair when it is valid for h; else, on the first step with these
         // matrices, the exponential's action on [x; e] (the pair would serve this one step when
         // rho moves every step); on the second, the pair is formed and kept.
-        for p in &mut self.parts {
+        let mats = self.ctrl.evaluate_parts_cached();
+        for (p, k) in self.parts.iter_mut().zip(mats) {
             for (ii, &ch) in p.inputs.iter().enumerate() {
                 p.e[ii] = e[ch];
             }
             if p.zoh_h != Some(h) && p.acted_h != Some(h) {
-                augmented_argument(&mut p.aug, &p.ak, &p.bk, h);
+                augmented_argument(&mut p.aug, &k.ak, &k.bk, h);
                 match p
                     .action
                     .apply(&p.aug, p.x.as_slice(), p.e.as_slice(), p.xn.as_mut_slice())
@@ -460,7 +454,7 @@ impl SampledLpv {
                 }
             }
             if p.zoh_h != Some(h) {
-                if !p.discretise(h) {
+                if !p.discretise(k, h) {
                     return Err(SampledError::NotFinite(format!(
                         "the discretisation over h = {h} s is not finite"
                     )));
