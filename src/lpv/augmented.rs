@@ -314,21 +314,33 @@ impl DesignModel {
         rho2: f64,
         g: &mut GenPlant,
     ) -> Result<(), cluster::KinematicsError> {
-        let v = self.subsystem_values(sub, d, rho2)?;
+        let v = self.subsystem_values(sub, &self.scheduled_jacobian(d, rho2)?, d, rho2);
         self.fill_values(sub, &v, g);
         Ok(())
     }
 
+    /// `J(rho) T_v'` at `rho = (d, rho2)` as the subsystem plants use it (the heading drops
+    /// out in the rotating frame): one evaluation serves both subsystems.
+    pub fn scheduled_jacobian(
+        &self,
+        d: f64,
+        rho2: f64,
+    ) -> Result<nalgebra::Matrix6<f64>, cluster::KinematicsError> {
+        let rotating = self.frame == Frame::Rotating;
+        transformed_jacobian(d, if rotating { 0.0 } else { rho2 })
+    }
+
     /// The scheduled values a subsystem's plant is made of at `rho = (d, rho2)` (see
-    /// [`PlantValues`]): the plant is affine in them ([`Self::fill_values`]).
+    /// [`PlantValues`]), `jt` from [`Self::scheduled_jacobian`]: the plant is affine in them
+    /// ([`Self::fill_values`]).
     pub fn subsystem_values(
         &self,
         sub: Subsystem,
+        jt: &nalgebra::Matrix6<f64>,
         d: f64,
         rho2: f64,
-    ) -> Result<PlantValues, cluster::KinematicsError> {
+    ) -> PlantValues {
         let rotating = self.frame == Frame::Rotating;
-        let jt = transformed_jacobian(d, if rotating { 0.0 } else { rho2 })?;
         let (rows, cols) = sub.channels();
         let m = rows.len();
         let mut v = [0.0; N_VALUES];
@@ -341,7 +353,7 @@ impl DesignModel {
         v[value::W1..value::W1 + 3].copy_from_slice(&[w1.a, w1.c, w1.d]);
         v[value::W2..value::W2 + 3].copy_from_slice(&[w2.a, w2.c, w2.d]);
         v[value::OMEGA] = if rotating { rho2 } else { 0.0 };
-        Ok(v)
+        v
     }
 
     /// Writes a subsystem's plant made of the values `v` into `g` (sized by

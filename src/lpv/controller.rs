@@ -452,9 +452,10 @@ impl LpvController {
                 .subsystem_plant(*sub, 1.0, 0.0)
                 .map_err(|e| FormulaError(e.to_string()))?;
             let cc = CentralController::new(r, s, gamma, &g)?;
-            let v0 = model
-                .subsystem_values(*sub, 1.0, 0.0)
+            let j0 = model
+                .scheduled_jacobian(1.0, 0.0)
                 .map_err(|e| FormulaError(e.to_string()))?;
+            let v0 = model.subsystem_values(*sub, &j0, 1.0, 0.0);
             affine.push(std::sync::Arc::new(AffineK::new(model, *sub, &cc, &v0)?));
             evaluated.push(v0);
             parts.push((*sub, cc));
@@ -504,8 +505,9 @@ impl LpvController {
         d: f64,
         rho2: f64,
     ) -> Result<&[ControllerMatrices], crate::cluster::KinematicsError> {
+        let jt = self.model.scheduled_jacobian(d, rho2)?;
         for (k, (sub, cc)) in self.parts.iter_mut().enumerate() {
-            let v = self.model.subsystem_values(*sub, d, rho2)?;
+            let v = self.model.subsystem_values(*sub, &jt, d, rho2);
             let same = self.evaluated_valid[k] && self.evaluated[k] == v;
             self.changed[k] = !same;
             if !same {
@@ -644,7 +646,8 @@ mod tests {
                     l.model.fill_subsystem(sub, d, second, &mut g).unwrap();
                     cc.evaluate(&g, &mut fast);
                     cc.evaluate_dense(&g, &mut dense);
-                    let v = l.model.subsystem_values(sub, d, second).unwrap();
+                    let jt = l.model.scheduled_jacobian(d, second).unwrap();
+                    let v = l.model.subsystem_values(sub, &jt, d, second);
                     assert!(k.affine[idx].evaluate(&v, &mut blocks), "{name} {sub:?}");
                     for (a, b) in [
                         (&fast.ak, &dense.ak),

@@ -110,7 +110,6 @@ pub struct ZohAction {
     f: Vec<f64>,
     term: Vec<f64>,
     next: Vec<f64>,
-    products: u64,
 }
 
 impl ZohAction {
@@ -126,13 +125,7 @@ impl ZohAction {
             f: vec![0.0; nm],
             term: vec![0.0; nm],
             next: vec![0.0; nm],
-            products: 0,
         }
-    }
-
-    /// Matrix-vector products done so far (for the tests and benchmarks that count work).
-    pub fn products(&self) -> u64 {
-        self.products
     }
 
     /// `x_next = Phi x + Gamma e` for the augmented argument `aug = [A h B h; 0 0]` (rows `n..`
@@ -228,7 +221,6 @@ impl ZohAction {
                 }
                 let next = &mut self.next[..n];
                 super::kernels::mat_vec(next, &top[..used * n], &self.term[..used]);
-                self.products += 1;
                 self.term[..n].copy_from_slice(next);
                 self.term[n..].fill(0.0);
                 for (f, t) in self.f[..n].iter_mut().zip(next.iter()) {

@@ -13,7 +13,7 @@
 //! with its state kept in the rotating coordinates and scheduled on `(d, omega)`. Nothing here
 //! depends on the heading window: every heading is covered.
 
-use crate::cluster::{self, KinematicsError};
+use crate::cluster;
 use nalgebra::DMatrix;
 
 /// Planar pairs of the cluster-space signals `w`, `e` (the centre `(xc, yc)`).
@@ -68,11 +68,6 @@ pub fn heading_rate_of(j: &cluster::Jacobian, v: &[f64; 6]) -> f64 {
     j.apply(v)[cluster::idx::THETA_C]
 }
 
-/// [`heading_rate_of`] the Jacobian at `(d, theta_c)`.
-pub fn heading_rate(d: f64, theta_c: f64, v: &[f64; 6]) -> Result<f64, KinematicsError> {
-    Ok(heading_rate_of(&cluster::Jacobian::at(d, theta_c)?, v))
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -103,7 +98,8 @@ mod tests {
             cluster::forward(&rr.try_into().unwrap()).unwrap()[cluster::idx::THETA_C]
         };
         let fd = (step(1.0) - step(-1.0)) / (2.0 * h);
-        let w = heading_rate(c[cluster::idx::D], c[cluster::idx::THETA_C], &v).unwrap();
+        let j = cluster::Jacobian::at(c[cluster::idx::D], c[cluster::idx::THETA_C]).unwrap();
+        let w = heading_rate_of(&j, &v);
         assert!((w - fd).abs() < 1e-7, "{w} vs {fd}");
     }
 }

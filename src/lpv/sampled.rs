@@ -104,9 +104,9 @@ pub fn zoh(
     )
 }
 
-#[derive(Debug, Clone)]
 /// One subsystem's sampled state and buffers; its `K(rho)` stays where the controller
 /// evaluated it ([`LpvController::evaluate_parts_cached`]), in one place.
+#[derive(Debug, Clone)]
 struct Part {
     inputs: &'static [usize],
     /// `T_v' C_K` on this part's output channels with two zero rows below (`8 x n`): the part's
@@ -184,8 +184,7 @@ pub struct SampledLpv {
     /// The last [`Self::output`], while neither the state nor `C_K` changed: with `D_K = 0`
     /// the command does not depend on the error, so the output refreshed for new inputs at an
     /// unchanged `rho` is the one written after the step.
-    output_cache: std::cell::Cell<[f64; 6]>,
-    output_cached: std::cell::Cell<bool>,
+    output_cache: std::cell::Cell<Option<[f64; 6]>>,
 }
 
 impl SampledLpv {
@@ -228,8 +227,7 @@ impl SampledLpv {
             evaluations: 0,
             discretisations: 0,
             actions: 0,
-            output_cache: std::cell::Cell::new([0.0; 6]),
-            output_cached: std::cell::Cell::new(false),
+            output_cache: std::cell::Cell::new(None),
         }
     }
 
@@ -266,7 +264,7 @@ impl SampledLpv {
             p.x.as_mut_slice().copy_from_slice(&x[off..off + n]);
             off += n;
         }
-        self.output_cached.set(false);
+        self.output_cache.set(None);
         Ok(())
     }
 
@@ -320,7 +318,7 @@ impl SampledLpv {
                 None
             };
         }
-        self.output_cached.set(false);
+        self.output_cache.set(None);
         Ok(())
     }
 
@@ -367,7 +365,7 @@ impl SampledLpv {
                     m,
                 );
                 p.invalidate();
-                self.output_cached.set(false);
+                self.output_cache.set(None);
             }
         }
         self.rho_k = Some((d, rho2));
@@ -377,30 +375,23 @@ impl SampledLpv {
 
     /// `v_cmd = T_v' C_K x_K` (`D_K = 0`) at the scheduled `rho`.
     pub fn output(&self, v_cmd: &mut [f64; 6]) {
-        if self.output_cached.get() {
-            *v_cmd = self.output_cache.get();
+        if let Some(v) = self.output_cache.get() {
+            *v_cmd = v;
             return;
         }
+        let [p1, p2] = &self.parts[..] else {
+            unreachable!("LpvController::new makes the centre and shape parts")
+        };
         let mut v = [0.0; 8];
-        match &self.parts[..] {
-            [p1, p2] => kernels::mat_vec2(
-                &mut v,
-                p1.cv.as_slice(),
-                p1.x.as_slice(),
-                p2.cv.as_slice(),
-                p2.x.as_slice(),
-            ),
-            parts => {
-                for p in parts {
-                    let mut share = [0.0; 8];
-                    kernels::mat_vec(&mut share, p.cv.as_slice(), p.x.as_slice());
-                    v.iter_mut().zip(share).for_each(|(v, s)| *v += s);
-                }
-            }
-        }
+        kernels::mat_vec2(
+            &mut v,
+            p1.cv.as_slice(),
+            p1.x.as_slice(),
+            p2.cv.as_slice(),
+            p2.x.as_slice(),
+        );
         v_cmd.copy_from_slice(&v[..6]);
-        self.output_cache.set(*v_cmd);
-        self.output_cached.set(true);
+        self.output_cache.set(Some(*v_cmd));
     }
 
     /// Advances the state over `h` with the error `e` (cluster space, wrapped) held.
@@ -481,7 +472,7 @@ impl SampledLpv {
         for p in &mut self.parts {
             std::mem::swap(&mut p.x, &mut p.xn);
         }
-        self.output_cached.set(false);
+        self.output_cache.set(None);
         Ok(())
     }
 
@@ -490,6 +481,6 @@ impl SampledLpv {
         for p in &mut self.parts {
             std::mem::swap(&mut p.x, &mut p.xn);
         }
-        self.output_cached.set(false);
+        self.output_cache.set(None);
     }
 }

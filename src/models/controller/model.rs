@@ -211,9 +211,9 @@ impl Model for ControllerModel {
     }
 
     fn do_step(&mut self, t: f64, h: f64, log: &Logger) -> Result<Status, String> {
-        // The instance refreshes the outputs of new inputs before the step, so the kept
-        // measurement is that of the current inputs; measured here only if none is kept (after
-        // an FMU-state restore). Nothing below changes the state until the step is known good.
+        // After new inputs the instance calls prepare_step (or a get refreshed the outputs), so
+        // the kept measurement is that of the current inputs; measured here only if none is
+        // kept (after an FMU-state restore). Nothing below changes the state until the step is known good.
         let m = match self.measurement {
             Some(m) => m,
             None => self.evaluate()?,
