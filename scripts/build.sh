@@ -7,8 +7,13 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 echo "== cargo zigbuild (FMU runtime: no BLAS, glibc 2.17 baseline, stripped)"
 bash scripts/build-runtime.sh
-echo "== cargo build (cluster-lpv tool, with the FMU runtime embedded)"
-cargo build --release --bins
+# --with-tests (scripts/test.sh): the tests and examples too, in the same cargo call. The tests'
+# dev-dependencies add features to shared crates (serde, getrandom, syn), so a build of the bins
+# alone and `cargo test` would each compile the library and its dependencies once.
+targets=(--bins)
+if [ "${1:-}" = "--with-tests" ]; then targets=(--bins --tests --examples); fi
+echo "== cargo build ${targets[*]} (cluster-lpv tool, with the FMU runtime embedded)"
+cargo build --release "${targets[@]}"
 echo "== package FMUs into dist/"
 args=()
 for a in controllers/*.controller.json; do args+=(--controller "$a"); done

@@ -82,7 +82,9 @@ def installed(tmp_path_factory) -> Installed:
     venv = root / "venv"
     t0 = time.perf_counter()
     subprocess.run([sys.executable, "-m", "venv", str(venv)], check=True)
-    r = subprocess.run([str(venv / "bin/python"), "-m", "pip", "install", "-q", "--disable-pip-version-check", str(wheel)], capture_output=True, text=True)
+    # --no-compile: pip's byte-compiling of the dependencies (numpy, scipy, dask, ...) is most of
+    # the install's time and nothing this file checks (the interpreter compiles on first import)
+    r = subprocess.run([str(venv / "bin/python"), "-m", "pip", "install", "-q", "--disable-pip-version-check", "--no-compile", str(wheel)], capture_output=True, text=True)
     assert r.returncode == 0, r.stderr[-4000:]
     home = root / "home"
     home.mkdir()
