@@ -1045,7 +1045,7 @@ fmi2Status fmi2DoStep(fmi2Component c, fmi2Real currentCommunicationPoint,
     /* the outputs stay marked stale: the step writes them, a discarded step does not */
     if (ctx->outputs_dirty &&
         clpv_model_prepare_step(ctx, ctx->model, &ctx->values, ctx->err, sizeof ctx->err) != CLPV_OK)
-        return fail(ctx, "fmi2Get*: %s", ctx->err);
+        return fail(ctx, "%s: %s", fn, ctx->err);
     s = clpv_model_do_step(ctx, ctx->model, &ctx->values, ctx->time, h, ctx->err, sizeof ctx->err);
     if (s == CLPV_DISCARD) {
         ctx->state = CLPV_ST_STEPFAILED;

@@ -707,8 +707,21 @@ int clpv_model_set_internal(clpv_ctx *ctx, clpv_model *m, const clpv_values *v, 
         return CLPV_ERROR;
     }
     /* the configuration is not part of the internal state: it follows from the parameters
-     * restored with the values (as the Rust law keeps its own) */
+     * restored with the values (as the Rust model's restored()), and the last command must
+     * fit its speed limits (the next step's box would be empty otherwise) */
     if (configure(v, &l, err, n) != CLPV_OK) return CLPV_ERROR;
+    if (l.has_last) {
+        feasible speed = feasible_of(&l, NULL, 0.0);
+        for (k = 0; k < 6; k++) {
+            if (!(l.last_u[k] >= speed.lo[k] && l.last_u[k] <= speed.hi[k])) {
+                char b[CLPV_NUM];
+                snprintf(err, n,
+                         "the last command in the controller memory, channel %d = %s, is outside the speed limit %s of this instance",
+                         k + 1, clpv_fmt(a, l.last_u[k]), clpv_fmt(b, speed.hi[k]));
+                return CLPV_ERROR;
+            }
+        }
+    }
     m->l = l;
     m->meas_valid = 0;
     m->outside = s[25] != 0.0;

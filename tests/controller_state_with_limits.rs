@@ -1,7 +1,9 @@
 //! The controller's FMU state holds what the limits add (the anti-windup deviation and the last
 //! command the acceleration limits start from): saved in the middle of a saturated separation
 //! step, serialised, restored in a fresh instance of another process's kind (a new instance,
-//! the bytes only), the run continues bit for bit as the original one.
+//! the bytes only), the run continues bit for bit as the original one; and so it does when the
+//! instance that reads the bytes had other limits, or was never initialised: the limits are part
+//! of the state.
 
 mod common;
 
@@ -81,6 +83,65 @@ fn a_saved_state_continues_bit_for_bit_with_limits_and_anti_windup() {
         let again = run(&mut b, 0.7, 800, &fmu);
         assert_eq!(ahead, again, "{name}: the restored run differs");
         // and the state held something: the commands were at the limits
+        assert!(
+            ahead
+                .iter()
+                .any(|u| u.iter().any(|x| (x.abs() - 1.0).abs() < 1e-12)),
+            "{name}"
+        );
+    }
+}
+
+#[test]
+fn the_limits_come_with_the_state_into_an_instance_with_other_or_no_settings() {
+    let plant = Fmu::load(&plant_fmu()).unwrap();
+    for (name, aw) in [("lpv2-any-heading-limited", 2), ("pi", 1)] {
+        let fmu = Fmu::load(&controller_fmu(name)).unwrap();
+        let plant_limited = |tag: &str| {
+            let mut p = plant.instantiate(tag, false).unwrap();
+            let pv = |n: &str| plant.vr(n).unwrap();
+            p.set_real(
+                &[pv("v_max_translation"), pv("v_max_rotation")],
+                &[1.0, 2.0],
+            )
+            .unwrap();
+            p
+        };
+        let mut c = fmu.instantiate("a", false).unwrap();
+        limit(&fmu, &mut c, aw);
+        let mut a = HandLoop::new(&fmu, &plant, c, plant_limited("a-p"));
+        run(&mut a, 0.0, 700, &fmu);
+        let cs = a.ctrl.get_fmu_state().unwrap();
+        let ps = a.plant.get_fmu_state().unwrap();
+        let cb = a.ctrl.serialize_fmu_state(&cs).unwrap();
+        let pb = a.plant.serialize_fmu_state(&ps).unwrap();
+        let ahead = run(&mut a, 0.7, 300, &fmu);
+        // (1) initialised with the defaults (no limits, no anti-windup); (2) never initialised
+        for initialise in [true, false] {
+            let c = fmu.instantiate("b", false).unwrap();
+            let p = plant.instantiate("b-p", false).unwrap();
+            let mut b = if initialise {
+                HandLoop::new(&fmu, &plant, c, p)
+            } else {
+                HandLoop::as_they_are(&fmu, &plant, c, p)
+            };
+            let cs2 = b.ctrl.deserialize_fmu_state(&cb).unwrap();
+            let ps2 = b.plant.deserialize_fmu_state(&pb).unwrap();
+            b.ctrl.set_fmu_state(&cs2).unwrap();
+            b.plant.set_fmu_state(&ps2).unwrap();
+            let again = run(&mut b, 0.7, 300, &fmu);
+            assert_eq!(
+                ahead,
+                again,
+                "{name}, restored into an instance {}: the run differs",
+                if initialise {
+                    "initialised without limits"
+                } else {
+                    "never initialised"
+                }
+            );
+        }
+        // the commands were at the limits there, so a run without them would differ
         assert!(
             ahead
                 .iter()

@@ -48,6 +48,14 @@ pub trait Model: Send {
     /// Internal state beyond the variable values (for FMU state save/restore/serialise).
     fn internal_state(&self) -> Vec<f64>;
     fn set_internal_state(&mut self, s: &[f64]) -> Result<(), String>;
+    /// After a state was read back from bytes into a copy of this model (its values and
+    /// [`Self::set_internal_state`]): `initialized` says whether the saved instance had left
+    /// initialisation, so its parameters were validated. A model that derives settings from
+    /// its parameters at initialisation derives them again here from the restored values; the
+    /// default has nothing to derive.
+    fn restored(&mut self, _initialized: bool) -> Result<(), String> {
+        Ok(())
+    }
     fn clone_box(&self) -> Box<dyn Model>;
     /// Whether the model has asked to end the simulation (`fmi2GetBooleanStatus(fmi2Terminated)`).
     /// A model that does so returns `Ok(Status::Discard)` from the step it does not take, with
@@ -385,8 +393,7 @@ impl Instance {
         if self.outputs_dirty {
             // the outputs stay marked stale: the step writes them, a discarded step does not
             if let Err(e) = self.model.prepare_step(&self.logger) {
-                let get = self.words().get;
-                return Err(self.fail(&format!("{get}: {e}")));
+                return Err(self.fail(&format!("{name}: {e}")));
             }
         }
         Ok(())

@@ -164,6 +164,10 @@ pub fn deserialize(model: &dyn Model, bytes: &[u8]) -> Result<SavedState, String
         ));
     }
     m.set_internal_state(&internal)?;
+    m.restored(!matches!(
+        fmi_state,
+        FmiState::Instantiated | FmiState::InitializationMode
+    ))?;
     Ok(SavedState {
         model: m,
         fmi_state,

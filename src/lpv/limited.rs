@@ -81,6 +81,24 @@ impl LimitedLaw {
         };
     }
 
+    /// The restored memory fits the limits now set: the last command (where the acceleration
+    /// limits start from) inside the speed box. A command outside it was not made by this law
+    /// under these limits, and the box of the next step would be empty.
+    pub fn check_memory(&self) -> Result<(), String> {
+        if let Some((u, _)) = &self.last {
+            let speed = self.limits.feasible(None);
+            if let Some(k) = (0..6).find(|&k| !(speed.lo[k]..=speed.hi[k]).contains(&u[k])) {
+                return Err(format!(
+                    "the last command in the controller memory, channel {} = {}, is outside the speed limit {} of this instance",
+                    k + 1,
+                    u[k],
+                    speed.hi[k]
+                ));
+            }
+        }
+        Ok(())
+    }
+
     fn active(&self) -> bool {
         !self.limits.is_none()
     }

@@ -138,11 +138,22 @@ impl HandLoop {
         mut ctrl: cluster_lpv::cosim::Slave,
         mut plant: cluster_lpv::cosim::Slave,
     ) -> Self {
+        ctrl.initialize(0.0, None).unwrap();
+        plant.initialize(0.0, None).unwrap();
+        Self::as_they_are(ctrl_fmu, plant_fmu, ctrl, plant)
+    }
+
+    /// The loop over both instances without initialising them (a test that restores a saved
+    /// state into them).
+    pub fn as_they_are(
+        ctrl_fmu: &cluster_lpv::cosim::Fmu,
+        plant_fmu: &cluster_lpv::cosim::Fmu,
+        ctrl: cluster_lpv::cosim::Slave,
+        plant: cluster_lpv::cosim::Slave,
+    ) -> Self {
         let vr = |f: &cluster_lpv::cosim::Fmu, pre: &str, parts: &[&str]| -> Vec<u32> {
             names(pre, parts).iter().map(|x| f.vr(x).unwrap()).collect()
         };
-        ctrl.initialize(0.0, None).unwrap();
-        plant.initialize(0.0, None).unwrap();
         HandLoop {
             pc: vr(plant_fmu, "c", &CLUSTER),
             cc: vr(ctrl_fmu, "c", &CLUSTER),

@@ -152,6 +152,51 @@ impl ControllerModel {
         }
     }
 
+    /// Checks `rho_tolerance` and gives it to the law (at initialisation and after a restore).
+    fn apply_rho_tolerance(&mut self) -> Result<(), String> {
+        if let Some(k) = self.spec.vrs.tolerance {
+            let tol = self.values.real[k];
+            if !(0.0..=0.1).contains(&tol) {
+                return Err(format!(
+                    "parameter rho_tolerance = {tol} must be in [0, 0.1]"
+                ));
+            }
+            self.law.set_rho_tolerance(tol);
+        }
+        Ok(())
+    }
+
+    /// Checks the parameters the law's limits, allocation and compensation come from, and
+    /// configures the law with them (at initialisation and after a restore).
+    fn apply_settings(&mut self) -> Result<(), String> {
+        let vrs = &self.spec.vrs;
+        let bt = self.values.real[vrs.box_tolerance];
+        if !(0.0..=1.0).contains(&bt) {
+            return Err(format!("parameter box_tolerance = {bt} must be in [0, 1]"));
+        }
+        let r = |k: usize| self.values.real[vrs.limits[k]];
+        let limits = Limits {
+            v_translation: r(0),
+            v_rotation: r(1),
+            a_translation: r(2),
+            a_rotation: r(3),
+        }
+        .validated()?;
+        let allocation = Allocation::from_code(self.values.integer[vrs.allocation])?;
+        let compensation = Compensation::from_code(
+            self.values.integer[vrs.anti_windup],
+            self.law.has_designed_compensator(),
+        )?;
+        let st = self.values.integer[vrs.out_of_design_status];
+        if !(0..=2).contains(&st) {
+            return Err(format!(
+                "parameter out_of_design_status = {st} must be 0 (OK), 1 (Warning) or 2 (Discard)"
+            ));
+        }
+        self.law.configure(limits, allocation, compensation);
+        Ok(())
+    }
+
     fn outside_message(&self, s: &Schedule) -> String {
         let b = self.law.scheduling_box();
         let (name, unit) = self.law.second_scheduling_value();
@@ -177,44 +222,18 @@ impl Model for ControllerModel {
     }
 
     fn initialize(&mut self, _start_time: f64, log: &Logger) -> Result<(), String> {
-        let vrs = &self.spec.vrs;
-        let x0: Vec<f64> = vrs.x0.iter().map(|&k| self.values.real[k]).collect();
-        if let Some(k) = vrs.tolerance {
-            let tol = self.values.real[k];
-            if !(0.0..=0.1).contains(&tol) {
-                return Err(format!(
-                    "parameter rho_tolerance = {tol} must be in [0, 0.1]"
-                ));
-            }
-            self.law.set_rho_tolerance(tol);
-        }
+        let x0: Vec<f64> = self
+            .spec
+            .vrs
+            .x0
+            .iter()
+            .map(|&k| self.values.real[k])
+            .collect();
+        self.apply_rho_tolerance()?;
         self.law
             .set_state(&x0)
             .map_err(|e| format!("parameters x0: {e}"))?;
-        let bt = self.values.real[vrs.box_tolerance];
-        if !(0.0..=1.0).contains(&bt) {
-            return Err(format!("parameter box_tolerance = {bt} must be in [0, 1]"));
-        }
-        let r = |k: usize| self.values.real[vrs.limits[k]];
-        let limits = Limits {
-            v_translation: r(0),
-            v_rotation: r(1),
-            a_translation: r(2),
-            a_rotation: r(3),
-        }
-        .validated()?;
-        let allocation = Allocation::from_code(self.values.integer[vrs.allocation])?;
-        let compensation = Compensation::from_code(
-            self.values.integer[vrs.anti_windup],
-            self.law.has_designed_compensator(),
-        )?;
-        let st = self.values.integer[vrs.out_of_design_status];
-        if !(0..=2).contains(&st) {
-            return Err(format!(
-                "parameter out_of_design_status = {st} must be 0 (OK), 1 (Warning) or 2 (Discard)"
-            ));
-        }
-        self.law.configure(limits, allocation, compensation);
+        self.apply_settings()?;
         self.outside = false;
         let s = self.evaluate()?.schedule;
         if s.outside {
@@ -303,6 +322,19 @@ impl Model for ControllerModel {
         self.law.set_memory(&s[nx..nx + nm])?;
         self.measurement = None;
         self.outside = s[nx + nm] != 0.0;
+        Ok(())
+    }
+
+    /// The limits, allocation, compensation and `rho_tolerance` are set from the parameters at
+    /// initialisation; a state read back into another instance (one with other parameters,
+    /// or not yet initialised) takes them from the restored values instead, and its last
+    /// command must fit the restored limits.
+    fn restored(&mut self, initialized: bool) -> Result<(), String> {
+        if initialized {
+            self.apply_rho_tolerance()?;
+            self.apply_settings()?;
+            self.law.check_memory()?;
+        }
         Ok(())
     }
 
