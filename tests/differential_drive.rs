@@ -80,14 +80,27 @@ fn the_heading_rate_is_d3_against_central_differences() {
     for i in 0..3 {
         let (jx, jy, jt) = (3 * i, 3 * i + 1, 3 * i + 2);
         let fd = (further.r[jt] - s.r[jt]) / (2.0 * h);
-        let formula = heading_rate(ahead.r[jt], ahead.v[jx], ahead.v[jy], L);
+        // (D3) written out here, not the plant's function: the rate at which the heading turns
+        // the control point's velocity component across the body
+        let th = ahead.r[jt];
+        let formula = (-th.sin() * ahead.v[jx] + th.cos() * ahead.v[jy]) / L;
         assert!(
             (fd - formula).abs() < 1e-7 * (1.0 + formula.abs()),
             "rover {}: central difference {fd}, (D3) {formula}",
             i + 1
         );
-        // and the plant reports (D3) as the heading rate
-        assert_eq!(ahead.v[jt], formula);
+        // and the plant reports (D3) as the heading rate (to rounding: sin_cos against sin, cos)
+        assert!(
+            (ahead.v[jt] - formula).abs() <= 1e-14 * (1.0 + formula.abs()),
+            "rover {}: reported heading rate {}, (D3) {formula}",
+            i + 1,
+            ahead.v[jt]
+        );
+        // the library's (D3) is the same formula
+        assert!(
+            (heading_rate(th, ahead.v[jx], ahead.v[jy], L) - formula).abs()
+                <= 1e-14 * (1.0 + formula.abs())
+        );
     }
 }
 
@@ -101,7 +114,7 @@ fn one_step_equals_many_short_ones() {
             many = step(&p, &many, &U, 0.001);
         }
         for j in 0..9 {
-            let tol = if j % 3 == 2 { 1e-10 } else { 1e-12 };
+            let tol = 1e-12;
             assert!(
                 (one.r[j] - many.r[j]).abs() < tol && (one.v[j] - many.v[j]).abs() < 1e-9,
                 "limits {limits}, channel {j}: {} vs {} (rate {} vs {})",

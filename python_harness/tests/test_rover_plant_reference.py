@@ -99,11 +99,12 @@ CASES = {
 }
 
 # Agreement bounds on max |r_FMU - r_ref| over the run (the velocities within 100 times that),
-# about ten times what was measured (2026-12-21: 9e-16, 3e-14, 2e-14, 7e-12, 4e-14): the
+# about ten times what was measured (2026-12-21: 9e-16, 3e-14, 2e-14, 2e-13, 4e-14): the
 # holonomic channels are the same closed form as expm, the rest is DOP853 at 1e-13 against
-# the plant's exact channels and RK4 headings.
+# the plant's exact channels and RK4 headings. With limits it was 7e-12 while the RK4 substeps
+# ran across the kink where an acceleration limit releases; the step is now cut there.
 TOL_R = {"holonomic": 1e-14, "holonomic-limits": 1e-12, "differential": 1e-12,
-         "differential-limits": 1e-10, "two-differential": 1e-12}
+         "differential-limits": 2e-12, "two-differential": 1e-12}
 
 
 @pytest.mark.parametrize("version", [2, 3])

@@ -34,9 +34,10 @@
 //! solution), but (D3) is a Riccati equation in `e^{i th}` with time-varying coefficients,
 //! which has no closed form in general: it is integrated with the classical fourth-order
 //! Runge-Kutta method on substeps short enough (`dt (|p'|_max / l + a) <= 0.005`) that the
-//! error of a step is at the level of rounding.
+//! error of a step is at the level of rounding, the step cut where an acceleration limit
+//! releases (the velocity's kink).
 
-use super::{phi12, RoverCoefficients, RoverParams, RoverState};
+use super::{phi12, saturated_until, RoverCoefficients, RoverParams, RoverState};
 
 /// The substep bound: `dt` times the fastest rate of (D3) (`|p'|_max / l` plus the channels'
 /// pole `a`, how fast `p'` itself changes). RK4's local error is of order `(dt rate)^5 / 120`,
@@ -83,27 +84,36 @@ pub fn validate(offset: f64, v_max_rotation: f64, a_max_rotation: f64) -> Result
 }
 
 /// The velocity at time `t` into the step of a channel `v' = clamp(c - a v, +-amax)` from `v0`
-/// (the velocity half of the parent module's `limited_channel`, and the linear response
-/// when `amax` is infinite).
+/// (the exact solution of the parent module's `limited_channel`, the switch time from
+/// [`saturated_until`]; the linear response when the channel is inside its limit).
 fn velocity_at(a: f64, c: f64, amax: f64, v0: f64, t: f64) -> f64 {
     let lin = |v: f64, tau: f64| {
         let x = -a * tau;
         x.exp() * v + tau * phi12(x).0 * c
     };
-    if !amax.is_finite() {
-        return lin(v0, t);
+    match saturated_until(a, c, amax, v0) {
+        Some((s, t1)) if t < t1 => v0 + s * amax * t,
+        Some((s, t1)) => lin(v0 + s * amax * t1, t - t1),
+        None => lin(v0, t),
     }
-    let f0 = c - a * v0;
-    if f0.abs() <= amax {
-        return lin(v0, t);
+}
+
+/// `[0, h]` cut where an acceleration limit releases (the channels' `t1` inside the step):
+/// the velocity has a kink there, and a Runge-Kutta substep across it would fall to low order.
+fn segments(h: f64, channels: [(f64, f64, f64, f64); 2]) -> ([f64; 4], usize) {
+    let mut cuts = [0.0, h, h, h];
+    let mut n = 1;
+    for (a, c, amax, v0) in channels {
+        if let Some((_, t1)) = saturated_until(a, c, amax, v0) {
+            if t1 > 0.0 && t1 < h {
+                cuts[n] = t1;
+                n += 1;
+            }
+        }
     }
-    let s = f0.signum();
-    let t1 = ((c - s * amax) / a - v0) / (s * amax);
-    if t >= t1 {
-        lin(v0 + s * amax * t1, t - t1)
-    } else {
-        v0 + s * amax * t
-    }
+    cuts[1..n].sort_by(f64::total_cmp);
+    cuts[n] = h;
+    (cuts, n)
 }
 
 /// Overwrites the headings and heading rates of `next` (whose x, y channels are already the
@@ -133,21 +143,26 @@ pub(super) fn advance_headings<const N: usize, const D: usize>(
         // each channel's velocity moves monotonically from v0 towards c / a
         let bound = |(a, c, _, v0): (f64, f64, f64, f64)| v0.abs().max((c / a).abs());
         let rate = bound(cx).hypot(bound(cy)) / offset + cx.0.max(cy.0);
-        let n = (h * rate / RATE_STEP).ceil().clamp(1.0, MAX_SUBSTEPS) as usize;
-        let dt = h / n as f64;
         let f = |t: f64, th: f64| {
             let vx = velocity_at(cx.0, cx.1, cx.2, cx.3, t);
             let vy = velocity_at(cy.0, cy.1, cy.2, cy.3, t);
             heading_rate(th, vx, vy, offset)
         };
         let mut th = state.r[ith];
-        for j in 0..n {
-            let t = j as f64 * dt;
-            let k1 = f(t, th);
-            let k2 = f(t + 0.5 * dt, th + 0.5 * dt * k1);
-            let k3 = f(t + 0.5 * dt, th + 0.5 * dt * k2);
-            let k4 = f(t + dt, th + dt * k3);
-            th += dt / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+        // RK4 on each smooth piece, with substeps no longer than the bound allows
+        let (cuts, pieces) = segments(h, [cx, cy]);
+        for w in cuts[..=pieces].windows(2) {
+            let (t0, len) = (w[0], w[1] - w[0]);
+            let n = (len * rate / RATE_STEP).ceil().clamp(1.0, MAX_SUBSTEPS) as usize;
+            let dt = len / n as f64;
+            for j in 0..n {
+                let t = t0 + j as f64 * dt;
+                let k1 = f(t, th);
+                let k2 = f(t + 0.5 * dt, th + 0.5 * dt * k1);
+                let k3 = f(t + 0.5 * dt, th + 0.5 * dt * k2);
+                let k4 = f(t + dt, th + dt * k3);
+                th += dt / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+            }
         }
         next.r[ith] = th;
         next.v[ith] = heading_rate(th, next.v[ix], next.v[iy], offset);

@@ -356,6 +356,21 @@ fn holonomic_step<const N: usize, const D: usize>(
     next
 }
 
+/// A channel `v' = clamp(c - a v, -amax, amax)` from `v0` that starts at the acceleration
+/// limit: `(s, t1)`, the sign of its acceleration `s amax` and the time `t1 > 0` at which
+/// `|c - a v|` falls to `amax` and the linear response takes over; `None` if it starts inside
+/// the limit (or there is none). The one rule for both the exact step and the heading's
+/// integration of the differential drive (`drive.rs`).
+pub(crate) fn saturated_until(a: f64, c: f64, amax: f64, v0: f64) -> Option<(f64, f64)> {
+    let f0 = c - a * v0;
+    if !amax.is_finite() || f0.abs() <= amax {
+        return None;
+    }
+    let s = f0.signum();
+    // v(t) = v0 + s amax t reaches (c - s amax)/a at t1 (> 0 since a > 0)
+    Some((s, ((c - s * amax) / a - v0) / (s * amax)))
+}
+
 /// One channel `v' = clamp(c - a v, -amax, amax)`, `r' = v` over `h`, exactly: at `+-amax`
 /// while `|c - a v| > amax` (until the time `t1` where it falls to `amax`), then the linear
 /// response, along which `|c - a v|` decays.
@@ -367,13 +382,9 @@ fn limited_channel(a: f64, c: f64, amax: f64, r0: f64, v0: f64, h: f64) -> (f64,
         let g2 = tau * tau * p2;
         (r + g1 * v + g2 * c, x.exp() * v + g1 * c)
     };
-    let f0 = c - a * v0;
-    if f0.abs() <= amax {
+    let Some((s, t1)) = saturated_until(a, c, amax, v0) else {
         return lin(r0, v0, h);
-    }
-    let s = f0.signum();
-    // v(t) = v0 + s amax t reaches (c - s amax)/a at t1 (> 0 since a > 0)
-    let t1 = ((c - s * amax) / a - v0) / (s * amax);
+    };
     if t1 >= h {
         return (r0 + v0 * h + 0.5 * s * amax * h * h, v0 + s * amax * h);
     }
