@@ -21,8 +21,20 @@ MH_MAGIC_64 = 0xFEEDFACF
 MH_DYLIB = 6
 CPU = {"x86_64-macos": 0x01000007, "aarch64-macos": 0x0100000C}  # CPU_ARCH_ABI64 | x86 / arm
 LC_SYMTAB = 0x2
+LC_CODE_SIGNATURE = 0x1D
 N_EXT, N_TYPE, N_SECT = 0x01, 0x0E, 0x0E
 LINKER_SYMBOLS = {"_mh_dylib_header", "__dso_handle"}  # (without the leading underscore)
+
+
+def load_commands(data: bytes) -> list[int]:
+    """The load command types of a 64-bit Mach-O file, in order."""
+    ncmds = struct.unpack_from("<I", data, 16)[0]
+    off, cmds = 32, []
+    for _ in range(ncmds):
+        cmd, cmdsize = struct.unpack_from("<II", data, off)
+        cmds.append(cmd)
+        off += cmdsize
+    return cmds
 
 
 def macho_exports(data: bytes) -> tuple[int, int, set[str]]:
@@ -58,6 +70,9 @@ def test_macos_library_is_a_dylib_exporting_fmi2(target, model, tool, tmp_path):
     # own header symbol and __dso_handle in every dylib
     exported = {n[1:] for n in names if n.startswith("_")} - LINKER_SYMBOLS
     assert exported == set(FMI2_FUNCTIONS), (sorted(set(FMI2_FUNCTIONS) - exported), sorted(exported - set(FMI2_FUNCTIONS)))
+    # arm64 macOS loads no code without a signature: zig's linker signs ad hoc (LC_CODE_SIGNATURE)
+    if target == "aarch64-macos":
+        assert LC_CODE_SIGNATURE in load_commands(out.read_bytes()), f"{out}: no LC_CODE_SIGNATURE (arm64 macOS would refuse to load it)"
     nm = shutil.which("llvm-nm")
     if nm:
         text = subprocess.run([nm, "--extern-only", "--defined-only", str(out)], capture_output=True, text=True, check=True).stdout
