@@ -351,11 +351,17 @@ def main(argv=None) -> int:
           f"R, S <= {args.beta:g} I: status {status}, gamma {gamma}, {secs:.1f} s, peak {peak:.0f} MiB")
     exe = REPO / "target" / "release" / "cluster-lpv"
     if exe.exists():
-        out = subprocess.run([str(exe), "synth", "--quick", "--design", str(REPO / "designs" / f"{args.design}.toml"),
+        # the whole certified synthesis of the design (every subsystem's min-gamma bracket, the
+        # controller formed and verified on the grid and the 3x denser one), in the same run
+        t0 = time.perf_counter()
+        out = subprocess.run([str(exe), "synth", "--design", str(REPO / "designs" / f"{args.design}.toml"),
                               "--out", "/tmp/bench-synth.json"], capture_output=True, text=True)
+        synth_s = time.perf_counter() - t0
         for line in out.stdout.splitlines():
             if "gamma_opt" in line or "time" in line:
                 print("cluster-lpv:", line.strip())
+        print(f"cluster-lpv synth (whole, certified, verified): {synth_s:.1f} s; "
+              f"cvxpy/{args.solver} one min-gamma solve / cluster-lpv synth = {secs / synth_s:.1f}x")
     return 0
 
 
