@@ -7,28 +7,30 @@ mod common;
 use cluster_lpv::{fmu, models};
 
 #[test]
-fn committed_plant_description_matches_generator() {
-    let info = models::plant::info();
-    let path = concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/model-description/TwoRoverPlant.xml"
-    );
-    let committed =
-        std::fs::read_to_string(path).expect("model-description/TwoRoverPlant.xml is committed");
-    let generated = fmu::model_description_xml(info);
-    assert!(
-        committed == generated,
-        "model-description/TwoRoverPlant.xml differs from the generator; run `cargo run --release -- model-descriptions` and review the diff"
-    );
-    let path3 = concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/model-description/fmi3/TwoRoverPlant.xml"
-    );
-    let committed3 = std::fs::read_to_string(path3).expect("model-description/fmi3 is committed");
-    assert!(
-        committed3 == fmu::model_description_xml3(info),
-        "{path3} differs from the generator; run `cargo run --release -- model-descriptions` and review the diff"
-    );
+fn committed_plant_descriptions_match_generator() {
+    // the paper's plant and the formation plants (three rovers; two differential-drive rovers)
+    for info in [
+        models::plant::info(),
+        models::plant::three_info(),
+        models::plant::two_drive_info(),
+    ] {
+        let id = &info.model_identifier;
+        let root = concat!(env!("CARGO_MANIFEST_DIR"), "/model-description");
+        let path = format!("{root}/{id}.xml");
+        let committed =
+            std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{path} is committed: {e}"));
+        assert!(
+            committed == fmu::model_description_xml(info),
+            "{path} differs from the generator; run `cargo run --release -- model-descriptions` and review the diff"
+        );
+        let path3 = format!("{root}/fmi3/{id}.xml");
+        let committed3 =
+            std::fs::read_to_string(&path3).unwrap_or_else(|e| panic!("{path3} is committed: {e}"));
+        assert!(
+            committed3 == fmu::model_description_xml3(info),
+            "{path3} differs from the generator; run `cargo run --release -- model-descriptions` and review the diff"
+        );
+    }
 }
 
 /// Every preset controller artifact committed under controllers/ has its description committed.

@@ -243,7 +243,11 @@ impl ModelDescriptions {
     pub fn run(self) -> Result<(), String> {
         let out = &self.out;
         std::fs::create_dir_all(out).map_err(|e| io(out, e))?;
-        let mut infos = vec![models::plant::info().clone()];
+        let mut infos = vec![
+            models::plant::info().clone(),
+            models::plant::three_info().clone(),
+            models::plant::two_drive_info().clone(),
+        ];
         for a in preset_artifacts(&self.controllers)? {
             let spec = models::controller::ControllerSpec::from_artifact_text(&read_text(&a)?)
                 .map_err(|e| format!("{}: {e}", a.display()))?;
