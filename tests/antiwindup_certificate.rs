@@ -14,7 +14,7 @@ fn limited(name: &str) -> LpvData {
     let text = std::fs::read_to_string(artifact_path(name)).unwrap();
     match Artifact::from_json(&text).unwrap().controller {
         ControllerData::Lpv(l) => l,
-        ControllerData::Pi(_) => panic!("{name} is an LPV design"),
+        ControllerData::Pi(_) | ControllerData::Pi3(_) => panic!("{name} is an LPV design"),
     }
 }
 

@@ -36,7 +36,7 @@ fn committed_plant_description_matches_generator() {
 fn committed_controller_descriptions_match_generator() {
     let root = env!("CARGO_MANIFEST_DIR");
     let mut n = 0;
-    for name in common::PRESETS {
+    for name in common::PRESETS.iter().chain(&common::THREE_ROVER_PRESETS) {
         let a = format!("{root}/controllers/{name}.controller.json");
         let text = std::fs::read_to_string(&a).unwrap_or_else(|e| panic!("{a}: {e}"));
         let spec = models::controller::ControllerSpec::from_artifact_text(&text)
@@ -67,7 +67,7 @@ fn committed_controller_descriptions_match_generator() {
         );
         n += 1;
     }
-    assert_eq!(n, common::PRESETS.len());
+    assert_eq!(n, common::PRESETS.len() + common::THREE_ROVER_PRESETS.len());
 }
 
 #[test]
@@ -155,7 +155,11 @@ fn the_preset_list_is_the_controllers_folder() {
         })
         .collect();
     on_disk.sort();
-    let mut listed: Vec<String> = common::PRESETS.iter().map(|s| s.to_string()).collect();
+    let mut listed: Vec<String> = common::PRESETS
+        .iter()
+        .chain(&common::THREE_ROVER_PRESETS)
+        .map(|s| s.to_string())
+        .collect();
     listed.sort();
     assert_eq!(
         listed, on_disk,

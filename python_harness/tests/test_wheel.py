@@ -23,7 +23,7 @@ import pytest
 
 from repo import REPO
 
-PRESETS = ["pi", "lpv1", "lpv2", "lpv1-any-heading", "lpv2-any-heading", "lpv1-any-heading-limited", "lpv2-any-heading-limited"]
+PRESETS = ["pi", "lpv1", "lpv2", "lpv1-any-heading", "lpv2-any-heading", "lpv1-any-heading-limited", "lpv2-any-heading-limited", "pi3"]
 PAPER_CONTROLLERS = ["PI", "LPV1_any_heading"]
 
 STUDY = """

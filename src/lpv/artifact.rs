@@ -189,6 +189,16 @@ pub struct PiData {
     pub tuning: String,
 }
 
+/// The cluster-space PI of the three-rover cluster ([`crate::cluster::ThreeRoverCluster`],
+/// nine channels `xc, yc, theta_c, p, q, beta, phi1, phi2, phi3`): the same law as [`PiData`],
+/// `v_cmd = J^-1(r) v_cluster` with the three-rover Jacobian at the measured formation.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Pi3Data {
+    pub kp: [f64; 9],
+    pub ki: [f64; 9],
+    pub tuning: String,
+}
+
 // One per artifact, read once: the LPV variant's size does not matter.
 #[allow(clippy::large_enum_variant)]
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -196,6 +206,8 @@ pub struct PiData {
 pub enum ControllerData {
     Lpv(LpvData),
     Pi(PiData),
+    /// The three-rover PI (`"kind": "pi3"`).
+    Pi3(Pi3Data),
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -337,6 +349,16 @@ impl Artifact {
             ControllerData::Pi(p) => {
                 check_finite("kp", &p.kp).map_err(Invalid)?;
                 check_finite("ki", &p.ki).map_err(Invalid)?;
+            }
+            ControllerData::Pi3(p) => {
+                check_finite("kp", &p.kp).map_err(Invalid)?;
+                check_finite("ki", &p.ki).map_err(Invalid)?;
+                if let Some(k) = (0..9).find(|&k| p.kp[k] <= 0.0 || p.ki[k] < 0.0) {
+                    return Err(Invalid(format!(
+                        "kp[{k}] = {}, ki[{k}] = {}: a three-rover PI needs kp > 0 and ki >= 0 on every channel",
+                        p.kp[k], p.ki[k]
+                    )));
+                }
             }
         }
         Ok(a)

@@ -196,6 +196,7 @@ pub fn limited_law_for(artifact: &Artifact) -> Result<super::limited::LimitedLaw
         ),
         // the plant's default inner loop; the PI has no designed compensator
         ControllerData::Pi(_) => (None, 20.0),
+        ControllerData::Pi3(_) => return Err(THREE_ROVER.into()),
     };
     Ok(super::limited::LimitedLaw::new(
         law_for(artifact)?,
@@ -217,8 +218,12 @@ pub fn law_for(artifact: &Artifact) -> Result<Box<dyn ControlLaw>, String> {
             sbox: PI_BOX,
             old_q: None,
         }),
+        ControllerData::Pi3(_) => return Err(THREE_ROVER.into()),
     })
 }
+
+/// Why a three-rover artifact has no six-channel law: its law is [`super::pi3::Pi3ControlLaw`].
+const THREE_ROVER: &str = "controller kind 'pi3' is the three-rover PI (nine cluster channels): it has no two-rover law; its run-time law is lpv::pi3::Pi3ControlLaw";
 
 /// The PI's "box": any heading, `d >= PI_D_MIN`.
 pub const PI_BOX: SchedulingBox = SchedulingBox {

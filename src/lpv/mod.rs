@@ -25,6 +25,7 @@ pub mod grid;
 pub mod law;
 pub mod limited;
 pub mod pi;
+pub mod pi3;
 pub mod rotating;
 pub mod sampled;
 pub mod saturation;

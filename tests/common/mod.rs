@@ -84,6 +84,10 @@ pub const PRESETS: [&str; 7] = [
     "lpv2-any-heading-limited",
 ];
 
+/// The three-rover presets (their FMUs command `ThreeRoverPlant`, not the paper's plant: not in
+/// [`PRESETS`], whose loops run with `TwoRoverPlant`).
+pub const THREE_ROVER_PRESETS: [&str; 1] = ["pi3"];
+
 /// The any-heading presets with a designed anti-windup compensator.
 pub const LIMITED: [&str; 2] = ["lpv1-any-heading-limited", "lpv2-any-heading-limited"];
 

@@ -25,6 +25,9 @@ pub fn controller_sources(spec: &ControllerSpec) -> Result<Vec<(String, String)>
     let id = &spec.info.model_identifier;
     let pi = match &spec.artifact.controller {
         ControllerData::Pi(p) => p,
+        ControllerData::Pi3(_) => {
+            return Err(format!("controller {id}: the three-rover PI has no C numerics (csrc/ holds the two-rover PI's only), so no C sources or C-built binaries can be exported for it; export it without --c-sources/--c-platform"))
+        }
         ControllerData::Lpv(_) => {
             return Err(format!(
                 "controller {id}: its LPV law has no C numerics yet (csrc/ holds the PI's only, controller_pi.c), so no C sources or C-built binaries can be exported for it; export it without --c-sources/--c-platform"

@@ -85,7 +85,7 @@ impl LpvReport {
     pub fn summary(&self) -> &VerificationSummary {
         match &self.artifact.controller {
             ControllerData::Lpv(l) => l.verification.as_ref().expect("the pipeline verifies"),
-            ControllerData::Pi(_) => unreachable!("an LPV report"),
+            ControllerData::Pi(_) | ControllerData::Pi3(_) => unreachable!("an LPV report"),
         }
     }
 

@@ -5,7 +5,7 @@
 //! kinds of an artifact apart. The variable table ([`super::variables`]) and the page
 //! ([`super::page`]) are built from a [`ControllerKind`] and name no kind.
 
-use super::kinds::{AnyHeadingLpv, Pi, WindowLpv};
+use super::kinds::{AnyHeadingLpv, Pi, Pi3, WindowLpv};
 use crate::lpv::artifact::{Artifact, ControllerData, SchedulingBox};
 use crate::lpv::augmented::Frame;
 
@@ -51,6 +51,7 @@ pub(crate) fn kind_of(a: &Artifact) -> Box<dyn ControllerKind + '_> {
         }
         ControllerData::Lpv(l) => Box::new(WindowLpv { a, l }),
         ControllerData::Pi(p) => Box::new(Pi { a, p }),
+        ControllerData::Pi3(p) => Box::new(Pi3 { a, p }),
     }
 }
 

@@ -18,10 +18,14 @@
 //! the inputs it reads, what its outputs depend on, the words of its variables and its page.
 //! The variable table, the value references and the page are built from that and name no
 //! kind; `docs/conventions.md` lists the files a new kind touches.
+//!
+//! The three-rover PI (`"kind": "pi3"`, nine cluster channels) has its own variable table and
+//! model (`three.rs`, [`Pi3Model`]): the table above and [`ControllerModel`]'s law, limits and
+//! anti-windup are six-channel. [`ControllerSpec::instantiate`] picks the model.
 
 use crate::fmi::model::{DefaultExperiment, Values, VariableTable};
 use crate::fmi::{Logger, Model, ModelFactory, ModelInfo, Status};
-use crate::lpv::artifact::{Artifact, SchedulingBox};
+use crate::lpv::artifact::{Artifact, ControllerData, SchedulingBox};
 use crate::lpv::law::{self, ControlLaw, Inputs, LawCounts, Measurement};
 pub use crate::lpv::law::{schedule, schedule_rate, Schedule, DEFAULT_BOX_TOLERANCE, PI_D_MIN};
 use crate::lpv::limited::LimitedLaw;
@@ -33,9 +37,11 @@ mod kind;
 mod kinds;
 mod model;
 mod page;
+mod three;
 mod variables;
 pub use model::{ControllerModel, Counts};
 use page::documentation;
+pub use three::Pi3Model;
 use variables::Vrs;
 
 /// The artifact's file name under `resources/`.
@@ -73,7 +79,15 @@ pub struct ControllerSpec {
     /// A rotating-frame design: scheduled on `(d, omega)`, any heading; it reads the plant's
     /// robot velocities `v.*`.
     pub rotating: bool,
-    vrs: Vrs,
+    layout: Layout,
+}
+
+/// The value references of the spec's variable table: the two-rover table of every
+/// six-channel kind, or the three-rover PI's.
+#[derive(Debug)]
+enum Layout {
+    Two(Arc<Vrs>),
+    Three(Arc<three::Vrs3>),
 }
 
 impl ControllerSpec {
@@ -82,7 +96,13 @@ impl ControllerSpec {
     pub fn from_artifact_text(text: &str) -> Result<Self, String> {
         let artifact = Artifact::from_json(text)?;
         let kind = kind::kind_of(&artifact);
-        let (table, vrs) = variables::table(kind.as_ref())?;
+        let (table, layout) = if matches!(artifact.controller, ControllerData::Pi3(_)) {
+            let (t, v) = three::table(kind.as_ref())?;
+            (t, Layout::Three(Arc::new(v)))
+        } else {
+            let (t, v) = variables::table(kind.as_ref())?;
+            (t, Layout::Two(Arc::new(v)))
+        };
         let id = model_identifier(&artifact.name);
         let info = ModelInfo {
             model_identifier: id.clone(),
@@ -106,7 +126,23 @@ impl ControllerSpec {
             info,
             scheduling_box,
             rotating,
-            vrs,
+            layout,
+        })
+    }
+
+    /// The number of robots the controller commands (2, or 3 for the three-rover PI).
+    pub fn robots(&self) -> usize {
+        match self.layout {
+            Layout::Two(_) => 2,
+            Layout::Three(_) => 3,
+        }
+    }
+
+    /// The FMU model of this spec: [`ControllerModel`] (two rovers) or [`Pi3Model`].
+    pub fn instantiate(self: &Arc<Self>) -> Result<Box<dyn Model>, String> {
+        Ok(match &self.layout {
+            Layout::Two(_) => Box::new(ControllerModel::new(self.clone())?),
+            Layout::Three(v) => Box::new(Pi3Model::new(self.clone(), v.clone())?),
         })
     }
 
@@ -138,7 +174,7 @@ impl ModelFactory for ControllerFactory {
             let spec = ControllerSpec::from_artifact_text(&text?)
                 .map_err(|e| format!("{}: {e}", path.display()))?;
             super::check_guid(&spec.info.guid(), guid, "controller artifact", &path)?;
-            Ok(Box::new(ControllerModel::new(Arc::new(spec))?) as Box<dyn Model>)
+            Arc::new(spec).instantiate()
         })())
     }
 

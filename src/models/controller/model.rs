@@ -8,6 +8,8 @@ use crate::lpv::saturation::{Allocation, Limits};
 /// `out_of_design`) around one run-time [`ControlLaw`], built once per instance.
 pub struct ControllerModel {
     spec: Arc<ControllerSpec>,
+    /// The spec's two-rover value references.
+    vrs: Arc<Vrs>,
     values: Values,
     /// The artifact's law with the rovers' limits ([`LimitedLaw`]; none until initialised).
     law: LimitedLaw,
@@ -27,6 +29,7 @@ impl Clone for ControllerModel {
     fn clone(&self) -> Self {
         ControllerModel {
             spec: self.spec.clone(),
+            vrs: self.vrs.clone(),
             values: self.values.clone(),
             law: self.law.clone(),
             inputs: self.inputs,
@@ -48,7 +51,14 @@ pub struct Counts {
 impl ControllerModel {
     pub fn new(spec: Arc<ControllerSpec>) -> Result<Self, String> {
         let law = law::limited_law_for(&spec.artifact)?;
+        let Layout::Two(vrs) = &spec.layout else {
+            return Err(format!(
+                "controller {}: a three-rover artifact has no two-rover model (Pi3Model)",
+                spec.info.model_identifier
+            ));
+        };
         Ok(ControllerModel {
+            vrs: vrs.clone(),
             values: spec.info.variables.start_values(),
             spec,
             law,
@@ -73,7 +83,7 @@ impl ControllerModel {
     /// Reads and checks the inputs into `self.inputs` (the robot velocities only for a
     /// rotating-frame law; zeros otherwise).
     fn read_inputs(&mut self) -> Result<(), String> {
-        let (v, x, inp) = (&self.spec.vrs, &self.values.real, &mut self.inputs);
+        let (v, x, inp) = (&self.vrs, &self.values.real, &mut self.inputs);
         for (k, (n, ..)) in CLUSTER.iter().enumerate() {
             inp.r[k] = x[v.c_ref[k]];
             inp.c[k] = x[v.c[k]];
@@ -102,7 +112,7 @@ impl ControllerModel {
     /// `rho` moved).
     fn measure(&mut self) -> Result<Measurement, String> {
         self.read_inputs()?;
-        let tol = self.values.real[self.spec.vrs.box_tolerance];
+        let tol = self.values.real[self.vrs.box_tolerance];
         self.measurements += 1;
         self.law.measure(&self.inputs, tol)
     }
@@ -115,7 +125,7 @@ impl ControllerModel {
         if !(v_cmd.iter().all(|x| x.is_finite()) && vcl.iter().all(|x| x.is_finite())) {
             return Err("the controller output is not finite".into());
         }
-        let vrs = &self.spec.vrs;
+        let vrs = &self.vrs;
         let x = &mut self.values.real;
         for k in 0..6 {
             x[vrs.v_cmd[k]] = v_cmd[k];
@@ -140,12 +150,12 @@ impl ControllerModel {
     }
 
     fn strict(&self) -> bool {
-        self.values.boolean[self.spec.vrs.strict]
+        self.values.boolean[self.vrs.strict]
     }
 
     /// What a step returns when the measurement leaves the box (`out_of_design_status`).
     fn out_of_design_status(&self) -> Status {
-        match self.values.integer[self.spec.vrs.out_of_design_status] {
+        match self.values.integer[self.vrs.out_of_design_status] {
             1 => Status::Warning,
             2 => Status::Discard,
             _ => Status::Ok,
@@ -177,7 +187,7 @@ impl Model for ControllerModel {
     }
 
     fn initialize(&mut self, _start_time: f64, log: &Logger) -> Result<(), String> {
-        let vrs = &self.spec.vrs;
+        let vrs = &self.vrs;
         let x0: Vec<f64> = vrs.x0.iter().map(|&k| self.values.real[k]).collect();
         if let Some(k) = vrs.tolerance {
             let tol = self.values.real[k];

@@ -409,7 +409,10 @@ mod tests {
         for p in presets {
             let spec =
                 ControllerSpec::from_artifact_text(&std::fs::read_to_string(&p).unwrap()).unwrap();
-            let (t, v) = (&spec.info.variables, &spec.vrs);
+            let super::super::Layout::Two(v) = &spec.layout else {
+                continue; // the three-rover PI: its own table (three.rs)
+            };
+            let (t, v) = (&spec.info.variables, v.as_ref());
             let name = |ty: VarType, vr: usize| t.get(ty, vr as u32).unwrap().name.clone();
             let real = |vr: super::RealVr| name(VarType::Real, vr.0);
             assert_eq!(name(VarType::Boolean, v.strict.0), "strict_scheduling");
