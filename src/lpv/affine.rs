@@ -36,19 +36,21 @@ use nalgebra::DMatrix;
 
 /// The blocks of one subsystem's controller around its reference values.
 #[derive(Debug, Clone, PartialEq)]
+// The fields are read by the C exporter (src/fmu/csource/controller.rs), which writes them
+// into the C sources as tables.
 pub struct AffineK {
-    v0: PlantValues,
-    ak0: DMatrix<f64>,
-    ck0: DMatrix<f64>,
-    bk: DMatrix<f64>,
+    pub(crate) v0: PlantValues,
+    pub(crate) ak0: DMatrix<f64>,
+    pub(crate) ck0: DMatrix<f64>,
+    pub(crate) bk: DMatrix<f64>,
     /// Values whose patterns reach `B`, `C2` or a `D` matrix: outside these blocks.
-    fixed: Vec<usize>,
+    pub(crate) fixed: Vec<usize>,
     /// `(k, P_k)` for the values in `A`.
-    a_terms: Vec<(usize, DMatrix<f64>)>,
+    pub(crate) a_terms: Vec<(usize, DMatrix<f64>)>,
     /// `(l, L_l, G_l)` for the values in `C1`.
-    c_terms: Vec<(usize, DMatrix<f64>, DMatrix<f64>)>,
+    pub(crate) c_terms: Vec<(usize, DMatrix<f64>, DMatrix<f64>)>,
     /// `(l, l', Q_ll')`, `l <= l'`.
-    q_terms: Vec<(usize, usize, DMatrix<f64>)>,
+    pub(crate) q_terms: Vec<(usize, usize, DMatrix<f64>)>,
 }
 
 /// `y += alpha x` on contiguous storage.

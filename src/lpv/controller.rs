@@ -95,6 +95,12 @@ impl LpvController {
         self.parts.iter().map(|(s, _)| *s)
     }
 
+    /// Each part's precomputed blocks, in controller-state order (for the C exporter).
+    #[cfg(feature = "host")]
+    pub(crate) fn affine_blocks(&self) -> &[std::sync::Arc<AffineK>] {
+        &self.affine
+    }
+
     /// The robot-velocity transform `T_v` (see [`robot_transform`]): `v_cmd = T_v' u~`.
     pub fn robot_transform(&self) -> &nalgebra::Matrix6<f64> {
         &self.t_v

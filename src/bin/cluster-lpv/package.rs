@@ -144,7 +144,7 @@ fn export(
             .map_err(|e| format!("{}: {e}", artifact.display()))?;
         if !fmu::csource::controller::has_c_numerics(&spec) {
             eprintln!(
-                "note: {} has no C numerics (the LPV laws): packaged without C sources",
+                "note: {} has no C numerics (a designed anti-windup compensator): packaged without C sources",
                 spec.info.model_identifier
             );
             c = NO_C;

@@ -36,7 +36,13 @@ pub const MODEL_FILES: [(&str, &str, &str); 1] = [(
 )];
 
 /// Every hand-written file, for a listing.
-pub const HAND_WRITTEN: [&str; 4] = ["clpv.h", "clpv_fmi2.c", "plant.c", "controller_pi.c"];
+pub const HAND_WRITTEN: [&str; 5] = [
+    "clpv.h",
+    "clpv_fmi2.c",
+    "plant.c",
+    "controller_pi.c",
+    "controller_lpv.c",
+];
 
 /// The C identifier part of a variable name: every character outside `[A-Za-z0-9_]` becomes
 /// `_` (`c0.xc` gives `c0_xc`).

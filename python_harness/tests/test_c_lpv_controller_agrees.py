@@ -1,0 +1,73 @@
+"""Issue 24: the any-heading LPV controller (ClusterLpv_LPV2_any_heading) compiled from its C99
+sources (x86-64 Linux, zig) agrees with the Rust controller FMU in the closed loop with the Rust
+plant on the paper scenario and on the turning scenario, every traced output (the plant's and the
+controller's) at every point.
+
+Both loops run through the harness's fmpy master (cluster_lpv_harness.run); the only difference is
+the controller FMU's binaries/linux64 library. Asserted: the largest difference of each output is
+at most TARGET times the largest magnitude that output reaches in the Rust run. Reported (pytest
+-s): that figure, the pointwise relative difference and how many outputs are bit-identical."""
+
+from __future__ import annotations
+
+import json
+import zipfile
+
+import numpy as np
+import pytest
+
+from c_controller import c_build, relative_difference, with_binary
+from repo import REPO
+
+TARGET = 1e-11  # measured: see the docstring
+NAME = "LPV2_any_heading"
+ARTIFACT = REPO / "controllers" / "lpv2-any-heading.controller.json"
+
+
+@pytest.fixture(scope="module")
+def c_fmu(tmp_path_factory, tool, controller_fmus):
+    tmp = tmp_path_factory.mktemp("c_lpv_controller")
+    lib = c_build(tool, "x86_64-linux", tmp / f"ClusterLpv_{NAME}.so", ARTIFACT)
+    fmu = with_binary(controller_fmus[NAME], lib, tmp / f"ClusterLpv_{NAME}.fmu")
+    with zipfile.ZipFile(fmu) as z, zipfile.ZipFile(controller_fmus[NAME]) as r:
+        so = f"binaries/linux64/ClusterLpv_{NAME}.so"
+        # the loop runs the C build, not the Rust runtime
+        assert z.read(so) == lib.read_bytes() != r.read(so)
+    return fmu
+
+
+@pytest.mark.parametrize("scenario", ["paper", "turning"])
+def test_c_lpv_agrees_with_rust_in_closed_loop(scenario, c_fmu, controller_fmus, plant):
+    from cluster_lpv_harness import load_scenario, run
+
+    sc = load_scenario(REPO / "scenarios" / f"{scenario}.toml")
+    rust = run([controller_fmus[NAME], plant], sc).trace
+    c = run([c_fmu, plant], sc).trace
+    names = [n for n in rust.dtype.names if n != "time"]
+    assert names == [n for n in c.dtype.names if n != "time"]
+    a = np.column_stack([rust[n] for n in names])
+    b = np.column_stack([c[n] for n in names])
+    assert np.isfinite(a).all() and a.shape == b.shape
+    scale = np.abs(a).max(axis=0)
+    diff = np.abs(a - b).max(axis=0)
+    of_max = np.where(scale > 0, diff / np.where(scale > 0, scale, 1.0), diff)
+    pointwise = relative_difference(a, b)
+    worst = int(np.argmax(of_max))
+    report = {
+        "scenario": scenario,
+        "points": len(a),
+        "outputs": len(names),
+        "max_difference_of_output_max": float(of_max.max()),
+        "worst_output": names[worst],
+        "max_pointwise_relative_difference": float(pointwise.max()),
+        "worst_pointwise_output": names[int(np.argmax(pointwise))],
+        "max_absolute_difference": float(diff.max()),
+        "bit_identical_outputs": int((diff == 0).sum()),
+    }
+    print(json.dumps(report))
+    # the run exercises what it claims: the formation turns, so omega is scheduled
+    omega = a[:, [i for i, n in enumerate(names) if n.endswith("rho_omega")][0]]
+    assert np.abs(omega).max() > 0.1
+    assert of_max.max() <= TARGET, (
+        f"{scenario}: {names[worst]} differs by {of_max[worst]:.3e} of its largest magnitude between the C and the Rust LPV controller"
+    )
