@@ -6,7 +6,16 @@ controller's) at every point.
 Both loops run through the harness's fmpy master (cluster_lpv_harness.run); the only difference is
 the controller FMU's binaries/linux64 library. Asserted: the largest difference of each output is
 at most TARGET times the largest magnitude that output reaches in the Rust run. Reported (pytest
--s): that figure, the pointwise relative difference and how many outputs are bit-identical."""
+-s): that figure, the pointwise relative difference and how many outputs are bit-identical.
+
+Measured (first run): paper 8.0e-14 (e.phi1), turning 2.5e-12 (e.phi2, whose largest magnitude is
+0.018 rad), 4.7e-13 absolute at most; the loops are bit-identical until t = 1.001 s, the first step
+with a non-zero error. TARGET is 1e-11, not 1e-12: fed the same inputs, the C controller equals
+the Rust ControllerModel bit for bit when that is built as the library of `cargo test`, but the
+shipped FMU binary (the cdylib of scripts/build-runtime.sh) differs from both by about 1e-14
+relative in the controller state after the first non-zero step (the cause, a difference between
+two builds of the same Rust code, is not found yet); the closed loop feeds that rounding back
+through the plant, and outputs of small magnitude magnify it relative to their scale."""
 
 from __future__ import annotations
 
@@ -19,7 +28,7 @@ import pytest
 from c_controller import c_build, relative_difference, with_binary
 from repo import REPO
 
-TARGET = 1e-11  # measured: see the docstring
+TARGET = 1e-11  # measured 2.5e-12: see the docstring
 NAME = "LPV2_any_heading"
 ARTIFACT = REPO / "controllers" / "lpv2-any-heading.controller.json"
 
