@@ -3,8 +3,8 @@
 //! and the second scheduling value of the Rust law, the kinematic limit, which cluster
 //! channels are angles, every variable's value reference and start value; the sources are the
 //! runtime, `controller_pi.c` and the generated tables; and an LPV artifact whose law has no C
-//! numerics (a paper-window design, a designed anti-windup compensator) is refused, naming the
-//! controller and the reason.
+//! numerics (a designed anti-windup compensator) is refused, naming the controller and the
+//! reason.
 
 use cluster_lpv::cluster::{CLUSTER_IS_ANGLE, D_MIN};
 use cluster_lpv::fmu::csource::controller::controller_sources;
@@ -101,7 +101,7 @@ fn pi_sources_carry_the_rust_numbers() {
 
 #[test]
 fn lpv_artifacts_are_refused_by_name() {
-    for name in ["lpv1", "lpv2", "lpv1-any-heading-limited"] {
+    for name in ["lpv1-any-heading-limited", "lpv2-any-heading-limited"] {
         let s = spec(name);
         let e = controller_sources(&s).unwrap_err();
         assert!(

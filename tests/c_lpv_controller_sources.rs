@@ -1,4 +1,4 @@
-//! Issue 24: the C sources of the any-heading LPV controllers' FMUs: the runtime,
+//! Issue 24: the C sources of the LPV controllers' FMUs (any-heading and paper-window): the runtime,
 //! `controller_lpv.c` and the generated tables, which carry the Rust side's numbers (the
 //! scheduling box, the frame, the reference values of each subsystem's blocks bit for bit, the
 //! robot transform, the weights), and which compile with `-std=c99 -Wall -Wextra -pedantic
@@ -49,7 +49,7 @@ fn define(h: &str, name: &str) -> String {
 #[test]
 fn any_heading_sources_carry_the_rust_numbers_and_compile() {
     let cc = std::env::var("CC").unwrap_or_else(|_| "cc".into());
-    for name in ["lpv1-any-heading", "lpv2-any-heading"] {
+    for name in ["lpv1-any-heading", "lpv2-any-heading", "lpv1", "lpv2"] {
         let s = spec(name);
         assert!(has_c_numerics(&s), "{name}");
         let files = controller_sources(&s).unwrap();
@@ -61,8 +61,12 @@ fn any_heading_sources_carry_the_rust_numbers_and_compile() {
         let ControllerData::Lpv(l) = &s.artifact.controller else {
             panic!("{name} is an LPV artifact")
         };
-        assert_eq!(l.model.frame, Frame::Rotating);
-        assert_eq!(define(h, "CLPV_LPV_ROTATING"), "1");
+        let rotating = l.model.frame == Frame::Rotating;
+        assert_eq!(rotating, name.contains("any-heading"));
+        assert_eq!(
+            define(h, "CLPV_LPV_ROTATING"),
+            if rotating { "1" } else { "0" }
+        );
         let law = limited_law_for(&s.artifact).unwrap();
         let b = law.scheduling_box();
         for (key, x) in [
@@ -73,8 +77,9 @@ fn any_heading_sources_carry_the_rust_numbers_and_compile() {
         ] {
             assert_eq!(define(h, key).parse::<f64>().unwrap(), x, "{name} {key}");
         }
-        assert_eq!(define(h, "CLPV_SECOND_NAME"), "\"omega\"");
-        // the reference values the blocks are built around: the plant at (d, omega) = (1, 0)
+        let second = if rotating { "\"omega\"" } else { "\"theta_c\"" };
+        assert_eq!(define(h, "CLPV_SECOND_NAME"), second);
+        // the reference values the blocks are built around: the plant at rho = (1, 0)
         let jt = l.model.scheduled_jacobian(1.0, 0.0).unwrap();
         for (k, sub) in Subsystem::ALL.iter().enumerate() {
             let v0 = l.model.subsystem_values(*sub, &jt, 1.0, 0.0);

@@ -2,8 +2,9 @@
 one ClusterLpv_PI.fmu with the C99 sources (sources/, listed in <SourceFiles>), the Rust runtime in
 binaries/linux64 and the C builds for Windows x86-64, aarch64 Linux and x86-64 and arm64 macOS,
 and fmpy's validate_fmu finds nothing wrong with it; without the options the FMU is byte for byte
-the one `export` wrote before; an LPV artifact is refused with --c-sources (its law has no C
-numerics yet), naming the reason."""
+the one `export` wrote before; an LPV artifact with a designed anti-windup compensator (a
+*_limited preset) is refused with --c-sources (its compensator has no C numerics yet), naming the
+reason."""
 
 from __future__ import annotations
 
@@ -76,8 +77,8 @@ def test_default_export_is_unchanged(tool, tmp_path, controller_fmus):
     assert fmu.read_bytes() == controller_fmus["PI"].read_bytes()
 
 
-def test_an_lpv_artifact_is_refused_with_c_sources(tool, tmp_path):
-    r = export(tool, tmp_path / "lpv", "lpv1.controller.json", "--c-sources")
+def test_a_limited_lpv_artifact_is_refused_with_c_sources(tool, tmp_path):
+    r = export(tool, tmp_path / "lpv", "lpv1-any-heading-limited.controller.json", "--c-sources")
     assert r.returncode != 0
-    assert "ClusterLpv_LPV1" in r.stderr and "no C numerics" in r.stderr, r.stderr
-    assert not (tmp_path / "lpv" / "ClusterLpv_LPV1.fmu").exists()
+    assert "ClusterLpv_LPV1_any_heading_limited" in r.stderr and "no C numerics" in r.stderr, r.stderr
+    assert not (tmp_path / "lpv" / "ClusterLpv_LPV1_any_heading_limited.fmu").exists()

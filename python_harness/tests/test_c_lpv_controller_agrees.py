@@ -1,7 +1,8 @@
 """Issue 24: the any-heading LPV controller (ClusterLpv_LPV2_any_heading) compiled from its C99
 sources (x86-64 Linux, zig) agrees with the Rust controller FMU in the closed loop with the Rust
 plant on the paper scenario and on the turning scenario, every traced output (the plant's and the
-controller's) at every point.
+controller's) at every point; so does the paper-window ClusterLpv_LPV2 on the paper scenario
+(measured: 3.7e-14 of the output's largest magnitude, e.phi2).
 
 Both loops run through the harness's fmpy master (cluster_lpv_harness.run); the only difference is
 the controller FMU's binaries/linux64 library. Asserted: the largest difference of each output is
@@ -29,26 +30,31 @@ from c_controller import c_build, relative_difference, with_binary
 from repo import REPO
 
 TARGET = 1e-11  # measured 2.5e-12: see the docstring
-NAME = "LPV2_any_heading"
-ARTIFACT = REPO / "controllers" / "lpv2-any-heading.controller.json"
 
 
 @pytest.fixture(scope="module")
-def c_fmu(tmp_path_factory, tool, controller_fmus):
+def c_fmus(tmp_path_factory, tool, controller_fmus):
     tmp = tmp_path_factory.mktemp("c_lpv_controller")
-    lib = c_build(tool, "x86_64-linux", tmp / f"ClusterLpv_{NAME}.so", ARTIFACT)
-    fmu = with_binary(controller_fmus[NAME], lib, tmp / f"ClusterLpv_{NAME}.fmu")
-    with zipfile.ZipFile(fmu) as z, zipfile.ZipFile(controller_fmus[NAME]) as r:
-        so = f"binaries/linux64/ClusterLpv_{NAME}.so"
-        # the loop runs the C build, not the Rust runtime
-        assert z.read(so) == lib.read_bytes() != r.read(so)
-    return fmu
+    out = {}
+    for name in ("LPV2_any_heading", "LPV2"):
+        artifact = REPO / "controllers" / f"{name.lower().replace('_', '-')}.controller.json"
+        lib = c_build(tool, "x86_64-linux", tmp / f"ClusterLpv_{name}.so", artifact)
+        fmu = with_binary(controller_fmus[name], lib, tmp / f"ClusterLpv_{name}.fmu")
+        with zipfile.ZipFile(fmu) as z, zipfile.ZipFile(controller_fmus[name]) as r:
+            so = f"binaries/linux64/ClusterLpv_{name}.so"
+            # the loop runs the C build, not the Rust runtime
+            assert z.read(so) == lib.read_bytes() != r.read(so)
+        out[name] = fmu
+    return out
 
 
-@pytest.mark.parametrize("scenario", ["paper", "turning"])
-def test_c_lpv_agrees_with_rust_in_closed_loop(scenario, c_fmu, controller_fmus, plant):
+# the paper-window LPV2 on the paper scenario only: the turning scenario leaves its heading
+# window, and that loop (Rust as C) is not stable
+@pytest.mark.parametrize("name,scenario", [("LPV2_any_heading", "paper"), ("LPV2_any_heading", "turning"), ("LPV2", "paper")])
+def test_c_lpv_agrees_with_rust_in_closed_loop(name, scenario, c_fmus, controller_fmus, plant):
     from cluster_lpv_harness import load_scenario, run
 
+    NAME, c_fmu = name, c_fmus[name]
     sc = load_scenario(REPO / "scenarios" / f"{scenario}.toml")
     rust = run([controller_fmus[NAME], plant], sc).trace
     c = run([c_fmu, plant], sc).trace
@@ -63,6 +69,7 @@ def test_c_lpv_agrees_with_rust_in_closed_loop(scenario, c_fmu, controller_fmus,
     pointwise = relative_difference(a, b)
     worst = int(np.argmax(of_max))
     report = {
+        "controller": name,
         "scenario": scenario,
         "points": len(a),
         "outputs": len(names),
@@ -74,9 +81,9 @@ def test_c_lpv_agrees_with_rust_in_closed_loop(scenario, c_fmu, controller_fmus,
         "bit_identical_outputs": int((diff == 0).sum()),
     }
     print(json.dumps(report))
-    # the run exercises what it claims: the formation turns, so omega is scheduled
-    omega = a[:, [i for i, n in enumerate(names) if n.endswith("rho_omega")][0]]
-    assert np.abs(omega).max() > 0.1
+    # the run exercises what it claims: the formation turns, so the second value is scheduled
+    second = a[:, [i for i, n in enumerate(names) if n.endswith(("rho_omega", "rho_theta_c"))][0]]
+    assert np.abs(second).max() > 0.1
     assert of_max.max() <= TARGET, (
         f"{scenario}: {names[worst]} differs by {of_max[worst]:.3e} of its largest magnitude between the C and the Rust LPV controller"
     )

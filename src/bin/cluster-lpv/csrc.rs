@@ -1,5 +1,6 @@
 //! `cluster-lpv c-sources` and `cluster-lpv c-build`: the C99 sources of the plant or of a
-//! controller artifact (the PI so far), written out or compiled with zig.
+//! controller artifact (the PI and the LPV laws without a designed anti-windup compensator),
+//! written out or compiled with zig.
 
 use crate::common::{io, read_text};
 use clap::Args;
@@ -12,8 +13,8 @@ pub struct CSources {
     /// Output folder.
     #[arg(long)]
     out: PathBuf,
-    /// A controller artifact whose FMU's sources to write instead of the plant's (the PI
-    /// only: the LPV laws have no C numerics yet).
+    /// A controller artifact whose FMU's sources to write instead of the plant's (not one with
+    /// a designed anti-windup compensator: it has no C numerics yet).
     #[arg(long)]
     controller: Option<PathBuf>,
 }
@@ -68,7 +69,7 @@ pub struct CBuild {
     /// The library to write.
     #[arg(long)]
     out: PathBuf,
-    /// A controller artifact whose sources to compile instead of the plant's (the PI only).
+    /// A controller artifact whose sources to compile instead of the plant's.
     #[arg(long)]
     controller: Option<PathBuf>,
 }

@@ -2,11 +2,12 @@
 //! the artifact's numbers and the Rust law's constants generated into `clpv_model.h` and
 //! `clpv_model.c` next to the variable table (`generated_sources_with`).
 //!
-//! The cluster-space PI (`csrc/controller_pi.c`) and the any-heading LPV controllers
+//! The cluster-space PI (`csrc/controller_pi.c`) and the LPV controllers
 //! (`csrc/controller_lpv.c`, with the blocks of `K(rho)` of [`crate::lpv::affine`] generated
 //! as tables) have C numerics; an artifact with a designed anti-windup compensator (the
-//! `*_limited` presets) or a paper-window design is refused with the reason, so that no FMU
-//! carries sources that compute something else than its Rust runtime.
+//! `*_limited` presets) is refused with the reason, so that no FMU carries sources that compute
+//! something else than its Rust runtime. The paper-window LPV controllers share
+//! `controller_lpv.c` (world frame: scheduled on the measured heading).
 
 use super::{c_double, c_literal, generated_sources_with, RUNTIME_FILES};
 use crate::cluster::{CLUSTER_IS_ANGLE, D_MIN};
@@ -22,10 +23,10 @@ pub const PI_FILE: (&str, &str) = (
     include_str!("../../../csrc/controller_pi.c"),
 );
 
-/// Whether the world-frame (paper-window) LPV designs are exported with C sources:
-/// `csrc/controller_lpv.c` has their measurement, but the agreement with the Rust runtime is
-/// shown for the rotating frame only so far.
-const WORLD_FRAME_IN_C: bool = false;
+/// Whether the world-frame (paper-window) LPV designs are exported with C sources
+/// (`csrc/controller_lpv.c` with `CLPV_LPV_ROTATING 0`; their agreement with the Rust runtime is
+/// shown on the paper scenario, `python_harness/tests/test_c_lpv_controller_agrees.py`).
+const WORLD_FRAME_IN_C: bool = true;
 
 /// The hand-written numerics of the LPV controllers.
 pub const LPV_FILE: (&str, &str) = (
