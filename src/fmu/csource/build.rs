@@ -110,8 +110,10 @@ pub fn zig_command() -> Vec<String> {
             return v;
         }
     }
+    // absolute: zig runs in the build folder, where a relative path would not resolve
     let venv = Path::new(".venv/bin/python");
-    if venv.is_file() {
+    // (not canonicalised: the venv's python is a symlink to the system's, which has no ziglang)
+    if let (true, Ok(venv)) = (venv.is_file(), std::path::absolute(venv)) {
         return vec![venv.display().to_string(), "-m".into(), "ziglang".into()];
     }
     vec!["zig".into()]
