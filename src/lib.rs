@@ -27,8 +27,10 @@ pub mod lpv;
 pub mod models;
 pub mod plant;
 pub mod signals;
+/// The closed loop's SSP export, at its former path: it lives in [`cosim::ssp::export`], the
+/// one home of SSP writing.
 #[cfg(feature = "host")]
-pub mod ssp_export;
+pub use cosim::ssp::export as ssp_export;
 pub mod text;
 
 /// The export point: every model the FMU runtime offers. The FMI layer ([`fmi`]) reads this

@@ -133,7 +133,7 @@ impl Paper {
             for c in &self.controllers {
                 let artifact = find_artifact(c)?;
                 let out = dir.join(format!("{name}_{}.ssp", c.to_lowercase()));
-                cluster_lpv::ssp_export::export_loop(
+                cluster_lpv::cosim::ssp::export_loop(
                     &read_text(&artifact)?,
                     &text,
                     &runtime,

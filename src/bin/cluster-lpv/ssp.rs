@@ -32,7 +32,7 @@ impl Ssp {
         } else {
             SspVersion::V1
         };
-        let p = cluster_lpv::ssp_export::export_loop_as(
+        let p = cluster_lpv::cosim::ssp::export_loop_as(
             &read_text(&self.controller)?,
             &text,
             &runtime,

@@ -9,6 +9,11 @@
 //! as SSP allows. SSP 2.0 keeps SSP 1.0's namespaces (`http://ssp-standard.org/SSP1/...`): the
 //! `version` attribute tells them apart.
 //!
+//! All SSP writing lives here: [`write()`] packs any FMUs and connections it is given (it knows
+//! model descriptions, nothing of our models), and [`export`] assembles our closed loop (the
+//! controller, plant and reference FMUs of [`crate::models`], connected by the plan of
+//! [`crate::cosim::plan`]) and hands it to [`write()`]. The numerics below know nothing of either.
+//!
 //! SSP has no communication step (`ssd:DefaultExperiment` holds start and stop only). We write
 //! it in the annotation libcosim (DNV's Open Simulation Platform engine) reads on
 //! `ssd:DefaultExperiment`:
@@ -24,10 +29,12 @@
 //! and read it from there, from OMSimulator's `oms:FixedStepMaster stepSize` on the system, or
 //! from the FMUs' own `DefaultExperiment stepSize` when they all give the same one.
 
+pub mod export;
 pub mod read;
 pub mod write;
 pub mod xml;
 
+pub use export::{export_loop, export_loop_as};
 pub use read::{read, SspSystem};
 pub use write::{write, SspComponent, SspPackage, SspVersion};
 

@@ -1,5 +1,5 @@
 //! The closed loop as one standard artifact: a controller artifact, the plant and a scenario
-//! become an SSP package ([`crate::cosim::ssp`]) holding the controller FMU, the plant FMU and
+//! become an SSP package (written by [`super::write()`]) holding the controller FMU, the plant FMU and
 //! the scenario's reference FMU ([`crate::models::reference`]), connected as our master
 //! connects them (outputs to inputs of the same name: the reference's `c_ref.*`, the plant's
 //! `c.*` and `v.*` to the controller, its `v_cmd.*` to the plant; the scenario's explicit
@@ -11,9 +11,9 @@
 //! SSP 1.0 knows no FMI 3.0. SSP 2.0 holds the FMI 3.0 FMUs (`X-fmi3.fmu`), for FMI 3.0 tools;
 //! the two run to the same trace, because the FMI 3.0 FMUs equal the FMI 2.0 ones bit for bit.
 
+use super::{write, SspComponent, SspPackage, SspVersion};
 use crate::cosim::plan::{plan, Member, Setting};
 use crate::cosim::scenario::Scenario;
-use crate::cosim::ssp::{self, SspComponent, SspPackage, SspVersion};
 use crate::cosim::ModelDescription;
 use crate::fmi::FmiVersion;
 use crate::fmu;
@@ -132,6 +132,6 @@ pub fn export_loop_as(
         stop_time: scenario.stop_time,
         step: scenario.step,
     };
-    ssp::write(&package, out)?;
+    write(&package, out)?;
     Ok(package)
 }
