@@ -7,9 +7,9 @@
 //! scenario's exact text is `resources/scenario.toml`; its SHA-256 enters the GUID.
 
 use super::sha256_hex;
-use crate::signals::scenario::{Scenario, Shape, Signal};
 use crate::fmi::model::{DefaultExperiment, Values, Variable, VariableTable};
 use crate::fmi::{Logger, Model, ModelFactory, ModelInfo, Status};
+use crate::signals::scenario::{Scenario, Shape, Signal};
 use std::path::Path;
 use std::sync::Arc;
 
@@ -70,56 +70,7 @@ impl ReferenceSpec {
         let mut vars = Vec::new();
         let mut pending = Vec::new();
         for (key, sig) in &scenario.signals {
-            let p = |field: &str, v: f64, what: &str| {
-                Variable::real_parameter(
-                    &format!("{key}.{field}"),
-                    v,
-                    None,
-                    &format!("{what} of the signal {key}"),
-                )
-            };
-            let (kind, params): (Kind, Vec<Variable>) = match sig {
-                Signal::Constant(c) => (Kind::Constant, vec![p("value", *c, "the value")]),
-                Signal::Shape(Shape::Step { t, from, to }) => (
-                    Kind::Step,
-                    vec![
-                        p("t", *t, "the step time (s)"),
-                        p("from", *from, "the value before the step"),
-                        p("to", *to, "the value from the step time on"),
-                    ],
-                ),
-                Signal::Shape(Shape::Pulses {
-                    start,
-                    width,
-                    low,
-                    high,
-                }) => {
-                    let mut v: Vec<Variable> = start
-                        .iter()
-                        .enumerate()
-                        .map(|(i, s)| {
-                            p(
-                                &format!("start[{}]", i + 1),
-                                *s,
-                                &format!("the start time (s) of pulse {}", i + 1),
-                            )
-                        })
-                        .collect();
-                    v.push(p("width", *width, "the pulse width (s, > 0)"));
-                    v.push(p("low", *low, "the value between pulses"));
-                    v.push(p("high", *high, "the value during a pulse"));
-                    (Kind::Pulses, v)
-                }
-                Signal::Shape(Shape::Ramp { t0, t1, from, to }) => (
-                    Kind::Ramp,
-                    vec![
-                        p("t0", *t0, "the ramp's start time (s)"),
-                        p("t1", *t1, "the ramp's end time (s, after t0)"),
-                        p("from", *from, "the value up to t0"),
-                        p("to", *to, "the value from t1 on"),
-                    ],
-                ),
-            };
+            let (kind, params) = signal_parameters(key, sig);
             let first = vars.len();
             let n = params.len();
             vars.extend(params);
@@ -127,23 +78,7 @@ impl ReferenceSpec {
         }
         let first_output = vars.len();
         for (key, kind, _, _) in &pending {
-            let mut y = Variable::real_output(
-                key,
-                None,
-                &format!(
-                    "the scenario's signal {key} ({})",
-                    match kind {
-                        Kind::Constant => "constant",
-                        Kind::Step => "step",
-                        Kind::Pulses => "pulses",
-                        Kind::Ramp => "ramp",
-                    }
-                ),
-            );
-            // a function of time and parameters only: no input reaches it
-            y.output_dependencies = vec![];
-            y.initial_dependencies = vec![];
-            vars.push(y);
+            vars.push(signal_output(key, *kind));
         }
         let table =
             VariableTable::new(vars).map_err(|e| format!("reference variable table: {e}"))?;
@@ -159,35 +94,116 @@ impl ReferenceSpec {
                 output: vr(&table.variables()[first_output + k].name),
             })
             .collect();
-        let id = model_identifier(&scenario.name);
-        let info = ModelInfo {
-            model_identifier: id.clone(),
-            model_name: id,
-            description: format!(
-                "the signals of scenario '{}'{}",
-                scenario.name,
-                if scenario.description.is_empty() {
-                    String::new()
-                } else {
-                    format!(": {}", scenario.description)
-                }
-            ),
-            variables: table,
-            default_experiment: DefaultExperiment {
-                start_time: scenario.start_time,
-                stop_time: scenario.stop_time,
-                tolerance: None,
-                step_size: scenario.step,
-            },
-            documentation_html: documentation(&scenario),
-            guid_salt: sha256_hex(text.as_bytes()),
-            variable_step: true,
-        };
+        let info = model_info(&scenario, text, table);
         Ok(ReferenceSpec {
             scenario,
             info,
             slots,
         })
+    }
+}
+
+/// The signal `key`'s kind and its parameters, one Real parameter per field (in [`Signal`]
+/// field order; pulses: the starts first), started at the scenario's values.
+fn signal_parameters(key: &str, sig: &Signal) -> (Kind, Vec<Variable>) {
+    let p = |field: &str, v: f64, what: &str| {
+        Variable::real_parameter(
+            &format!("{key}.{field}"),
+            v,
+            None,
+            &format!("{what} of the signal {key}"),
+        )
+    };
+    match sig {
+        Signal::Constant(c) => (Kind::Constant, vec![p("value", *c, "the value")]),
+        Signal::Shape(Shape::Step { t, from, to }) => (
+            Kind::Step,
+            vec![
+                p("t", *t, "the step time (s)"),
+                p("from", *from, "the value before the step"),
+                p("to", *to, "the value from the step time on"),
+            ],
+        ),
+        Signal::Shape(Shape::Pulses {
+            start,
+            width,
+            low,
+            high,
+        }) => {
+            let mut v: Vec<Variable> = start
+                .iter()
+                .enumerate()
+                .map(|(i, s)| {
+                    p(
+                        &format!("start[{}]", i + 1),
+                        *s,
+                        &format!("the start time (s) of pulse {}", i + 1),
+                    )
+                })
+                .collect();
+            v.push(p("width", *width, "the pulse width (s, > 0)"));
+            v.push(p("low", *low, "the value between pulses"));
+            v.push(p("high", *high, "the value during a pulse"));
+            (Kind::Pulses, v)
+        }
+        Signal::Shape(Shape::Ramp { t0, t1, from, to }) => (
+            Kind::Ramp,
+            vec![
+                p("t0", *t0, "the ramp's start time (s)"),
+                p("t1", *t1, "the ramp's end time (s, after t0)"),
+                p("from", *from, "the value up to t0"),
+                p("to", *to, "the value from t1 on"),
+            ],
+        ),
+    }
+}
+
+/// The output of the signal `key`.
+fn signal_output(key: &str, kind: Kind) -> Variable {
+    let mut y = Variable::real_output(
+        key,
+        None,
+        &format!(
+            "the scenario's signal {key} ({})",
+            match kind {
+                Kind::Constant => "constant",
+                Kind::Step => "step",
+                Kind::Pulses => "pulses",
+                Kind::Ramp => "ramp",
+            }
+        ),
+    );
+    // a function of time and parameters only: no input reaches it
+    y.output_dependencies = vec![];
+    y.initial_dependencies = vec![];
+    y
+}
+
+/// The model information of the scenario's reference FMU, whose text `text` salts the GUID.
+fn model_info(scenario: &Scenario, text: &str, table: VariableTable) -> ModelInfo {
+    let id = model_identifier(&scenario.name);
+    ModelInfo {
+        model_identifier: id.clone(),
+        model_name: id,
+        description: format!(
+            "the signals of scenario '{}'{}",
+            scenario.name,
+            if scenario.description.is_empty() {
+                String::new()
+            } else {
+                format!(": {}", scenario.description)
+            }
+        ),
+        variables: table,
+        default_experiment: DefaultExperiment {
+            start_time: scenario.start_time,
+            stop_time: scenario.stop_time,
+            tolerance: None,
+            step_size: scenario.step,
+        },
+        documentation_html: documentation(scenario),
+        guid_salt: sha256_hex(text.as_bytes()),
+        variable_step: true,
     }
 }
 

@@ -109,19 +109,7 @@ pub fn scenario_metrics(trace: &Trace, scenario: &Scenario) -> Result<Vec<StepMe
         .collect();
     let mut out = Vec::new();
     for (name, sig) in &scenario.signals {
-        let steps: Vec<(f64, f64, f64)> = match sig {
-            Signal::Shape(Shape::Step { t, from, to }) => vec![(*t, *from, *to)],
-            Signal::Shape(Shape::Pulses {
-                start,
-                width,
-                low,
-                high,
-            }) => start
-                .iter()
-                .flat_map(|s| [(*s, *low, *high), (s + width, *high, *low)])
-                .collect(),
-            _ => vec![],
-        };
+        let steps = signal_steps(sig);
         let Some(ch) = name.strip_prefix("c_ref.") else {
             continue;
         };
@@ -129,10 +117,17 @@ pub fn scenario_metrics(trace: &Trace, scenario: &Scenario) -> Result<Vec<StepMe
         let y = trace
             .column(&output)
             .ok_or_else(|| format!("trace has no column {output} to measure {name} against"))?;
-        let angle = is_angle(ch);
+        let channel = Channel {
+            signal: name,
+            output,
+            angle: is_angle(ch),
+            t: &t,
+            y: &y,
+            v_cmd: &v_cmd,
+        };
         for (ts, from, to) in steps {
             // the step the loop sees: wrapped for angles
-            let to_eff = if angle {
+            let to_eff = if channel.angle {
                 from + wrap_angle(to - from)
             } else {
                 to
@@ -145,52 +140,90 @@ pub fn scenario_metrics(trace: &Trace, scenario: &Scenario) -> Result<Vec<StepMe
                 .copied()
                 .find(|&e| e > ts + 1e-12)
                 .unwrap_or(scenario.stop_time);
-            // the last sample before the next change: the hold segment is [ts, t_end)
-            let t_last = t
-                .iter()
-                .copied()
-                .rfind(|&x| x < t_end - 1e-12)
-                .unwrap_or(t_end);
-            let y_seg: Vec<f64> = if angle {
-                unwrap_from(&y, from)
-            } else {
-                y.clone()
-            };
-            let (rise, os, settle, fe) = step_metrics(&t, &y_seg, ts, t_last, from, to_eff);
-            let in_seg = |i: usize| t[i] >= ts && t[i] <= t_last;
-            let peak = (!v_cmd.is_empty()).then(|| {
-                let mut m: f64 = 0.0;
-                for i in (0..t.len()).filter(|&i| in_seg(i)) {
-                    for c in &v_cmd {
-                        m = m.max(c[i].abs());
-                    }
-                }
-                m
-            });
-            let amp = (to_eff - from).abs();
-            let diverged = (0..t.len()).filter(|&i| in_seg(i)).any(|i| {
-                !y_seg[i].is_finite()
-                    || (y_seg[i] - to_eff).abs() > DIVERGED_FACTOR * amp
-                    || v_cmd.iter().any(|c| !c[i].is_finite())
-            });
-            out.push(StepMetrics {
-                signal: name.clone(),
-                output: output.clone(),
-                t_step: ts,
-                t_end: t_last,
-                from,
-                to,
-                rise_time: rise,
-                overshoot_pct: os,
-                settling_time: settle,
-                final_error: if angle { wrap_angle(fe) } else { fe },
-                peak_v_cmd: peak,
-                diverged,
-            });
+            out.push(channel.measure(ts, (from, to, to_eff), t_end));
         }
     }
     out.sort_by(|a, b| a.t_step.partial_cmp(&b.t_step).unwrap());
     Ok(out)
+}
+
+/// The steps `(time, from, to)` of a reference signal: one for a step, two per pulse, none
+/// for the other shapes.
+fn signal_steps(sig: &Signal) -> Vec<(f64, f64, f64)> {
+    match sig {
+        Signal::Shape(Shape::Step { t, from, to }) => vec![(*t, *from, *to)],
+        Signal::Shape(Shape::Pulses {
+            start,
+            width,
+            low,
+            high,
+        }) => start
+            .iter()
+            .flat_map(|s| [(*s, *low, *high), (s + width, *high, *low)])
+            .collect(),
+        _ => vec![],
+    }
+}
+
+/// One reference channel and the trace's columns its steps are measured on.
+struct Channel<'a> {
+    signal: &'a str,
+    /// The output column (`c.<channel>`).
+    output: String,
+    angle: bool,
+    t: &'a [f64],
+    y: &'a [f64],
+    v_cmd: &'a [Vec<f64>],
+}
+
+impl Channel<'_> {
+    /// The step at `ts` from `from` to `to` (`to_eff` as the loop sees it, wrapped for
+    /// angles), held until the next change at `t_end`.
+    fn measure(&self, ts: f64, (from, to, to_eff): (f64, f64, f64), t_end: f64) -> StepMetrics {
+        let (t, v_cmd, angle) = (self.t, self.v_cmd, self.angle);
+        // the last sample before the next change: the hold segment is [ts, t_end)
+        let t_last = t
+            .iter()
+            .copied()
+            .rfind(|&x| x < t_end - 1e-12)
+            .unwrap_or(t_end);
+        let y_seg: Vec<f64> = if angle {
+            unwrap_from(self.y, from)
+        } else {
+            self.y.to_vec()
+        };
+        let (rise, os, settle, fe) = step_metrics(t, &y_seg, ts, t_last, from, to_eff);
+        let in_seg = |i: usize| t[i] >= ts && t[i] <= t_last;
+        let peak = (!v_cmd.is_empty()).then(|| {
+            let mut m: f64 = 0.0;
+            for i in (0..t.len()).filter(|&i| in_seg(i)) {
+                for c in v_cmd {
+                    m = m.max(c[i].abs());
+                }
+            }
+            m
+        });
+        let amp = (to_eff - from).abs();
+        let diverged = (0..t.len()).filter(|&i| in_seg(i)).any(|i| {
+            !y_seg[i].is_finite()
+                || (y_seg[i] - to_eff).abs() > DIVERGED_FACTOR * amp
+                || v_cmd.iter().any(|c| !c[i].is_finite())
+        });
+        StepMetrics {
+            signal: self.signal.to_string(),
+            output: self.output.clone(),
+            t_step: ts,
+            t_end: t_last,
+            from,
+            to,
+            rise_time: rise,
+            overshoot_pct: os,
+            settling_time: settle,
+            final_error: if angle { wrap_angle(fe) } else { fe },
+            peak_v_cmd: peak,
+            diverged,
+        }
+    }
 }
 
 /// An angle trace made continuous (no 2 pi jumps), its first sample taken nearest `near`.

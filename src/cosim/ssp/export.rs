@@ -12,7 +12,7 @@
 //! the two run to the same trace, because the FMI 3.0 FMUs equal the FMI 2.0 ones bit for bit.
 
 use super::{write, SspComponent, SspPackage, SspVersion};
-use crate::cosim::plan::{plan, Member, Setting};
+use crate::cosim::plan::{plan, Member, Plan, Setting};
 use crate::cosim::scenario::Scenario;
 use crate::cosim::ModelDescription;
 use crate::fmi::FmiVersion;
@@ -49,19 +49,13 @@ pub fn export_loop_as(
         .prefix("cluster-lpv-ssp-fmus-")
         .tempdir()
         .map_err(|e| format!("temporary folder: {e}"))?;
-    let (ctrl, _) = models::controller::export_as(artifact_text, runtime, dir.path(), fmi_version)?;
-    let plant = fmu::write_fmu(
-        &fmu::FmuContents {
-            info: models::plant::info(),
-            binary: runtime,
-            resources: vec![],
-            fmi_version,
-        },
+    let fmus = loop_fmus(
+        artifact_text,
+        scenario_text,
+        runtime,
         dir.path(),
+        fmi_version,
     )?;
-    let (reference, _) =
-        models::reference::export_as(scenario_text, runtime, dir.path(), fmi_version)?;
-    let fmus: Vec<PathBuf> = vec![reference, ctrl, plant];
     let descriptions: Vec<ModelDescription> = fmus
         .iter()
         .map(|f| ModelDescription::read_from_fmu(f))
@@ -82,15 +76,7 @@ pub fn export_loop_as(
     let mut system = scenario.clone();
     system.signals.clear();
     let p = plan(&members, &system)?;
-    let mut connections = Vec::new();
-    for l in &p.links {
-        for (x, y) in &l.variables {
-            connections.push((
-                (names[l.from].clone(), x.clone()),
-                (names[l.to].clone(), y.clone()),
-            ));
-        }
-    }
+    let connections = loop_connections(&p, &names);
     let mut components: Vec<SspComponent> = fmus
         .iter()
         .zip(descriptions)
@@ -107,21 +93,7 @@ pub fn export_loop_as(
             .parameters
             .push((prm.variable.clone(), prm.value.clone()));
     }
-    // the signals' fields, bound too, so that a user edits the references in the package's
-    // .ssv like any other parameter
-    let reference = &mut components[0];
-    for v in &reference.description.model_variables.vars {
-        if v.causality == "parameter" {
-            let start = v
-                .type_xml()
-                .and_then(|t| t.start.as_deref())
-                .and_then(|x| x.parse::<f64>().ok())
-                .ok_or_else(|| format!("{}.{} has no Real start value", reference.name, v.name))?;
-            reference
-                .parameters
-                .push((v.name.clone(), Setting::Real(start)));
-        }
-    }
+    bind_signal_fields(&mut components[0])?;
     let package = SspPackage {
         version,
         system_name: scenario.name.clone(),
@@ -134,4 +106,59 @@ pub fn export_loop_as(
     };
     write(&package, out)?;
     Ok(package)
+}
+
+/// The plan's links as the SSD's connections, one per connected variable, components by name.
+fn loop_connections(p: &Plan, names: &[String]) -> Vec<((String, String), (String, String))> {
+    let mut connections = Vec::new();
+    for l in &p.links {
+        for (x, y) in &l.variables {
+            connections.push((
+                (names[l.from].clone(), x.clone()),
+                (names[l.to].clone(), y.clone()),
+            ));
+        }
+    }
+    connections
+}
+
+/// The loop's FMUs in `dir`, in component order: the scenario's reference, the controller, the
+/// plant.
+fn loop_fmus(
+    artifact_text: &str,
+    scenario_text: &str,
+    runtime: &Path,
+    dir: &Path,
+    fmi_version: FmiVersion,
+) -> Result<Vec<PathBuf>, String> {
+    let (ctrl, _) = models::controller::export_as(artifact_text, runtime, dir, fmi_version)?;
+    let plant = fmu::write_fmu(
+        &fmu::FmuContents {
+            info: models::plant::info(),
+            binary: runtime,
+            resources: vec![],
+            fmi_version,
+        },
+        dir,
+    )?;
+    let (reference, _) = models::reference::export_as(scenario_text, runtime, dir, fmi_version)?;
+    Ok(vec![reference, ctrl, plant])
+}
+
+/// The signals' fields, bound too, so that a user edits the references in the package's .ssv
+/// like any other parameter: every parameter of the reference component at its start value.
+fn bind_signal_fields(reference: &mut SspComponent) -> Result<(), String> {
+    for v in &reference.description.model_variables.vars {
+        if v.causality == "parameter" {
+            let start = v
+                .type_xml()
+                .and_then(|t| t.start.as_deref())
+                .and_then(|x| x.parse::<f64>().ok())
+                .ok_or_else(|| format!("{}.{} has no Real start value", reference.name, v.name))?;
+            reference
+                .parameters
+                .push((v.name.clone(), Setting::Real(start)));
+        }
+    }
+    Ok(())
 }

@@ -134,85 +134,7 @@ pub fn entries(p: &SspPackage) -> Result<Vec<(String, Vec<u8>)>, String> {
     let _ = writeln!(s, "  <ssd:System name=\"{}\">", esc(&p.system_name));
     let _ = writeln!(s, "    <ssd:Elements>");
     for c in &p.components {
-        let fmi3 = c.description.is_fmi3();
-        if fmi3 && p.version == SspVersion::V1 {
-            return Err(format!(
-                "{}: an FMI 3.0 FMU ({}) cannot be a component of an SSP 1.0 package (SSP 1.0 knows FMI 1.0 and 2.0): write SSP 2.0",
-                c.name,
-                c.fmu.display()
-            ));
-        }
-        let file = format!(
-            "resources/{}",
-            c.fmu
-                .file_name()
-                .and_then(|f| f.to_str())
-                .ok_or("an FMU path without a file name")?
-        );
-        let _ = writeln!(
-            s,
-            "      <ssd:Component name=\"{}\" type=\"application/x-fmu-sharedlibrary\" implementation=\"CoSimulation\" source=\"{}\">",
-            esc(&c.name),
-            esc(&file)
-        );
-        // connectors: every connected variable, then every bound parameter (model order)
-        let used: Vec<&str> = p
-            .connections
-            .iter()
-            .flat_map(|((a, x), (b, y))| [(a, x), (b, y)])
-            .filter(|(comp, _)| *comp == &c.name)
-            .map(|(_, v)| v.as_str())
-            .chain(c.parameters.iter().map(|(n, _)| n.as_str()))
-            .collect();
-        let _ = writeln!(s, "        <ssd:Connectors>");
-        for v in &c.description.model_variables.vars {
-            if !used.contains(&v.name.as_str()) {
-                continue;
-            }
-            let kind = match v.causality.as_str() {
-                "input" => "input",
-                "output" => "output",
-                "parameter" => "parameter",
-                "calculatedParameter" => "calculatedParameter",
-                other => {
-                    return Err(format!(
-                        "{}.{}: causality {other} cannot be a connector",
-                        c.name, v.name
-                    ))
-                }
-            };
-            if let Some(n) = v.array_len {
-                return Err(format!(
-                    "{}.{}: an array of {n} values cannot be a connector here (connect or bind scalars)",
-                    c.name, v.name
-                ));
-            }
-            let unit = v.type_xml().and_then(|t| t.unit.as_deref());
-            let _ = writeln!(
-                s,
-                "          <ssd:Connector name=\"{}\" kind=\"{kind}\">{}</ssd:Connector>",
-                esc(&v.name),
-                type_element(v.base_type(), fmi3, unit)
-            );
-        }
-        let _ = writeln!(s, "        </ssd:Connectors>");
-        if !c.parameters.is_empty() {
-            let ssv_file = format!("resources/{}.ssv", c.name);
-            let _ = writeln!(s, "        <ssd:ParameterBindings>");
-            let _ = writeln!(
-                s,
-                "          <ssd:ParameterBinding source=\"{}\"/>",
-                esc(&ssv_file)
-            );
-            let _ = writeln!(s, "        </ssd:ParameterBindings>");
-            files.push((
-                ssv_file,
-                ssv(&p.system_name, &c.parameters, p.version, fmi3).into_bytes(),
-            ));
-        }
-        let _ = writeln!(s, "      </ssd:Component>");
-        let bytes = std::fs::read(&c.fmu).map_err(|e| format!("{}: {e}", c.fmu.display()))?;
-        files.push((file, bytes));
+        component(&mut s, &mut files, p, c)?;
     }
     let _ = writeln!(s, "    </ssd:Elements>");
     let _ = writeln!(s, "    <ssd:Connections>");
@@ -246,6 +168,102 @@ pub fn entries(p: &SspPackage) -> Result<Vec<(String, Vec<u8>)>, String> {
     let _ = writeln!(s, "</ssd:SystemStructureDescription>");
     files.insert(0, (SSD_FILE.to_string(), s.into_bytes()));
     Ok(files)
+}
+
+/// One `ssd:Component` of the SSD in `s`; its `.ssv` (if it has parameters) and its FMU go to
+/// `files`.
+fn component(
+    s: &mut String,
+    files: &mut Vec<(String, Vec<u8>)>,
+    p: &SspPackage,
+    c: &SspComponent,
+) -> Result<(), String> {
+    let fmi3 = c.description.is_fmi3();
+    if fmi3 && p.version == SspVersion::V1 {
+        return Err(format!(
+            "{}: an FMI 3.0 FMU ({}) cannot be a component of an SSP 1.0 package (SSP 1.0 knows FMI 1.0 and 2.0): write SSP 2.0",
+            c.name,
+            c.fmu.display()
+        ));
+    }
+    let file = format!(
+        "resources/{}",
+        c.fmu
+            .file_name()
+            .and_then(|f| f.to_str())
+            .ok_or("an FMU path without a file name")?
+    );
+    let _ = writeln!(
+        s,
+        "      <ssd:Component name=\"{}\" type=\"application/x-fmu-sharedlibrary\" implementation=\"CoSimulation\" source=\"{}\">",
+        esc(&c.name),
+        esc(&file)
+    );
+    connectors(s, p, c, fmi3)?;
+    if !c.parameters.is_empty() {
+        let ssv_file = format!("resources/{}.ssv", c.name);
+        let _ = writeln!(s, "        <ssd:ParameterBindings>");
+        let _ = writeln!(
+            s,
+            "          <ssd:ParameterBinding source=\"{}\"/>",
+            esc(&ssv_file)
+        );
+        let _ = writeln!(s, "        </ssd:ParameterBindings>");
+        files.push((
+            ssv_file,
+            ssv(&p.system_name, &c.parameters, p.version, fmi3).into_bytes(),
+        ));
+    }
+    let _ = writeln!(s, "      </ssd:Component>");
+    let bytes = std::fs::read(&c.fmu).map_err(|e| format!("{}: {e}", c.fmu.display()))?;
+    files.push((file, bytes));
+    Ok(())
+}
+
+/// The component's `ssd:Connectors`: every connected variable, then every bound parameter
+/// (model order).
+fn connectors(s: &mut String, p: &SspPackage, c: &SspComponent, fmi3: bool) -> Result<(), String> {
+    let used: Vec<&str> = p
+        .connections
+        .iter()
+        .flat_map(|((a, x), (b, y))| [(a, x), (b, y)])
+        .filter(|(comp, _)| *comp == &c.name)
+        .map(|(_, v)| v.as_str())
+        .chain(c.parameters.iter().map(|(n, _)| n.as_str()))
+        .collect();
+    let _ = writeln!(s, "        <ssd:Connectors>");
+    for v in &c.description.model_variables.vars {
+        if !used.contains(&v.name.as_str()) {
+            continue;
+        }
+        let kind = match v.causality.as_str() {
+            "input" => "input",
+            "output" => "output",
+            "parameter" => "parameter",
+            "calculatedParameter" => "calculatedParameter",
+            other => {
+                return Err(format!(
+                    "{}.{}: causality {other} cannot be a connector",
+                    c.name, v.name
+                ))
+            }
+        };
+        if let Some(n) = v.array_len {
+            return Err(format!(
+                "{}.{}: an array of {n} values cannot be a connector here (connect or bind scalars)",
+                c.name, v.name
+            ));
+        }
+        let unit = v.type_xml().and_then(|t| t.unit.as_deref());
+        let _ = writeln!(
+            s,
+            "          <ssd:Connector name=\"{}\" kind=\"{kind}\">{}</ssd:Connector>",
+            esc(&v.name),
+            type_element(v.base_type(), fmi3, unit)
+        );
+    }
+    let _ = writeln!(s, "        </ssd:Connectors>");
+    Ok(())
 }
 
 /// Writes the package to `out` (deterministic bytes).

@@ -16,7 +16,7 @@ mod elements;
 mod parameters;
 mod step;
 
-use crate::cosim::scenario::Scenario;
+use crate::cosim::scenario::{ParamValue, Scenario};
 use crate::cosim::ssp::xml::{self, Element};
 use crate::cosim::ssp::{NS_SSC, NS_SSD, OMS_ANNOTATION, OSP_ANNOTATION, SSD_FILE};
 use elements::{component, connection, Connectors};
@@ -139,6 +139,47 @@ struct Read {
 
 fn interpret(text: &str, base: &Path) -> Result<Read, String> {
     let root = xml::parse(text)?;
+    let version = ssd_version(&root)?;
+    let top = top_level(&root)?;
+    let system = top.system.ok_or("no <ssd:System>")?;
+    let name = need(system, "name")?.to_string();
+    let contents = system_contents(system, base)?;
+    let components = contents.components;
+    if components.is_empty() {
+        return Err("the system has no <ssd:Component>".into());
+    }
+    let stop = top.stop.ok_or(
+        "<ssd:DefaultExperiment stopTime=...> is needed: SSP gives this master no other stop time",
+    )?;
+    let (step, step_source) = communication_step(top.osp_step, contents.oms_step, &components)?;
+    // the connections refer to components by their SSD names, which are our participant names
+    let connections = contents
+        .connections
+        .into_iter()
+        .map(|(a, b): (String, String)| [a, b])
+        .collect();
+    let scenario = Scenario {
+        name,
+        description: String::new(),
+        start_time: top.start,
+        stop_time: stop,
+        step,
+        signals: BTreeMap::new(),
+        parameters: contents.parameters,
+        connections,
+        auto_connect: false,
+    };
+    scenario.validate()?;
+    Ok(Read {
+        version,
+        components,
+        scenario,
+        step_source,
+    })
+}
+
+/// The root's SSP version, checked to be one this reader takes.
+fn ssd_version(root: &Element) -> Result<String, String> {
     if !root.is(NS_SSD, "SystemStructureDescription") {
         return Err(format!(
             "the root element is {} in namespace '{}', not <ssd:SystemStructureDescription> of SSP 1.0 or 2.0",
@@ -146,31 +187,59 @@ fn interpret(text: &str, base: &Path) -> Result<Read, String> {
             root.ns
         ));
     }
-    let version = need(&root, "version")?.to_string();
+    let version = need(root, "version")?.to_string();
     if !VERSIONS.contains(&version.as_str()) {
         return Err(format!(
             "<ssd:SystemStructureDescription version=\"{version}\">: only SSP 1.0 and 2.0 are supported"
         ));
     }
-    let mut system = None;
-    let (mut start, mut stop, mut osp_step) = (0.0, None, None);
+    Ok(version)
+}
+
+/// What the root holds: the system and the default experiment.
+struct TopLevel<'a> {
+    system: Option<&'a Element>,
+    start: f64,
+    stop: Option<f64>,
+    /// The step of the OSP annotation on `ssd:DefaultExperiment`.
+    osp_step: Option<f64>,
+}
+
+fn top_level(root: &Element) -> Result<TopLevel<'_>, String> {
+    let mut top = TopLevel {
+        system: None,
+        start: 0.0,
+        stop: None,
+        osp_step: None,
+    };
     for c in &root.children {
         if c.is(NS_SSD, "System") {
-            system = Some(c);
+            top.system = Some(c);
         } else if c.is(NS_SSD, "DefaultExperiment") {
             if c.attr("startTime").is_some() {
-                start = number(c, "startTime")?;
+                top.start = number(c, "startTime")?;
             }
             if c.attr("stopTime").is_some() {
-                stop = Some(number(c, "stopTime")?);
+                top.stop = Some(number(c, "stopTime")?);
             }
-            osp_step = step_annotation(c)?;
+            top.osp_step = step_annotation(c)?;
         } else if !ignorable(c) {
             return Err(unsupported(c, "<ssd:SystemStructureDescription>"));
         }
     }
-    let system = system.ok_or("no <ssd:System>")?;
-    let name = need(system, "name")?.to_string();
+    Ok(top)
+}
+
+/// What the system holds: its components, their parameter values and the connections.
+struct SystemContents {
+    components: Vec<(String, PathBuf)>,
+    parameters: BTreeMap<String, ParamValue>,
+    connections: Vec<(String, String)>,
+    /// The step of OMSimulator's annotation on `ssd:System`.
+    oms_step: Option<f64>,
+}
+
+fn system_contents(system: &Element, base: &Path) -> Result<SystemContents, String> {
     let mut components = Vec::new();
     let mut connectors: BTreeMap<String, Connectors> = BTreeMap::new();
     let mut parameters = BTreeMap::new();
@@ -210,13 +279,22 @@ fn interpret(text: &str, base: &Path) -> Result<Read, String> {
             return Err(unsupported(c, "<ssd:System>"));
         }
     }
-    if components.is_empty() {
-        return Err("the system has no <ssd:Component>".into());
-    }
-    let stop = stop.ok_or(
-        "<ssd:DefaultExperiment stopTime=...> is needed: SSP gives this master no other stop time",
-    )?;
-    let (step, step_source) = match (osp_step, oms_step) {
+    Ok(SystemContents {
+        components,
+        parameters,
+        connections,
+        oms_step,
+    })
+}
+
+/// The communication step and where it came from: the OSP annotation, OMSimulator's (they
+/// must agree where both are given), or the FMUs' own.
+fn communication_step(
+    osp_step: Option<f64>,
+    oms_step: Option<f64>,
+    components: &[(String, PathBuf)],
+) -> Result<(f64, String), String> {
+    Ok(match (osp_step, oms_step) {
         (Some(a), Some(b)) if a != b => {
             return Err(format!(
                 "two communication steps: {a} s in the {OSP_ANNOTATION} annotation of <ssd:DefaultExperiment> and {b} s in the {OMS_ANNOTATION} annotation of <ssd:System>"
@@ -230,29 +308,6 @@ fn interpret(text: &str, base: &Path) -> Result<Read, String> {
             b,
             format!("the {OMS_ANNOTATION} annotation (oms:FixedStepMaster stepSize)"),
         ),
-        (None, None) => fmu_step(&components)?,
-    };
-    // the connections refer to components by their SSD names, which are our participant names
-    let connections = connections
-        .into_iter()
-        .map(|(a, b): (String, String)| [a, b])
-        .collect();
-    let scenario = Scenario {
-        name,
-        description: String::new(),
-        start_time: start,
-        stop_time: stop,
-        step,
-        signals: BTreeMap::new(),
-        parameters,
-        connections,
-        auto_connect: false,
-    };
-    scenario.validate()?;
-    Ok(Read {
-        version,
-        components,
-        scenario,
-        step_source,
+        (None, None) => fmu_step(components)?,
     })
 }

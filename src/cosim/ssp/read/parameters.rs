@@ -49,44 +49,57 @@ pub(super) fn binding(
         }
     }
     for set in sets {
-        if !set.is(NS_SSV, "ParameterSet") {
+        parameter_set(set, component, at, prefix, conns, parameters)?;
+    }
+    Ok(())
+}
+
+/// One `ssv:ParameterSet` of the binding at `at`: its values keyed `component.<prefix><name>`.
+fn parameter_set(
+    set: &Element,
+    component: &str,
+    at: &str,
+    prefix: &str,
+    conns: &Connectors,
+    parameters: &mut BTreeMap<String, ParamValue>,
+) -> Result<(), String> {
+    if !set.is(NS_SSV, "ParameterSet") {
+        return Err(format!(
+            "{at}: a parameter binding holds {}, not <ssv:ParameterSet>",
+            set.label()
+        ));
+    }
+    if let Some(v) = set.attr("version") {
+        if !VERSIONS.contains(&v) {
             return Err(format!(
-                "{at}: a parameter binding holds {}, not <ssv:ParameterSet>",
-                set.label()
+                "{at}: <ssv:ParameterSet version=\"{v}\">: only SSP 1.0 and 2.0 parameter sets are supported"
             ));
         }
-        if let Some(v) = set.attr("version") {
-            if !VERSIONS.contains(&v) {
-                return Err(format!(
-                    "{at}: <ssv:ParameterSet version=\"{v}\">: only SSP 1.0 and 2.0 parameter sets are supported"
-                ));
-            }
-        }
-        for ps in &set.children {
-            if ps.is(NS_SSV, "Parameters") {
-                for p in &ps.children {
-                    if !p.is(NS_SSV, "Parameter") {
-                        return Err(unsupported(p, "<ssv:Parameters>"));
-                    }
-                    let pname = need(p, "name")?;
-                    let full = format!("{prefix}{pname}");
-                    if let Some(c) = conns.get(&full) {
-                        if c.kind == "structuralParameter" {
-                            return Err(format!(
-                                "{at}: <ssv:Parameter name=\"{pname}\"> sets a structural parameter (<ssd:Connector kind=\"structuralParameter\">), which this master does not support: it has no configuration mode"
-                            ));
-                        }
-                    }
-                    let value = parameter_value(p, pname)?;
-                    parameters.insert(format!("{component}.{full}"), value);
+    }
+    for ps in &set.children {
+        if ps.is(NS_SSV, "Parameters") {
+            for p in &ps.children {
+                if !p.is(NS_SSV, "Parameter") {
+                    return Err(unsupported(p, "<ssv:Parameters>"));
                 }
-            } else if !(ps.is(NS_SSV, "Annotations")
-                || ps.is(NS_SSV, "Units")
-                || ps.is(NS_SSV, "Enumerations")
-                || ignorable(ps))
-            {
-                return Err(unsupported(ps, "<ssv:ParameterSet>"));
+                let pname = need(p, "name")?;
+                let full = format!("{prefix}{pname}");
+                if let Some(c) = conns.get(&full) {
+                    if c.kind == "structuralParameter" {
+                        return Err(format!(
+                            "{at}: <ssv:Parameter name=\"{pname}\"> sets a structural parameter (<ssd:Connector kind=\"structuralParameter\">), which this master does not support: it has no configuration mode"
+                        ));
+                    }
+                }
+                let value = parameter_value(p, pname)?;
+                parameters.insert(format!("{component}.{full}"), value);
             }
+        } else if !(ps.is(NS_SSV, "Annotations")
+            || ps.is(NS_SSV, "Units")
+            || ps.is(NS_SSV, "Enumerations")
+            || ignorable(ps))
+        {
+            return Err(unsupported(ps, "<ssv:ParameterSet>"));
         }
     }
     Ok(())

@@ -7,7 +7,7 @@ use crate::lpv::augmented::GenPlant;
 use crate::lpv::grid::GridPoint;
 use crate::lpv::synthesis::analysis::max_eig_sym;
 use crate::lpv::synthesis::lmi;
-use crate::lpv::synthesis::sdp::Mode;
+use crate::lpv::synthesis::sdp::{Mode, SdpOutcome};
 use nalgebra::DMatrix;
 
 /// Is `(r, s)` a certificate of `gamma` on the points `pts`: every synthesis LMI negative
@@ -161,6 +161,48 @@ pub(super) fn minimum(
     let lower = min.certificate.infeasible_below();
     let estimate = min.dual_bound.min(min.value);
     let g0 = min.value;
+    let found = certified_pair(anchor_phase, n, &min, pts, active, opts, solves, progress)?;
+    let Some((level, r, s)) = found else {
+        return Err(SynthError::Unverified {
+            phase: min_phase,
+            gamma: g0,
+            worst: worst_violation(pts, &min.r, &min.s, g0),
+        });
+    };
+    let hi = lowest_level(pts, &r, &s, lower.max(0.5 * level), level);
+    if lower > hi * (1.0 + 1e-9) {
+        return Err(SynthError::Bracket {
+            phase: min_phase,
+            lower,
+            upper: hi,
+        });
+    }
+    Ok(Bracket {
+        upper: hi,
+        r,
+        s,
+        lower,
+        estimate,
+    })
+}
+
+/// A pair certified by eigenvalues from the minimum-gamma solve `min` (step 2 of [`minimum`]),
+/// with its level: the solve's own pair if it certifies, else the certified point of the
+/// segment from it toward a centred anchor pair at `(1 + span)` times its level nearest to it,
+/// the spans tried in turn; none if no anchor gives one.
+#[allow(clippy::too_many_arguments)]
+fn certified_pair(
+    anchor_phase: &'static str,
+    n: usize,
+    min: &SdpOutcome,
+    pts: &[PointLmis],
+    active: &mut Vec<usize>,
+    opts: &SynthOptions,
+    solves: &mut Vec<SolveRecord>,
+    progress: &mut dyn FnMut(Progress),
+) -> Result<Option<(f64, DMatrix<f64>, DMatrix<f64>)>, SynthError> {
+    let (eps, beta) = (opts.eps, opts.beta);
+    let g0 = min.value;
     let mut found = if certifies(pts, &min.r, &min.s, g0, beta) {
         Some((g0, min.r.clone(), min.s.clone()))
     } else {
@@ -197,28 +239,7 @@ pub(super) fn minimum(
             }
         }
     }
-    let Some((level, r, s)) = found else {
-        return Err(SynthError::Unverified {
-            phase: min_phase,
-            gamma: g0,
-            worst: worst_violation(pts, &min.r, &min.s, g0),
-        });
-    };
-    let hi = lowest_level(pts, &r, &s, lower.max(0.5 * level), level);
-    if lower > hi * (1.0 + 1e-9) {
-        return Err(SynthError::Bracket {
-            phase: min_phase,
-            lower,
-            upper: hi,
-        });
-    }
-    Ok(Bracket {
-        upper: hi,
-        r,
-        s,
-        lower,
-        estimate,
-    })
+    Ok(found)
 }
 
 /// The minimum gamma of a set of frozen plants (same state, input and output sizes) with one

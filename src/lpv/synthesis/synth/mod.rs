@@ -23,7 +23,7 @@ pub use antipodal::{antipodal_certificate, antipodal_explanation};
 pub use minimum::{min_gamma_of_plants, Bracket};
 
 use super::lmi;
-use super::sdp::{self, Mode};
+use super::sdp::{self, Mode, SdpOutcome};
 use crate::lpv::augmented::{DesignModel, GenPlant, Subsystem};
 use crate::lpv::grid::{Grid, GridPoint};
 use active_set::{active_set_phase, initial_subset, violation, PointLmis};
@@ -204,158 +204,43 @@ pub fn synthesize(
     progress: &mut dyn FnMut(Progress),
 ) -> Result<SynthResult, SynthError> {
     sdp::single_threaded_blas();
-    if grid.is_empty() {
-        return Err(SynthError::Design("the grid is empty".into()));
-    }
-    let (d0, d1) = grid.d_range();
-    model.validate(d0, d1).map_err(SynthError::Design)?;
-    if let Some((p, q, row)) = antipodal_certificate(model, grid) {
-        let why = antipodal_explanation(grid).unwrap_or_default();
-        return Err(SynthError::Infeasible {
-            reason: format!(
-                "{why} Certificate: at d = {:.3} m the {row} rows of the plant at theta_c = {:.0} deg and {:.0} deg are exact negatives, \
-                 so the state-feedback LMI's {row} diagonal entries sum to zero for every Lyapunov matrix (checked without the solver).",
-                p.d,
-                p.rho2.to_degrees(),
-                q.rho2.to_degrees()
-            ),
-        });
-    }
+    check_design(model, grid)?;
     let mut solves = Vec::new();
     let mut per_sub = Vec::new();
     for sub in Subsystem::ALL {
-        let mut pts: Vec<PointLmis> = Vec::with_capacity(grid.len());
-        let mut plants: Vec<GenPlant> = Vec::with_capacity(grid.len());
-        for p in grid.points() {
-            let g = model
-                .subsystem_plant(sub, p.d, p.rho2)
-                .map_err(|e| SynthError::Design(format!("grid point d = {}: {e}", p.d)))?;
-            // Grid points with the same subsystem plant pose the same LMIs: one of them is
-            // enough (the centre of a world-frame design does not depend on the heading). The
-            // test is equality of the plant, not a property assumed of the subsystem: in the
-            // rotating frame the centre turns with omega and every omega counts.
-            if plants.contains(&g) {
-                continue;
-            }
-            plants.push(g.clone());
-            pts.push(PointLmis {
-                point: p,
-                x: lmi::x_lmi(&g),
-                y: lmi::y_lmi(&g),
-            });
-        }
+        let pts = distinct_points(model, grid, sub)?;
         let mut active = initial_subset(grid, &pts);
         if active.is_empty() {
             active.push(0);
         }
-        let phases = match sub {
-            Subsystem::Centre => ("min-gamma (centre)", "anchor (centre)"),
-            Subsystem::Shape => ("min-gamma (shape)", "anchor (shape)"),
-        };
-        let bracket = minimum(
-            phases,
-            sub.size() * 4,
-            &pts,
-            &mut active,
-            opts,
-            &mut solves,
-            progress,
-        )
-        .map_err(|e| match (e, antipodal_explanation(grid)) {
-            (SynthError::Infeasible { reason }, Some(why)) => SynthError::Infeasible {
-                reason: format!("{why} ({reason})"),
-            },
-            (e, _) => e,
-        })?;
+        let bracket = subsystem_minimum(sub, grid, &pts, &mut active, opts, &mut solves, progress)?;
         per_sub.push((sub, pts, active, bracket));
     }
     let gamma_opt = per_sub.iter().map(|p| p.3.upper).fold(0.0, f64::max);
     let gamma_opt_lower = per_sub.iter().map(|p| p.3.lower).fold(0.0, f64::max);
     let gamma_opt_estimate = per_sub.iter().map(|p| p.3.estimate).fold(0.0, f64::max);
     let gamma = opts.backoff * gamma_opt;
-    let beta = opts.backoff_beta;
-    let eps = opts.eps;
     let mut subs = Vec::new();
     let mut worst = f64::NEG_INFINITY;
     let mut cmin = f64::INFINITY;
-    let mut backoff_beta_used = beta;
+    let mut backoff_beta_used = opts.backoff_beta;
     let mut uncentred = Vec::new();
     for (sub, pts, mut active, bracket) in per_sub {
-        let phase = match sub {
-            Subsystem::Centre => "back-off (centre)",
-            Subsystem::Shape => "back-off (shape)",
-        };
-        let n = sub.size() * 4;
-        let mut back_off = |beta: f64, active: &mut Vec<usize>, solves: &mut Vec<SolveRecord>| {
-            // with equilibration first, without if Clarabel stops without a result. The centred
-            // pair is not unique (the margin's maximum is flat), and which one the solver picks
-            // shows in the transients: measured on LPV1 any heading, the equilibrated solve's
-            // pair (margin 0.1410) settles the turning scenario's heading to 0.009 rad 3 s after
-            // the turn, the unequilibrated one's (margin 0.1431) to 0.029 rad.
-            let mut solve =
-                |equilibrate: bool, active: &mut Vec<usize>, solves: &mut Vec<SolveRecord>| {
-                    active_set_phase(
-                        phase,
-                        n,
-                        &|| Mode::Backoff {
-                            gamma,
-                            eps,
-                            beta,
-                            equilibrate,
-                        },
-                        &|_| gamma,
-                        &pts,
-                        active,
-                        opts,
-                        solves,
-                        progress,
-                    )
-                };
-            match solve(true, active, solves) {
-                Err(SynthError::Solver { .. }) => solve(false, active, solves),
-                other => other,
-            }
-        };
-        // The centred pair within backoff_beta; where it needs more room (small W2 gains:
-        // cheap control needs a larger pair), within the search bound, where it always exists
-        // (the gamma_opt pair meets the LMIs at gamma_opt < gamma); where Clarabel cannot
-        // centre it there either, the gamma_opt pair itself, uncentred (the verification
-        // decides whether its controller is good).
-        let mut centred = match back_off(beta, &mut active, &mut solves) {
-            Ok(o) if o.value >= 0.0 => Some(o),
-            Ok(_) | Err(SynthError::Solver { .. }) => None,
-            Err(e) => return Err(e),
-        };
-        if centred.is_none() && opts.beta > beta {
-            centred = match back_off(opts.beta, &mut active, &mut solves) {
-                Ok(o) if o.value >= 0.0 => Some(o),
-                Ok(_) | Err(SynthError::Solver { .. }) => None,
-                Err(e) => return Err(e),
-            };
-            if centred.is_some() {
-                backoff_beta_used = backoff_beta_used.max(opts.beta);
-            }
+        let (back, centring) = shipped_pair(
+            sub,
+            &pts,
+            &mut active,
+            &bracket,
+            gamma,
+            opts,
+            &mut solves,
+            progress,
+        )?;
+        match centring {
+            Centring::Within => {}
+            Centring::Wide => backoff_beta_used = backoff_beta_used.max(opts.beta),
+            Centring::Uncentred => uncentred.push(sub),
         }
-        let (back_r, back_s) = match centred {
-            Some(o) => (o.r, o.s),
-            None if lmi::coupling_min_eig(&bracket.r, &bracket.s) > 0.0
-                && certifies(&pts, &bracket.r, &bracket.s, gamma, opts.beta) =>
-            {
-                uncentred.push(sub);
-                (bracket.r.clone(), bracket.s.clone())
-            }
-            None => {
-                return Err(SynthError::Infeasible {
-                    reason: format!(
-                        "the {phase} solve finds no centred pair with R, S <= {:e} I at gamma = {gamma:.6} \
-                         ({} x gamma_opt), and the gamma_opt pair's coupling is singular: raise solver.backoff",
-                        beta.max(opts.beta),
-                        opts.backoff
-                    ),
-                })
-            }
-        };
-        let back = (back_r, back_s);
         worst = worst.max(
             pts.iter()
                 .map(|p| violation(p, &back.0, &back.1, gamma))
@@ -387,4 +272,181 @@ pub fn synthesize(
         worst_synthesis_eig: worst,
         coupling_min_eig: cmin,
     })
+}
+
+/// The minimum gamma of subsystem `sub` on its points ([`minimum`]); an infeasibility is
+/// explained by the grid's antipodal headings where it has any.
+fn subsystem_minimum(
+    sub: Subsystem,
+    grid: &Grid,
+    pts: &[PointLmis],
+    active: &mut Vec<usize>,
+    opts: &SynthOptions,
+    solves: &mut Vec<SolveRecord>,
+    progress: &mut dyn FnMut(Progress),
+) -> Result<Bracket, SynthError> {
+    let phases = match sub {
+        Subsystem::Centre => ("min-gamma (centre)", "anchor (centre)"),
+        Subsystem::Shape => ("min-gamma (shape)", "anchor (shape)"),
+    };
+    minimum(phases, sub.size() * 4, pts, active, opts, solves, progress).map_err(|e| {
+        match (e, antipodal_explanation(grid)) {
+            (SynthError::Infeasible { reason }, Some(why)) => SynthError::Infeasible {
+                reason: format!("{why} ({reason})"),
+            },
+            (e, _) => e,
+        }
+    })
+}
+
+/// What needs no solver: an empty grid, a design the model refuses, and a heading grid whose
+/// antipodal pairs prove the LMIs infeasible ([`antipodal_certificate`]).
+fn check_design(model: &DesignModel, grid: &Grid) -> Result<(), SynthError> {
+    if grid.is_empty() {
+        return Err(SynthError::Design("the grid is empty".into()));
+    }
+    let (d0, d1) = grid.d_range();
+    model.validate(d0, d1).map_err(SynthError::Design)?;
+    if let Some((p, q, row)) = antipodal_certificate(model, grid) {
+        let why = antipodal_explanation(grid).unwrap_or_default();
+        return Err(SynthError::Infeasible {
+            reason: format!(
+                "{why} Certificate: at d = {:.3} m the {row} rows of the plant at theta_c = {:.0} deg and {:.0} deg are exact negatives, \
+                 so the state-feedback LMI's {row} diagonal entries sum to zero for every Lyapunov matrix (checked without the solver).",
+                p.d,
+                p.rho2.to_degrees(),
+                q.rho2.to_degrees()
+            ),
+        });
+    }
+    Ok(())
+}
+
+/// The LMIs of subsystem `sub` at the grid points, one per distinct plant.
+fn distinct_points(
+    model: &DesignModel,
+    grid: &Grid,
+    sub: Subsystem,
+) -> Result<Vec<PointLmis>, SynthError> {
+    let mut pts: Vec<PointLmis> = Vec::with_capacity(grid.len());
+    let mut plants: Vec<GenPlant> = Vec::with_capacity(grid.len());
+    for p in grid.points() {
+        let g = model
+            .subsystem_plant(sub, p.d, p.rho2)
+            .map_err(|e| SynthError::Design(format!("grid point d = {}: {e}", p.d)))?;
+        // Grid points with the same subsystem plant pose the same LMIs: one of them is
+        // enough (the centre of a world-frame design does not depend on the heading). The
+        // test is equality of the plant, not a property assumed of the subsystem: in the
+        // rotating frame the centre turns with omega and every omega counts.
+        if plants.contains(&g) {
+            continue;
+        }
+        plants.push(g.clone());
+        pts.push(PointLmis {
+            point: p,
+            x: lmi::x_lmi(&g),
+            y: lmi::y_lmi(&g),
+        });
+    }
+    Ok(pts)
+}
+
+/// Where the shipped pair of a subsystem comes from ([`shipped_pair`]).
+enum Centring {
+    /// The back-off solve centred it within `backoff_beta`.
+    Within,
+    /// It needed the search bound `beta` to be centred.
+    Wide,
+    /// No centred pair: the gamma_opt pair itself.
+    Uncentred,
+}
+
+/// The shipped pair of one subsystem at `gamma = backoff * gamma_opt` (section II, step 3).
+#[allow(clippy::too_many_arguments)]
+fn shipped_pair(
+    sub: Subsystem,
+    pts: &[PointLmis],
+    active: &mut Vec<usize>,
+    bracket: &Bracket,
+    gamma: f64,
+    opts: &SynthOptions,
+    solves: &mut Vec<SolveRecord>,
+    progress: &mut dyn FnMut(Progress),
+) -> Result<((DMatrix<f64>, DMatrix<f64>), Centring), SynthError> {
+    let beta = opts.backoff_beta;
+    let eps = opts.eps;
+    let phase = match sub {
+        Subsystem::Centre => "back-off (centre)",
+        Subsystem::Shape => "back-off (shape)",
+    };
+    let n = sub.size() * 4;
+    let mut back_off = |beta: f64, active: &mut Vec<usize>, solves: &mut Vec<SolveRecord>| {
+        // with equilibration first, without if Clarabel stops without a result. The centred
+        // pair is not unique (the margin's maximum is flat), and which one the solver picks
+        // shows in the transients: measured on LPV1 any heading, the equilibrated solve's
+        // pair (margin 0.1410) settles the turning scenario's heading to 0.009 rad 3 s after
+        // the turn, the unequilibrated one's (margin 0.1431) to 0.029 rad.
+        let mut solve =
+            |equilibrate: bool, active: &mut Vec<usize>, solves: &mut Vec<SolveRecord>| {
+                active_set_phase(
+                    phase,
+                    n,
+                    &|| Mode::Backoff {
+                        gamma,
+                        eps,
+                        beta,
+                        equilibrate,
+                    },
+                    &|_| gamma,
+                    pts,
+                    active,
+                    opts,
+                    solves,
+                    progress,
+                )
+            };
+        match solve(true, active, solves) {
+            Err(SynthError::Solver { .. }) => solve(false, active, solves),
+            other => other,
+        }
+    };
+    // The centred pair within backoff_beta; where it needs more room (small W2 gains:
+    // cheap control needs a larger pair), within the search bound, where it always exists
+    // (the gamma_opt pair meets the LMIs at gamma_opt < gamma); where Clarabel cannot
+    // centre it there either, the gamma_opt pair itself, uncentred (the verification
+    // decides whether its controller is good).
+    let mut centring = Centring::Within;
+    let mut centred = if_centred(back_off(beta, active, solves))?;
+    if centred.is_none() && opts.beta > beta {
+        centred = if_centred(back_off(opts.beta, active, solves))?;
+        if centred.is_some() {
+            centring = Centring::Wide;
+        }
+    }
+    match centred {
+        Some(o) => Ok(((o.r, o.s), centring)),
+        None if lmi::coupling_min_eig(&bracket.r, &bracket.s) > 0.0
+            && certifies(pts, &bracket.r, &bracket.s, gamma, opts.beta) =>
+        {
+            Ok(((bracket.r.clone(), bracket.s.clone()), Centring::Uncentred))
+        }
+        None => Err(SynthError::Infeasible {
+            reason: format!(
+                "the {phase} solve finds no centred pair with R, S <= {:e} I at gamma = {gamma:.6} \
+                 ({} x gamma_opt), and the gamma_opt pair's coupling is singular: raise solver.backoff",
+                beta.max(opts.beta),
+                opts.backoff
+            ),
+        }),
+    }
+}
+
+/// A back-off solve's pair if it is centred (margin `t >= 0`); none where the margin is
+/// negative or Clarabel stopped without a result; any other error stands.
+fn if_centred(solve: Result<SdpOutcome, SynthError>) -> Result<Option<SdpOutcome>, SynthError> {
+    match solve {
+        Ok(o) if o.value >= 0.0 => Ok(Some(o)),
+        Ok(_) | Err(SynthError::Solver { .. }) => Ok(None),
+        Err(e) => Err(e),
+    }
 }

@@ -14,7 +14,10 @@ use super::importer::{BaseType, Fmu, Slave, StepOutcome};
 use super::plan::{plan, Member, Plan, Setting};
 use super::scenario::Scenario;
 pub use super::trace::Trace;
+use jacobi::JacobiBuffers;
 use std::path::Path;
+
+mod jacobi;
 
 /// One FMU in the run.
 pub struct Participant {
@@ -305,67 +308,6 @@ fn record(
     Ok(())
 }
 
-/// The values of every connection, got from all sources before any input is set (Jacobi).
-struct JacobiBuffers {
-    real: Vec<Vec<f64>>,
-}
-
-impl JacobiBuffers {
-    fn new(plan: &Plan) -> Self {
-        JacobiBuffers {
-            real: plan
-                .links
-                .iter()
-                .map(|l| vec![0.0; l.from_vrs.len()])
-                .collect(),
-        }
-    }
-
-    fn transfer(&mut self, ps: &mut [Participant], plan: &Plan, t: f64) -> Result<(), String> {
-        let mut others: Vec<Option<(Vec<bool>, Vec<i32>)>> = vec![None; plan.links.len()];
-        for (i, l) in plan.links.iter().enumerate() {
-            let p = &mut ps[l.from];
-            match l.btype {
-                BaseType::Real => {
-                    p.slave
-                        .get_real_into(&l.from_vrs, &mut self.real[i])
-                        .map_err(|e| call_err(p, t, e))?;
-                }
-                BaseType::Boolean => {
-                    let v = p
-                        .slave
-                        .get_boolean(&l.from_vrs)
-                        .map_err(|e| call_err(p, t, e))?;
-                    others[i] = Some((v, vec![]));
-                }
-                BaseType::Integer => {
-                    let v = p
-                        .slave
-                        .get_integer(&l.from_vrs)
-                        .map_err(|e| call_err(p, t, e))?;
-                    others[i] = Some((vec![], v));
-                }
-                BaseType::String => {}
-            }
-        }
-        for (i, l) in plan.links.iter().enumerate() {
-            let q = &mut ps[l.to];
-            match l.btype {
-                BaseType::Real => q.slave.set_real(&l.to_vrs, &self.real[i]),
-                BaseType::Boolean => q
-                    .slave
-                    .set_boolean(&l.to_vrs, &others[i].as_ref().unwrap().0),
-                BaseType::Integer => q
-                    .slave
-                    .set_integer(&l.to_vrs, &others[i].as_ref().unwrap().1),
-                BaseType::String => continue,
-            }
-            .map_err(|e| call_err(q, t, e))?;
-        }
-        Ok(())
-    }
-}
-
 /// Steps every FMU from `t`; `Ok(Some(..))` when one of them ended the simulation.
 /// How a communication step ended.
 enum Stepped {
@@ -447,6 +389,15 @@ pub fn run(
     execute(ps, &plan, scenario, options, progress).map_err(MasterError::Call)
 }
 
+/// What a run carries from step to step: the trace's rows so far, the signals' values at the
+/// current time, scratch space for the transfers and the FMUs' messages.
+struct RunState {
+    data: Vec<f64>,
+    now: Vec<f64>,
+    buf: Scratch,
+    messages: Vec<RunMessage>,
+}
+
 /// Executes a plan: initialisation, the communication steps, termination.
 fn execute(
     ps: &mut [Participant],
@@ -455,18 +406,44 @@ fn execute(
     options: RunOptions,
     mut progress: Option<Progress>,
 ) -> Result<RunResult, String> {
-    let jacobi = options.transfer == TransferOrder::Jacobi;
     let n = scenario.n_steps();
     let every = options.output_interval;
-    let mut data = Vec::with_capacity((n / every + 2) * plan.columns.len());
-    let mut messages = Vec::new();
-    let (t0, stop, h) = (scenario.start_time, scenario.stop_time, scenario.step);
-    let mut buf = Scratch {
-        real: vec![0.0; 64],
+    let mut st = RunState {
+        data: Vec::with_capacity((n / every + 2) * plan.columns.len()),
+        messages: Vec::new(),
+        buf: Scratch {
+            real: vec![0.0; 64],
+        },
+        now: vec![0.0; scenario.signals.len()],
     };
-    let mut now = vec![0.0; scenario.signals.len()];
+    initialise(ps, plan, scenario, &mut st)?;
+    let terminated = communicate(ps, plan, scenario, options, &mut progress, &mut st)?;
+    let t_end = terminated.as_ref().map_or(scenario.stop_time, |e| e.time);
+    for p in ps.iter_mut() {
+        p.slave.terminate().map_err(|e| call_err(p, t_end, e))?;
+    }
+    take_messages(ps, t_end, &mut st.messages);
+    Ok(RunResult {
+        connections: plan.connection_names(),
+        trace: Trace {
+            columns: plan.columns.clone(),
+            data: st.data,
+        },
+        algebraic_loop: plan.algebraic_loop,
+        messages: st.messages,
+        terminated,
+    })
+}
 
-    // --- initialisation
+/// The initialisation: parameters, the experiment, the signals and the outputs propagated at
+/// the start time inside the initialisation mode.
+fn initialise(
+    ps: &mut [Participant],
+    plan: &Plan,
+    scenario: &Scenario,
+    st: &mut RunState,
+) -> Result<(), String> {
+    let (t0, stop) = (scenario.start_time, scenario.stop_time);
     set_params(ps, plan, t0)?;
     for p in ps.iter_mut() {
         p.slave
@@ -476,93 +453,97 @@ fn execute(
             .enter_initialization_mode()
             .map_err(|e| call_err(p, t0, e))?;
     }
-    set_signals(ps, plan, scenario, t0, &mut now)?;
-    propagate(ps, plan, t0, &mut buf)?;
+    set_signals(ps, plan, scenario, t0, &mut st.now)?;
+    propagate(ps, plan, t0, &mut st.buf)?;
     for p in ps.iter_mut() {
         p.slave
             .exit_initialization_mode()
             .map_err(|e| call_err(p, t0, e))?;
     }
-    take_messages(ps, t0, &mut messages);
+    take_messages(ps, t0, &mut st.messages);
+    Ok(())
+}
 
-    let mut terminated = None;
+/// Records the point `t` the FMUs reached: in Gauss-Seidel order once the signals and the
+/// outputs are propagated to it, in Jacobi order as it stands (its transfer comes after).
+fn record_reached(
+    ps: &mut [Participant],
+    plan: &Plan,
+    scenario: &Scenario,
+    t: f64,
+    jacobi: bool,
+    st: &mut RunState,
+) -> Result<(), String> {
+    if !jacobi {
+        set_signals(ps, plan, scenario, t, &mut st.now)?;
+        propagate(ps, plan, t, &mut st.buf)?;
+    }
+    record(ps, plan, t, &st.now, &mut st.buf, &mut st.data)
+}
+
+/// The communication steps from the start time to the stop time, or to the step after which
+/// an FMU ends the run (returned).
+fn communicate(
+    ps: &mut [Participant],
+    plan: &Plan,
+    scenario: &Scenario,
+    options: RunOptions,
+    progress: &mut Option<Progress>,
+    st: &mut RunState,
+) -> Result<Option<Termination>, String> {
+    let jacobi = options.transfer == TransferOrder::Jacobi;
+    let (n, every, h) = (scenario.n_steps(), options.output_interval, scenario.step);
     let mut jacobi_buf = JacobiBuffers::new(plan);
     if jacobi {
         // the record at t_k is taken right after the step to t_k, before the transfer
-        set_signals(ps, plan, scenario, t0, &mut now)?;
-        record(ps, plan, t0, &now, &mut buf, &mut data)?;
+        let t0 = scenario.start_time;
+        set_signals(ps, plan, scenario, t0, &mut st.now)?;
+        record(ps, plan, t0, &st.now, &mut st.buf, &mut st.data)?;
     }
-    for k in 0..=n {
+    for k in 0..n {
         let t = scenario.time(k);
-        if k == n {
-            if !jacobi {
-                set_signals(ps, plan, scenario, t, &mut now)?;
-                propagate(ps, plan, t, &mut buf)?;
-                record(ps, plan, t, &now, &mut buf, &mut data)?;
-            }
-            break;
-        }
-        set_signals(ps, plan, scenario, t, &mut now)?;
+        set_signals(ps, plan, scenario, t, &mut st.now)?;
         if !jacobi {
-            propagate(ps, plan, t, &mut buf)?;
+            propagate(ps, plan, t, &mut st.buf)?;
             if k % every == 0 {
-                record(ps, plan, t, &now, &mut buf, &mut data)?;
+                record(ps, plan, t, &st.now, &mut st.buf, &mut st.data)?;
             }
         }
-        match step_all(ps, t, h, &mut messages)? {
+        match step_all(ps, t, h, &mut st.messages)? {
             Stepped::Done => {}
             Stepped::Ended(end) => {
                 // keep the last completed point even when it falls between recorded ones
                 if !jacobi && k % every != 0 {
-                    record(ps, plan, t, &now, &mut buf, &mut data)?;
+                    record(ps, plan, t, &st.now, &mut st.buf, &mut st.data)?;
                 }
-                terminated = Some(end);
-                break;
+                return Ok(Some(end));
             }
             Stepped::DoneThenEnd(end) => {
                 // the point the step reached is the run's last: record it, then end
-                let t1 = scenario.time(k + 1);
-                if jacobi {
-                    record(ps, plan, t1, &now, &mut buf, &mut data)?;
-                } else {
-                    set_signals(ps, plan, scenario, t1, &mut now)?;
-                    propagate(ps, plan, t1, &mut buf)?;
-                    record(ps, plan, t1, &now, &mut buf, &mut data)?;
-                }
-                terminated = Some(end);
-                break;
+                record_reached(ps, plan, scenario, scenario.time(k + 1), jacobi, st)?;
+                return Ok(Some(end));
             }
         }
         if jacobi {
             let t1 = scenario.time(k + 1);
             if (k + 1) % every == 0 || k + 1 == n {
                 // the signals' values recorded are those the FMUs stepped with
-                record(ps, plan, t1, &now, &mut buf, &mut data)?;
+                record(ps, plan, t1, &st.now, &mut st.buf, &mut st.data)?;
             }
             jacobi_buf.transfer(ps, plan, t1)?;
         }
-        take_messages(ps, t, &mut messages);
+        take_messages(ps, t, &mut st.messages);
         if let Some(cb) = progress.as_mut() {
             if k % 250 == 0 || k + 1 == n {
                 cb(k + 1, n);
             }
         }
     }
-    let t_end = terminated.as_ref().map_or(stop, |e| e.time);
-    for p in ps.iter_mut() {
-        p.slave.terminate().map_err(|e| call_err(p, t_end, e))?;
+    // the last point, reached by the last step (in Jacobi order recorded after it)
+    if !jacobi {
+        record_reached(ps, plan, scenario, scenario.time(n), false, st)?;
     }
-    take_messages(ps, t_end, &mut messages);
-    Ok(RunResult {
-        connections: plan.connection_names(),
-        trace: Trace {
-            columns: plan.columns.clone(),
-            data,
-        },
-        algebraic_loop: plan.algebraic_loop,
-        messages,
-        terminated,
-    })
+    Ok(None)
 }
 
 /// Loads the FMUs and runs the scenario.
