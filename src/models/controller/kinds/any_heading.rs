@@ -4,10 +4,10 @@
 //! at every heading.
 
 use super::super::kind::{
-    AntiWindup, ControllerKind, SecondDependency, SecondOutput, Wording, OUT_OF_DESIGN_STATUS,
+    ControllerKind, SecondDependency, SecondOutput, Wording, OUT_OF_DESIGN_STATUS,
 };
 use super::lpv;
-use crate::lpv::artifact::{Artifact, LpvData, SchedulingBox};
+use crate::lpv::artifact::{Artifact, LpvData};
 
 pub(crate) struct AnyHeadingLpv<'a> {
     pub a: &'a Artifact,
@@ -15,32 +15,10 @@ pub(crate) struct AnyHeadingLpv<'a> {
 }
 
 impl ControllerKind for AnyHeadingLpv<'_> {
-    fn description(&self) -> String {
-        lpv::description(self.a, self.l)
-    }
-
-    fn scheduling_box(&self) -> SchedulingBox {
-        self.l.scheduling_box
-    }
-
-    fn n_states(&self) -> usize {
-        lpv::n_states(self.l)
-    }
-
-    fn state_text(&self, i: usize) -> String {
-        lpv::state_text(i)
-    }
-
-    fn states_text(&self) -> String {
-        lpv::states_text(self.n_states())
-    }
+    lpv::shared_lpv_methods!();
 
     fn reads_robot_velocities(&self) -> bool {
         true
-    }
-
-    fn command_feeds_error_through(&self) -> bool {
-        false
     }
 
     fn rho_tolerance_text(&self) -> Option<&'static str> {
@@ -54,10 +32,6 @@ impl ControllerKind for AnyHeadingLpv<'_> {
             text: "scheduling value omega in use: the measured heading rate (theta_c row of J times v) clamped to the design box",
             depends_on: SecondDependency::Scheduling,
         }
-    }
-
-    fn anti_windup(&self) -> AntiWindup {
-        lpv::anti_windup(self.l)
     }
 
     fn wording(&self) -> Wording {

@@ -26,6 +26,43 @@ pub(super) fn anti_windup(l: &LpvData) -> AntiWindup {
     AntiWindup::lpv(l.anti_windup.is_some())
 }
 
+/// The [`ControllerKind`](super::super::kind::ControllerKind) methods the two LPV kinds answer
+/// alike, for a kind with the fields `a: &Artifact` and `l: &LpvData`: written once here,
+/// expanded inside each kind's `impl ControllerKind` (the trait's other methods are the
+/// kind's own).
+macro_rules! shared_lpv_methods {
+    () => {
+        fn description(&self) -> String {
+            super::lpv::description(self.a, self.l)
+        }
+
+        fn scheduling_box(&self) -> crate::lpv::artifact::SchedulingBox {
+            self.l.scheduling_box
+        }
+
+        fn n_states(&self) -> usize {
+            super::lpv::n_states(self.l)
+        }
+
+        fn state_text(&self, i: usize) -> String {
+            super::lpv::state_text(i)
+        }
+
+        fn states_text(&self) -> String {
+            super::lpv::states_text(self.n_states())
+        }
+
+        fn command_feeds_error_through(&self) -> bool {
+            false
+        }
+
+        fn anti_windup(&self) -> super::super::kind::AntiWindup {
+            super::lpv::anti_windup(self.l)
+        }
+    };
+}
+pub(super) use shared_lpv_methods;
+
 /// The page's design section: the design model, the weights, the grid, gamma and the guarantee
 /// (eq. 27, one constant Lyapunov matrix), then the independent verification if the artifact
 /// carries one.

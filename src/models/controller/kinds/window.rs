@@ -2,10 +2,10 @@
 //! the measured `rho = (d, theta_c)`, its guarantee a box in `(d, theta_c)` of any rate.
 
 use super::super::kind::{
-    AntiWindup, ControllerKind, SecondDependency, SecondOutput, Wording, OUT_OF_DESIGN_STATUS,
+    ControllerKind, SecondDependency, SecondOutput, Wording, OUT_OF_DESIGN_STATUS,
 };
 use super::lpv;
-use crate::lpv::artifact::{Artifact, LpvData, SchedulingBox};
+use crate::lpv::artifact::{Artifact, LpvData};
 
 pub(crate) struct WindowLpv<'a> {
     pub a: &'a Artifact,
@@ -13,29 +13,7 @@ pub(crate) struct WindowLpv<'a> {
 }
 
 impl ControllerKind for WindowLpv<'_> {
-    fn description(&self) -> String {
-        lpv::description(self.a, self.l)
-    }
-
-    fn scheduling_box(&self) -> SchedulingBox {
-        self.l.scheduling_box
-    }
-
-    fn n_states(&self) -> usize {
-        lpv::n_states(self.l)
-    }
-
-    fn state_text(&self, i: usize) -> String {
-        lpv::state_text(i)
-    }
-
-    fn states_text(&self) -> String {
-        lpv::states_text(self.n_states())
-    }
-
-    fn command_feeds_error_through(&self) -> bool {
-        false
-    }
+    lpv::shared_lpv_methods!();
 
     fn rho_tolerance_text(&self) -> Option<&'static str> {
         Some("K(rho) and its discretisation are recomputed when rho moves more than this from where they were computed (relative in d, radians in theta_c)")
@@ -48,10 +26,6 @@ impl ControllerKind for WindowLpv<'_> {
             text: "scheduling value theta_c in use (the measured c.theta_c clamped to the heading window of the design)",
             depends_on: SecondDependency::Heading,
         }
-    }
-
-    fn anti_windup(&self) -> AntiWindup {
-        lpv::anti_windup(self.l)
     }
 
     fn wording(&self) -> Wording {
