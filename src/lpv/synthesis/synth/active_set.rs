@@ -169,6 +169,41 @@ pub(super) fn active_set_phase(
     })
 }
 
+/// [`active_set_phase`] with the solve's equilibration `first`, and once more with the other
+/// choice if Clarabel stops without a result ([`SynthError::Solver`]); `mode_of` makes the
+/// mode for an equilibration.
+#[allow(clippy::too_many_arguments)]
+pub(super) fn phase_with_retry(
+    phase: &'static str,
+    n: usize,
+    first: bool,
+    mode_of: &dyn Fn(bool) -> Mode,
+    gamma_of: &dyn Fn(&SdpOutcome) -> f64,
+    pts: &[PointLmis],
+    active: &mut Vec<usize>,
+    opts: &SynthOptions,
+    solves: &mut Vec<SolveRecord>,
+    progress: &mut dyn FnMut(Progress),
+) -> Result<SdpOutcome, SynthError> {
+    let mut solve = |equilibrate: bool, active: &mut Vec<usize>, solves: &mut Vec<SolveRecord>| {
+        active_set_phase(
+            phase,
+            n,
+            &|| mode_of(equilibrate),
+            gamma_of,
+            pts,
+            active,
+            opts,
+            solves,
+            progress,
+        )
+    };
+    match solve(first, active, solves) {
+        Err(SynthError::Solver { .. }) => solve(!first, active, solves),
+        other => other,
+    }
+}
+
 /// The largest eigenvalue of the synthesis LMIs over the points `pts` at `gamma`.
 pub(super) fn worst_violation(
     pts: &[PointLmis],

@@ -1,7 +1,7 @@
 //! The minimum gamma of one subsystem, bracketed by two certificates: a pair checked by
 //! eigenvalues above, the minimum-gamma solve's dual certificate below.
 
-use super::active_set::{active_set_phase, worst_violation, PointLmis};
+use super::active_set::{active_set_phase, phase_with_retry, worst_violation, PointLmis};
 use super::{Progress, SolveRecord, SynthError, SynthOptions};
 use crate::lpv::augmented::GenPlant;
 use crate::lpv::grid::GridPoint;
@@ -133,31 +133,25 @@ pub(super) fn minimum(
     progress: &mut dyn FnMut(Progress),
 ) -> Result<Bracket, SynthError> {
     let (eps, beta) = (opts.eps, opts.beta);
-    let mut min_solve =
-        |equilibrate: bool, active: &mut Vec<usize>, solves: &mut Vec<SolveRecord>| {
-            active_set_phase(
-                min_phase,
-                n,
-                &|| Mode::MinGamma {
-                    eps,
-                    beta,
-                    equilibrate,
-                },
-                &|o| o.value,
-                pts,
-                active,
-                opts,
-                solves,
-                progress,
-            )
-        };
     // Without equilibration first (more accurate, see Mode::MinGamma); if Clarabel stops
     // without a result (seen on a few user designs: InsufficientProgress on the centre with
     // W2 gains near 4), once more with it.
-    let min = match min_solve(false, active, solves) {
-        Err(SynthError::Solver { .. }) => min_solve(true, active, solves)?,
-        other => other?,
-    };
+    let min = phase_with_retry(
+        min_phase,
+        n,
+        false,
+        &|equilibrate| Mode::MinGamma {
+            eps,
+            beta,
+            equilibrate,
+        },
+        &|o| o.value,
+        pts,
+        active,
+        opts,
+        solves,
+        progress,
+    )?;
     let lower = min.certificate.infeasible_below();
     let estimate = min.dual_bound.min(min.value);
     let g0 = min.value;

@@ -26,7 +26,7 @@ use super::lmi;
 use super::sdp::{self, Mode, SdpOutcome};
 use crate::lpv::augmented::{DesignModel, GenPlant, Subsystem};
 use crate::lpv::grid::{Grid, GridPoint};
-use active_set::{active_set_phase, initial_subset, violation, PointLmis};
+use active_set::{initial_subset, phase_with_retry, violation, PointLmis};
 use clarabel::solver::SolverStatus;
 use minimum::{certifies, minimum};
 use nalgebra::DMatrix;
@@ -386,29 +386,23 @@ fn shipped_pair(
         // shows in the transients: measured on LPV1 any heading, the equilibrated solve's
         // pair (margin 0.1410) settles the turning scenario's heading to 0.009 rad 3 s after
         // the turn, the unequilibrated one's (margin 0.1431) to 0.029 rad.
-        let mut solve =
-            |equilibrate: bool, active: &mut Vec<usize>, solves: &mut Vec<SolveRecord>| {
-                active_set_phase(
-                    phase,
-                    n,
-                    &|| Mode::Backoff {
-                        gamma,
-                        eps,
-                        beta,
-                        equilibrate,
-                    },
-                    &|_| gamma,
-                    pts,
-                    active,
-                    opts,
-                    solves,
-                    progress,
-                )
-            };
-        match solve(true, active, solves) {
-            Err(SynthError::Solver { .. }) => solve(false, active, solves),
-            other => other,
-        }
+        phase_with_retry(
+            phase,
+            n,
+            true,
+            &|equilibrate| Mode::Backoff {
+                gamma,
+                eps,
+                beta,
+                equilibrate,
+            },
+            &|_| gamma,
+            pts,
+            active,
+            opts,
+            solves,
+            progress,
+        )
     };
     // The centred pair within backoff_beta; where it needs more room (small W2 gains:
     // cheap control needs a larger pair), within the search bound, where it always exists
