@@ -180,6 +180,9 @@ pub(super) fn minimum(
     })
 }
 
+/// A level and a Lyapunov pair `(R, S)` that holds at it.
+type LevelledPair = (f64, DMatrix<f64>, DMatrix<f64>);
+
 /// A pair certified by eigenvalues from the minimum-gamma solve `min` (step 2 of [`minimum`]),
 /// with its level: the solve's own pair if it certifies, else the certified point of the
 /// segment from it toward a centred anchor pair at `(1 + span)` times its level nearest to it,
@@ -194,7 +197,7 @@ fn certified_pair(
     opts: &SynthOptions,
     solves: &mut Vec<SolveRecord>,
     progress: &mut dyn FnMut(Progress),
-) -> Result<Option<(f64, DMatrix<f64>, DMatrix<f64>)>, SynthError> {
+) -> Result<Option<LevelledPair>, SynthError> {
     let (eps, beta) = (opts.eps, opts.beta);
     let g0 = min.value;
     let mut found = if certifies(pts, &min.r, &min.s, g0, beta) {

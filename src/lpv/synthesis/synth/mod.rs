@@ -351,6 +351,9 @@ fn distinct_points(
     Ok(pts)
 }
 
+/// A Lyapunov pair `(R, S)`.
+type LyapunovPair = (DMatrix<f64>, DMatrix<f64>);
+
 /// Where the shipped pair of a subsystem comes from ([`shipped_pair`]).
 enum Centring {
     /// The back-off solve centred it within `backoff_beta`.
@@ -372,7 +375,7 @@ fn shipped_pair(
     opts: &SynthOptions,
     solves: &mut Vec<SolveRecord>,
     progress: &mut dyn FnMut(Progress),
-) -> Result<((DMatrix<f64>, DMatrix<f64>), Centring), SynthError> {
+) -> Result<(LyapunovPair, Centring), SynthError> {
     let beta = opts.backoff_beta;
     let eps = opts.eps;
     let phase = match sub {
