@@ -1,5 +1,5 @@
 //! The closed loop as one standard artifact: a controller artifact, the plant and a scenario
-//! become an SSP package ([`crate::cosim::ssp`]) holding the controller FMU, the plant FMU and
+//! become an SSP package (written by [`super::write()`]) holding the controller FMU, the plant FMU and
 //! the scenario's reference FMU ([`crate::models::reference`]), connected as our master
 //! connects them (outputs to inputs of the same name: the reference's `c_ref.*`, the plant's
 //! `c.*` and `v.*` to the controller, its `v_cmd.*` to the plant; the scenario's explicit
@@ -11,9 +11,9 @@
 //! SSP 1.0 knows no FMI 3.0. SSP 2.0 holds the FMI 3.0 FMUs (`X-fmi3.fmu`), for FMI 3.0 tools;
 //! the two run to the same trace, because the FMI 3.0 FMUs equal the FMI 2.0 ones bit for bit.
 
-use crate::cosim::plan::{plan, Member, Setting};
+use super::{write, SspComponent, SspPackage, SspVersion};
+use crate::cosim::plan::{plan, Member, Plan, Setting};
 use crate::cosim::scenario::Scenario;
-use crate::cosim::ssp::{self, SspComponent, SspPackage, SspVersion};
 use crate::cosim::ModelDescription;
 use crate::fmi::FmiVersion;
 use crate::fmu;
@@ -49,19 +49,13 @@ pub fn export_loop_as(
         .prefix("cluster-lpv-ssp-fmus-")
         .tempdir()
         .map_err(|e| format!("temporary folder: {e}"))?;
-    let (ctrl, _) = models::controller::export_as(artifact_text, runtime, dir.path(), fmi_version)?;
-    let plant = fmu::write_fmu(
-        &fmu::FmuContents {
-            info: models::plant::info(),
-            binary: runtime,
-            resources: vec![],
-            fmi_version,
-        },
+    let fmus = loop_fmus(
+        artifact_text,
+        scenario_text,
+        runtime,
         dir.path(),
+        fmi_version,
     )?;
-    let (reference, _) =
-        models::reference::export_as(scenario_text, runtime, dir.path(), fmi_version)?;
-    let fmus: Vec<PathBuf> = vec![reference, ctrl, plant];
     let descriptions: Vec<ModelDescription> = fmus
         .iter()
         .map(|f| ModelDescription::read_from_fmu(f))
@@ -82,15 +76,7 @@ pub fn export_loop_as(
     let mut system = scenario.clone();
     system.signals.clear();
     let p = plan(&members, &system)?;
-    let mut connections = Vec::new();
-    for l in &p.links {
-        for (x, y) in &l.variables {
-            connections.push((
-                (names[l.from].clone(), x.clone()),
-                (names[l.to].clone(), y.clone()),
-            ));
-        }
-    }
+    let connections = loop_connections(&p, &names);
     let mut components: Vec<SspComponent> = fmus
         .iter()
         .zip(descriptions)
@@ -107,9 +93,61 @@ pub fn export_loop_as(
             .parameters
             .push((prm.variable.clone(), prm.value.clone()));
     }
-    // the signals' fields, bound too, so that a user edits the references in the package's
-    // .ssv like any other parameter
-    let reference = &mut components[0];
+    bind_signal_fields(&mut components[0])?;
+    let package = SspPackage {
+        version,
+        system_name: scenario.name.clone(),
+        description: scenario.description.clone(),
+        components,
+        connections,
+        start_time: scenario.start_time,
+        stop_time: scenario.stop_time,
+        step: scenario.step,
+    };
+    write(&package, out)?;
+    Ok(package)
+}
+
+/// The plan's links as the SSD's connections, one per connected variable, components by name.
+fn loop_connections(p: &Plan, names: &[String]) -> Vec<((String, String), (String, String))> {
+    let mut connections = Vec::new();
+    for l in &p.links {
+        for (x, y) in &l.variables {
+            connections.push((
+                (names[l.from].clone(), x.clone()),
+                (names[l.to].clone(), y.clone()),
+            ));
+        }
+    }
+    connections
+}
+
+/// The loop's FMUs in `dir`, in component order: the scenario's reference, the controller, the
+/// plant.
+fn loop_fmus(
+    artifact_text: &str,
+    scenario_text: &str,
+    runtime: &Path,
+    dir: &Path,
+    fmi_version: FmiVersion,
+) -> Result<Vec<PathBuf>, String> {
+    let (ctrl, _) = models::controller::export_as(artifact_text, runtime, dir, fmi_version)?;
+    let plant = fmu::write_fmu(
+        &fmu::FmuContents {
+            info: models::plant::info(),
+            binary: runtime,
+            resources: vec![],
+            fmi_version,
+        },
+        dir,
+    )?;
+    let (reference, _) = models::reference::export_as(scenario_text, runtime, dir, fmi_version)?;
+    Ok(vec![reference, ctrl, plant])
+}
+
+/// The signals' fields, bound too, so that a user edits the references in the package's .ssv
+/// like any other parameter: every parameter of the reference component at its start value.
+fn bind_signal_fields(reference: &mut SspComponent) -> Result<(), String> {
     for v in &reference.description.model_variables.vars {
         if v.causality == "parameter" {
             let start = v
@@ -122,16 +160,5 @@ pub fn export_loop_as(
                 .push((v.name.clone(), Setting::Real(start)));
         }
     }
-    let package = SspPackage {
-        version,
-        system_name: scenario.name.clone(),
-        description: scenario.description.clone(),
-        components,
-        connections,
-        start_time: scenario.start_time,
-        stop_time: scenario.stop_time,
-        step: scenario.step,
-    };
-    ssp::write(&package, out)?;
-    Ok(package)
+    Ok(())
 }
