@@ -4,7 +4,8 @@
 //! channels are angles, every variable's value reference and start value; the sources are the
 //! runtime, `controller_pi.c` and the generated tables; and an LPV artifact whose law has no C
 //! numerics (a designed anti-windup compensator) is refused, naming the controller and the
-//! reason.
+//! reason; and the CLI refuses `--c-sources` / `--c-platform` with FMI 3.0 alone (the C
+//! runtime is FMI 2.0) instead of dropping them.
 
 use cluster_lpv::cluster::{CLUSTER_IS_ANGLE, D_MIN};
 use cluster_lpv::fmu::csource::controller::controller_sources;
@@ -109,4 +110,44 @@ fn lpv_artifacts_are_refused_by_name() {
             "{e}"
         );
     }
+}
+
+#[test]
+fn c_options_with_fmi3_alone_are_refused_not_dropped() {
+    let out = tempfile::tempdir().unwrap();
+    let controller = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/controllers/pi.controller.json"
+    );
+    for args in [
+        vec!["export", "--controller", controller, "--c-sources"],
+        vec![
+            "export",
+            "--controller",
+            controller,
+            "--c-platform",
+            "x86_64-windows",
+        ],
+        vec!["build-fmus", "--c-sources"],
+    ] {
+        let r = std::process::Command::new(env!("CARGO_BIN_EXE_cluster-lpv"))
+            .args(&args)
+            .args(["--fmi-version", "3", "--out"])
+            .arg(out.path())
+            .output()
+            .unwrap();
+        let err = String::from_utf8_lossy(&r.stderr);
+        assert!(
+            !r.status.success()
+                && err.contains("FMI 2.0 FMU only")
+                && err.contains("--fmi-version 2"),
+            "{args:?}: {} {err}",
+            r.status
+        );
+    }
+    assert_eq!(
+        std::fs::read_dir(out.path()).unwrap().count(),
+        0,
+        "nothing written"
+    );
 }

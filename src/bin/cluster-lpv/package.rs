@@ -57,6 +57,7 @@ static NO_EXTRAS: fmu::FmuExtras = fmu::FmuExtras {
 
 impl BuildFmus {
     pub fn run(self) -> Result<(), String> {
+        c_needs_fmi2(&self.fmi, self.c_sources, &self.c_platform)?;
         let runtime = self.runtime.locate()?;
         let plant_extras = plant_c_extras(self.c_sources, &self.c_platform)?;
         for fmi_version in self.fmi.versions() {
@@ -102,6 +103,15 @@ impl BuildFmus {
         }
         Ok(())
     }
+}
+
+/// `--c-sources` and `--c-platform` need an FMI 2.0 FMU to go into: the C runtime implements
+/// FMI 2.0, so with FMI 3.0 alone they would be dropped without a word.
+fn c_needs_fmi2(fmi: &FmiVersions, c_sources: bool, platforms: &[String]) -> Result<(), String> {
+    if (c_sources || !platforms.is_empty()) && !fmi.versions().contains(&FmiVersion::Fmi2) {
+        return Err("--c-sources / --c-platform: the C sources and the binaries built from them go into the FMI 2.0 FMU only (the C runtime implements FMI 2.0), and --fmi-version asks for FMI 3.0 alone; add --fmi-version 2".into());
+    }
+    Ok(())
 }
 
 /// The plant FMU's C sources and C-built binaries asked for by `--c-sources` and
@@ -170,7 +180,8 @@ pub struct Export {
     #[command(flatten)]
     runtime: Runtime,
     /// Also write the controller's C99 sources into the FMU (`sources/`, listed in
-    /// `<SourceFiles>`; FMI 2.0 only; the PI only: an LPV artifact is refused).
+    /// `<SourceFiles>`; FMI 2.0 only; the PI and the LPV laws without a designed
+    /// anti-windup compensator: a `*_limited` artifact is refused).
     #[arg(long)]
     c_sources: bool,
     /// Add a binary compiled from the C sources by zig (repeatable: x86_64-windows,
@@ -181,6 +192,7 @@ pub struct Export {
 
 impl Export {
     pub fn run(self) -> Result<(), String> {
+        c_needs_fmi2(&self.fmi, self.c_sources, &self.c_platform)?;
         let runtime = self.runtime.locate()?;
         for v in self.fmi.versions() {
             let c = CAsk {
