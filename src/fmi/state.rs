@@ -164,9 +164,12 @@ pub fn deserialize(model: &dyn Model, bytes: &[u8]) -> Result<SavedState, String
         ));
     }
     m.set_internal_state(&internal)?;
-    m.restored(!matches!(
+    // initialised: left initialisation with its parameters validated (a state saved in the
+    // Error state may hold the values that made it fail, and the instance it is set into
+    // then allows only fmi2Reset / fmi2FreeInstance)
+    m.restored(matches!(
         fmi_state,
-        FmiState::Instantiated | FmiState::InitializationMode
+        FmiState::StepComplete | FmiState::StepFailed | FmiState::Terminated
     ))?;
     Ok(SavedState {
         model: m,
