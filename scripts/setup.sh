@@ -34,6 +34,12 @@ if ! .venv/bin/python -c 'import cluster_lpv_harness, fmpy, pytest' >/dev/null 2
   .venv/bin/pip install -q -e "python_harness[test]"
   touch .venv/.harness-installed
 fi
+# cmake (fmpy's build of a source FMU, python_harness/tests/test_c_plant_fmpy_build.py) comes
+# from PyPI with the harness's [test] extras above, into the venv; no system package needed
+if [ ! -x .venv/bin/cmake ]; then
+  echo "cmake is missing from .venv (it comes with: .venv/bin/pip install -e 'python_harness[test]')" >&2
+  exit 1
+fi
 # The FMU runtime is linked against the glibc 2.17 baseline with zig (scripts/build-runtime.sh),
 # and so is the wheel's CLI, which maturin packs (scripts/wheel.sh).
 if [ ! -x .venv/bin/cargo-zigbuild ] || [ ! -x .venv/bin/maturin ] || ! .venv/bin/python -c 'import ziglang' >/dev/null 2>&1; then
