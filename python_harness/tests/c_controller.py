@@ -135,7 +135,9 @@ def build_loop_master(headers: Path, vrs: Path, zig_target: str | None, out: Pat
             raise AssertionError(f"{' '.join(cmd)} failed:\n{r.stderr}")
         return out
     libs = [] if "windows" in zig_target else ["-ldl"]
-    zig_cc(["-target", zig_target, *C_FLAGS, *extra, "-I", str(headers), "-I", str(vrs), str(LOOP_MASTER),
+    # stripped (-s) as the exporter's libraries are: zig then reuses the target's C runtime it
+    # built for them (it keys the runtime by the strip flag; MinGW's costs minutes on one core)
+    zig_cc(["-target", zig_target, *C_FLAGS, *extra, "-s", "-I", str(headers), "-I", str(vrs), str(LOOP_MASTER),
             "-o", str(out), *libs], cwd=out.parent)
     return out
 

@@ -173,7 +173,8 @@ def c_sources(tool: Path, out: Path) -> Path:
 def build_master(sources: Path, zig_target: str, out: Path) -> Path:
     """tests/c/plant_master.c for `zig_target`, against the generated clpv_model.h in `sources`."""
     libs = [] if "windows" in zig_target else ["-ldl"]
-    zig_cc(["-target", zig_target, *C_FLAGS, "-I", str(sources), str(MASTER), "-o", str(out), *libs], cwd=out.parent)
+    # stripped (-s) as the exporter's libraries are, so that zig reuses their target's C runtime
+    zig_cc(["-target", zig_target, *C_FLAGS, "-s", "-I", str(sources), str(MASTER), "-o", str(out), *libs], cwd=out.parent)
     return out
 
 
