@@ -5,11 +5,13 @@ compensator) exactly as documented: the fmpy co-simulation equals the independen
 model's sampled-data loop (python_harness/reference/limits.py, numpy/scipy written from the
 documented equations; computed here, nothing stored) to rounding.
 
-The paper's scenario (25 s at h = 1 ms) with v_max_translation = 1 m/s and v_max_rotation =
-2 rad/s on both FMUs (plant and controller), the controller's rho_tolerance = 0 (K(rho) at the
-measured rho every step, as the reference). Measured, maximum absolute difference over all
-25,001 communication points (values up to 5.3 m, 2 m/s; the controller's own command up to
-27 m/s); the scales also divided by 1 + their sensitivity (below):
+The paper's scenario (its first 19 s at h = 1 ms: every event of it, see STOP) with
+v_max_translation = 1 m/s and v_max_rotation = 2 rad/s on both FMUs (plant and controller), the
+controller's rho_tolerance = 0 (K(rho) at the measured rho every step, as the reference).
+Measured (over the whole 25 s, 25,001 communication points, before the test was cut to 19 s;
+`pytest -s -n 0` prints each case's figures), maximum absolute difference (values up to 5.3 m, 2
+m/s; the controller's own command up to 27 m/s); the scales also divided by 1 + their
+sensitivity (below):
 
 | case | c, e | v, v_cmd | command_scale_* | / (1 + sensitivity) |
 | --- | --- | --- | --- | --- |
@@ -33,7 +35,7 @@ sensitivity, 1/|that component|.
 
 Time, measured on a busy 2-core machine: each case 3-5 s through fmpy and 20-60 s for the
 reference (in two worker processes, single-threaded BLAS: OpenBLAS's threads made scipy's
-30 x 30 expm a hundred times slower there); the whole file 2 min 16 s.
+30 x 30 expm a hundred times slower there); the whole file 2 min 16 s at 25 s (the reference's time is proportional to the horizon).
 """
 
 from __future__ import annotations
@@ -66,6 +68,10 @@ CASES = {
     "lpv2-aw2-accel": (LIMITED, 2, 1, ACCEL),
 }
 TOL = 1e-9
+# The paper scenario up to 19 s: every event of it (the heading pulses at 1 s and 15 s, 3 s wide,
+# the d step at 10 s) and the second pulse's return, at d = 5 m where the limits cut hardest; the
+# last 6 s (settling at rest) add reference time, not a new situation.
+STOP = 19.0
 
 
 @pytest.fixture(scope="module")
@@ -78,7 +84,7 @@ def references():
     try:
         pool = ProcessPoolExecutor(max_workers=2, mp_context=multiprocessing.get_context("spawn"))
         futures = {
-            cid: pool.submit(L.run_case, str(artifact_path(ctrl)), str(PAPER), lim, alloc, aw)
+            cid: pool.submit(L.run_case, str(artifact_path(ctrl)), str(PAPER), lim, alloc, aw, t_stop=STOP)
             for cid, (ctrl, aw, alloc, lim) in CASES.items()
         }
     finally:
@@ -106,6 +112,7 @@ def fmu_traces(plant):
 
 def fmu_trace(plant, ctrl, aw, alloc, lim):
     sc = load_scenario(PAPER)
+    sc.stop_time = STOP
     sc.parameters.update(lim.parameters())
     sc.parameters.update({"anti_windup": aw, "allocation": alloc})
     if ctrl != "PI":
@@ -118,7 +125,7 @@ def test_fmu_equals_the_sampled_reference_under_limits(references, fmu_traces, c
     ctrl, aw, alloc, lim = CASES[case]
     tr = fmu_traces(case)
     ref = references[case].result()
-    assert len(tr) == len(ref["time"]) == 25001
+    assert len(tr) == len(ref["time"]) == round(STOP / 1e-3) + 1
     assert np.allclose(tr["time"], ref["time"], atol=1e-9)
     worst = {}
     for group, names in (("c", CLUSTER), ("e", CLUSTER), ("v", ROBOT), ("v_cmd", ROBOT)):
@@ -128,12 +135,16 @@ def test_fmu_equals_the_sampled_reference_under_limits(references, fmu_traces, c
             k = int(np.argmax(err))
             assert err[k] <= TOL, f"{case} {col}: {err[k]:.3e} at t = {ref['time'][k]:.3f}"
             worst[group] = max(worst.get(group, 0.0), float(err[k]))
+    scaled = {}
     for part in ("shape", "pose"):
         col = f"command_scale_{part}"
         err = np.abs(tr[col] - ref[col])
         bound = TOL * (1.0 + ref[f"sensitivity_{part}"])
         k = int(np.argmax(err / bound))
+        scaled[part] = (float(err.max()), float((err / (1.0 + ref[f"sensitivity_{part}"])).max()))
         assert err[k] <= bound[k], f"{case} {col}: {err[k]:.3e} at t = {ref['time'][k]:.3f} (sensitivity {ref[f'sensitivity_{part}'][k]:.3e})"
+    print(f"{case}: c, e {max(worst['c'], worst['e']):.1e}; v, v_cmd {max(worst['v'], worst['v_cmd']):.1e}; "
+          f"command_scale {max(x[0] for x in scaled.values()):.1e}, / (1 + sensitivity) {max(x[1] for x in scaled.values()):.1e}")
     # the FMU's command fits at every output (docs/limits.md: checked at every output)
     u = np.column_stack([tr[f"v_cmd.{n}"] for n in ROBOT])
     assert np.all(np.abs(u) <= lim.speed), f"{case}: a command beyond the speed limits"
