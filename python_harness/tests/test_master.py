@@ -74,17 +74,20 @@ def test_clear_errors(tmp_path, plant, controller_fmus, paper):
 def test_paper_command_writes_figures_and_the_native_table(tmp_path, tool):
     from cluster_lpv_harness.cli import main
 
-    assert main(["paper", "--out", str(tmp_path), "--quiet"]) == 0
+    # the paper's own three (its Figs. 3-8); main.sh adds the any-heading pair, drawn by the same
+    # code (test_fmpy_master_and_native_master_give_the_same_trace runs LPV1_any_heading's trace)
+    controllers = "LPV1,LPV2,PI"
+    assert main(["paper", "--out", str(tmp_path), "--quiet", "--controllers", controllers]) == 0
     pngs = sorted(p.name for p in tmp_path.glob("fig*.png"))
-    # Figs. 3-8 for the paper-window designs and again for the any-heading designs
-    assert len(pngs) == 12, pngs
-    for n in ("fig3_lpv1_vs_pi_c.png", "fig8_lpv2_vs_pi_v_cmd.png", "fig3_lpv1_any_heading_vs_pi_c.png", "fig8_lpv2_any_heading_vs_pi_v_cmd.png"):
+    # Figs. 3-5 (LPV1 against the PI) and 6-8 (LPV2)
+    assert len(pngs) == 6, pngs
+    for n in ("fig3_lpv1_vs_pi_c.png", "fig5_lpv1_vs_pi_v_cmd.png", "fig6_lpv2_vs_pi_c.png", "fig8_lpv2_vs_pi_v_cmd.png"):
         assert n in pngs, n
     assert all((tmp_path / p).stat().st_size > 20_000 for p in pngs)
     native_dir = tmp_path / "native"
     from cluster_lpv_harness import dist_dir
 
-    subprocess.run([str(tool), "paper", "--dist", str(dist_dir()), "--out", str(native_dir), "--quiet"], check=True, capture_output=True, cwd=REPO)
+    subprocess.run([str(tool), "paper", "--dist", str(dist_dir()), "--out", str(native_dir), "--quiet", "--controllers", controllers], check=True, capture_output=True, cwd=REPO)
     ours = (tmp_path / "paper_summary_fmpy.txt").read_text()
     theirs = (native_dir / "paper_summary.txt").read_text()
     assert ours == theirs, "the Python and Rust step-response tables differ"
