@@ -22,15 +22,15 @@ fn rss_kib() -> u64 {
 }
 
 /// The paper co-simulation of each controller FMU with the plant (native master) over its
-/// first 12 s (the first heading pulse and the separation step at 10 s: every code path of a step
-/// has run thousands of times, and valgrind reports a fault or a leak of the first); the
-/// limited presets (without limits the unlimited ones' code, bit for bit) over 6 s of it with
-/// the rovers' limits on both FMUs, so that the allocation and the compensator run.
+/// first 6 s (the first heading pulse and its return, with K(rho) rescheduled as rho moves:
+/// every code path of a step has run thousands of times, and valgrind reports a fault or a leak
+/// of the first; 12 s, with the separation step, ran the same paths for twice valgrind's time);
+/// the limited presets (without limits the unlimited ones' code, bit for bit) with the rovers'
+/// limits on both FMUs, so that the allocation and the compensator run.
 fn cosim() {
     let mut sc = scenario("paper");
-    sc.stop_time = 12.0;
+    sc.stop_time = 6.0;
     let mut limited = sc.clone();
-    limited.stop_time = 6.0;
     for (k, v) in [
         ("v_max_translation", 1.0),
         ("v_max_rotation", 2.0),
@@ -67,12 +67,7 @@ fn cosim() {
     )
     .expect("co-simulation with the reference FMU");
     assert_eq!(r.trace.rows(), sc.n_steps() + 1);
-    // FMI 3.0: the same runtime behind the other C ABI, alone and mixed with FMI 2.0; 6 s of the
-    // scenario (the paths are those of the full run; valgrind's time is the test command's)
-    let mut short = sc.clone();
-    short.stop_time = 6.0;
-    let mut short_alone = alone.clone();
-    short_alone.stop_time = 6.0;
+    // FMI 3.0: the same runtime behind the other C ABI, alone and mixed with FMI 2.0
     for fmus in [
         vec![
             fmi3(&reference_fmu()),
@@ -81,17 +76,13 @@ fn cosim() {
         ],
         vec![fmi3(&controller_fmu("pi")), plant_fmu()],
     ] {
-        let sc = if fmus.len() == 3 {
-            &short_alone
-        } else {
-            &short
-        };
+        let sc = if fmus.len() == 3 { &alone } else { &sc };
         let r =
             master::simulate(&fmus, sc, Default::default(), None).expect("FMI 3.0 co-simulation");
         assert_eq!(r.trace.rows(), sc.n_steps() + 1);
     }
     println!(
-        "cosim: {} paper co-simulations done ({} with limits and 2 of them FMI 3.0, over 6 s)",
+        "cosim: {} paper co-simulations over 6 s done ({} with limits, 2 of them FMI 3.0)",
         PRESETS.len() + 3,
         LIMITED.len()
     );
