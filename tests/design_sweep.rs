@@ -7,8 +7,9 @@
 //! window (30-150 deg, 1-3 steps) or the heading-rate bound omega_max (1-12 rad/s). Each runs
 //! the whole pipeline as `synth` does (eq. (27) on the design grid and the 3x denser check grid,
 //! frozen loops and H-infinity norms, the world frame at 72 headings for the rotating ones).
-//! Small grids keep it within the test budget (about 4 s a design). The test command runs the
-//! first 16 draws (the draw is prefix-stable: the first k of any count are the same designs);
+//! Small grids keep it within the test budget (about 4 s a design, 10 s on a busy machine). The
+//! test command runs the first 12 draws (the draw is prefix-stable: the first k of any count are
+//! the same designs; 16 took 86 s of the test command);
 //! `CLUSTER_LPV_SWEEP_DESIGNS=32 cargo test --release --test design_sweep` runs more (32 was the
 //! count measured when the claim was made: 29 verified, 3 refused with their reason). The
 //! full-size version is `cargo run --release --example design_sweep` (docs/synthesis.md).
@@ -18,13 +19,13 @@ use cluster_lpv::lpv::pipeline::{self, Outcome};
 use cluster_lpv::lpv::refusal::RefusalKind;
 use cluster_lpv::lpv::sweep::{draw, SweepSize};
 
-/// How many designs the test runs: 16, or `CLUSTER_LPV_SWEEP_DESIGNS`.
+/// How many designs the test runs: 12, or `CLUSTER_LPV_SWEEP_DESIGNS`.
 fn count() -> usize {
     match std::env::var("CLUSTER_LPV_SWEEP_DESIGNS") {
         Ok(v) => v
             .parse()
             .unwrap_or_else(|_| panic!("CLUSTER_LPV_SWEEP_DESIGNS = {v:?}: not a count")),
-        Err(_) => 16,
+        Err(_) => 12,
     }
 }
 
