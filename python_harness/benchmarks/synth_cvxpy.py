@@ -250,9 +250,11 @@ def regularised(plant_data, eps: float, states):
 
 
 def solve(design: str, n_points: int, solver: str, beta: float, shape_only: bool = False,
-          variant: tuple[float, float, float] | None = None):
+          variant: tuple[float, float, float] | None = None, scs_eps: float = 1e-7):
     """cvxpy's minimum gamma on the first `n_points` of the design grid, or, with
-    `variant = (d, theta_c, eps)`, on the regularised shape subsystem at that one point."""
+    `variant = (d, theta_c, eps)`, on the regularised shape subsystem at that one point.
+    `scs_eps`: SCS's stopping tolerance (the benchmark's 1e-7; tests/test_cvxpy_gamma.py uses
+    3e-6, measured 3x faster there and within 3e-5 of 1e-7's gamma)."""
     import cvxpy as cp
 
     des = DESIGNS[design]
@@ -298,7 +300,7 @@ def solve(design: str, n_points: int, solver: str, beta: float, shape_only: bool
         cons += [(LX + LX.T) / 2 << -1e-7 * np.eye(LX.shape[0]), (LY + LY.T) / 2 << -1e-7 * np.eye(LY.shape[0])]
     prob = cp.Problem(cp.Minimize(g), cons)
     t0 = time.perf_counter()
-    opts = {"eps": 1e-7, "max_iters": 200000} if solver == "SCS" else {}
+    opts = {"eps": scs_eps, "max_iters": 200000} if solver == "SCS" else {}
     if solver == "SCS" and variant is not None:
         # measured on the variant: this reaches 2e-4 of the interior-point answer in 15 s,
         # where the settings above stop "inaccurate" after 200000 iterations

@@ -41,7 +41,9 @@ def test_cvxpy_gives_the_same_gamma_on_a_small_grid(tmp_path, tool, solver):
     mod = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(mod)
     # the benchmark's first two points are (d = 1, theta_c = 0) and (d = 1, theta_c = 90 deg)
-    status, gamma_cvx, secs, npts = mod.solve("lpv1", 2, solver, 1e3, shape_only=True)
+    # SCS stops at 3e-6 (the benchmark's 1e-7 took 3x as long for a gamma 3e-5 away: 2.07004
+    # at 1e-7, 2.06998 at 1e-6, 2.07013 at 3e-6, measured in one run)
+    status, gamma_cvx, secs, npts = mod.solve("lpv1", 2, solver, 1e3, shape_only=True, scs_eps=3e-6)
     assert npts == 2 and status in ("optimal", "optimal_inaccurate"), status
     d = tmp_path / "small.toml"
     d.write_text(DESIGN)
@@ -52,7 +54,7 @@ def test_cvxpy_gives_the_same_gamma_on_a_small_grid(tmp_path, tool, solver):
     rel = (gamma_cvx - shape["gamma_opt"]) / shape["gamma_opt"]
     # ours is attained (its pair checked by eigenvalues on both points), so the true minimum is
     # at most ours: an independent solve may stop above it, never far below. Measured: SCS
-    # +4e-4 (2.07083 against 2.07007); Clarabel +1.7e-3 (2.07351; it was 2.07114 in an earlier
+    # +2.9e-5 at eps 3e-6 (2.07013 against 2.07007; +4e-4, 2.07083, with older versions); Clarabel +1.7e-3 (2.07351; it was 2.07114 in an earlier
     # run of the same versions: interior-point solves of this ill-conditioned problem stop at
     # different points above the optimum).
     assert -1e-3 < rel < 3e-3, (solver, gamma_cvx, shape["gamma_opt"], rel)
