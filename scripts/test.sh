@@ -2,6 +2,7 @@
 # The README's test command: installs what it needs, builds, and runs every test (Rust and Python).
 set -euo pipefail
 cd "$(dirname "$0")/.."
+echo "== setup ($(date +%T))"
 bash scripts/setup.sh
 trap 'kill $(jobs -p) 2>/dev/null || true' EXIT  # no background check outlives a failure
 # zig builds each cross target's C runtime on one core: in the background while cargo builds
