@@ -222,7 +222,7 @@ fn shipped_scenarios_load_by_name() {
         .unwrap_err()
         .to_string();
     assert!(
-        e.contains("no such scenario file (shipped scenarios: paper, turning)"),
+        e.contains("no such scenario file (shipped scenarios: paper, turning, triangle)"),
         "{e}"
     );
 }

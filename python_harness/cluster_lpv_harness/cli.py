@@ -216,7 +216,7 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--version", action="version", version=f"%(prog)s {_version()}")
     sub = parser.add_subparsers(dest="command", required=True)
     dist_help = "folder with the built FMUs (default: $CLUSTER_LPV_DIST, else ./dist)"
-    scen_help = "a scenario file, or the name of a shipped one: paper, turning (default: paper)"
+    scen_help = "a scenario file, or the name of a shipped one: paper, turning, triangle (default: paper)"
     interval_help = "record every k-th communication point and the last (default: 1)"
     inf = sub.add_parser("info", help="list the FMUs in the dist folder and validate them")
     inf.add_argument("--dist", help=dist_help)

@@ -71,10 +71,12 @@ fn yes() -> bool {
     true
 }
 
-/// The scenarios that ship with the tool, by name (`--scenario paper`).
-pub const SHIPPED: [(&str, &str); 2] = [
+/// The scenarios that ship with the tool, by name (`--scenario paper`): the paper's, the
+/// any-heading turn (two rovers) and the triangle (three rovers, docs/clusters.md).
+pub const SHIPPED: [(&str, &str); 3] = [
     ("paper", include_str!("../../scenarios/paper.toml")),
     ("turning", include_str!("../../scenarios/turning.toml")),
+    ("triangle", include_str!("../../scenarios/triangle.toml")),
 ];
 
 /// A scenario file as TOML gives it, before its signals and parameters are checked.

@@ -106,8 +106,11 @@ pub fn scenario_text(p: &Path) -> Result<String, String> {
         .map(|(_, t)| t.to_string())
         .ok_or_else(|| {
             format!(
-                "{}: no such scenario file (shipped scenarios: paper, turning)",
-                p.display()
+                "{}: no such scenario file (shipped scenarios: {})",
+                p.display(),
+                cluster_lpv::cosim::scenario::SHIPPED
+                    .map(|s| s.0)
+                    .join(", ")
             )
         })
 }

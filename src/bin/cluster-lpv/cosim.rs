@@ -17,7 +17,7 @@ pub struct Cosim {
     /// connections, parameters and default experiment (no --fmu, no --scenario).
     #[arg(long, conflicts_with = "scenario")]
     ssp: Option<PathBuf>,
-    /// A scenario file, or the name of a shipped one (paper, turning; default paper).
+    /// A scenario file, or the name of a shipped one (paper, turning, triangle; default paper).
     #[arg(long)]
     scenario: Option<PathBuf>,
     /// The trace (CSV).
@@ -102,7 +102,7 @@ pub struct Paper {
         default_value = "LPV1_any_heading,LPV2_any_heading,LPV1,LPV2,PI"
     )]
     controllers: Vec<String>,
-    /// A scenario file, or the name of a shipped one (paper, turning).
+    /// A scenario file, or the name of a shipped one (paper, turning, triangle).
     #[arg(long, default_value = "paper")]
     scenario: PathBuf,
     #[arg(long, default_value = "out")]

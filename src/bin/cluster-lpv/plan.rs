@@ -19,7 +19,7 @@ pub struct Plan {
     /// The folder to unpack an .ssp file into (it must outlive the run).
     #[arg(long, requires = "ssp")]
     unpack: Option<PathBuf>,
-    /// A scenario file, a shipped name (paper, turning) or `-` (its text on standard input).
+    /// A scenario file, a shipped name (paper, turning, triangle) or `-` (its text on standard input).
     #[arg(long)]
     scenario: Option<PathBuf>,
     /// The plan as one JSON object.
