@@ -187,7 +187,35 @@ fn named_variables<'a>(ps: &[Member<'a>], key: &str) -> Vec<(usize, &'a ScalarVa
 
 /// Plans `scenario` over the loaded FMUs.
 pub fn plan(ps: &[Member], scenario: &Scenario) -> Result<Plan, String> {
-    // --- signals: "FMU.input" drives that input; a bare name every input of that name
+    let drives = plan_drives(ps, scenario)?;
+    let mut pairs = explicit_pairs(ps, scenario, &drives)?;
+    if scenario.auto_connect {
+        connect_by_name(ps, &drives, &mut pairs)?;
+    }
+    let (links, algebraic_loop) = order_links(ps, group_links(ps, &pairs));
+    let params = plan_params(ps, scenario)?;
+    let (record, columns) = plan_record(ps, scenario);
+    Ok(Plan {
+        drives,
+        links,
+        algebraic_loop,
+        params,
+        record,
+        columns,
+    })
+}
+
+/// One connection: `(source member, output, destination member, input)`.
+type Pair = (usize, ScalarVariableXml, usize, ScalarVariableXml);
+
+/// Whether input `name` of member `j` is already fed, by a connection or by a signal.
+fn is_driven(pairs: &[Pair], drives: &[Drive], j: usize, name: &str) -> bool {
+    pairs.iter().any(|(_, _, b, v)| *b == j && v.name == name)
+        || drives.iter().any(|d| d.participant == j && d.input == name)
+}
+
+/// The signals: `"FMU.input"` drives that input; a bare name every input of that name.
+fn plan_drives(ps: &[Member], scenario: &Scenario) -> Result<Vec<Drive>, String> {
     let mut drives = Vec::new();
     for (k, sig) in scenario.signals.keys().enumerate() {
         let targets = named_variables(ps, sig);
@@ -218,12 +246,17 @@ pub fn plan(ps: &[Member], scenario: &Scenario) -> Result<Plan, String> {
             });
         }
     }
-    // --- connections: explicit first, then by name
-    let mut pairs: Vec<(usize, ScalarVariableXml, usize, ScalarVariableXml)> = Vec::new();
-    let driven =
-        |pairs: &Vec<(usize, ScalarVariableXml, usize, ScalarVariableXml)>,
-         j: usize,
-         name: &str| { pairs.iter().any(|(_, _, b, v)| *b == j && v.name == name) };
+    Ok(drives)
+}
+
+/// The scenario's explicit connections, each checked: both ends exist, output to input, one
+/// base type (not String), the input not yet driven.
+fn explicit_pairs(
+    ps: &[Member],
+    scenario: &Scenario,
+    drives: &[Drive],
+) -> Result<Vec<Pair>, String> {
+    let mut pairs: Vec<Pair> = Vec::new();
     for [from, to] in &scenario.connections {
         let (a, an) = split_end(from, ps)?;
         let (b, bn) = split_end(to, ps)?;
@@ -258,61 +291,66 @@ pub fn plan(ps: &[Member], scenario: &Scenario) -> Result<Plan, String> {
                 vb.base_type()
             ));
         }
-        if driven(&pairs, b, bn) || drives.iter().any(|d| d.participant == b && d.input == bn) {
+        if is_driven(&pairs, drives, b, bn) {
             return Err(format!("connection {from} -> {to}: {to} is already driven"));
         }
         pairs.push((a, va.clone(), b, vb.clone()));
     }
-    if scenario.auto_connect {
-        for b in 0..ps.len() {
-            for vb in &ps[b].description.model_variables.vars {
-                if vb.causality != "input"
-                    || driven(&pairs, b, &vb.name)
-                    || drives
-                        .iter()
-                        .any(|d| d.participant == b && d.input == vb.name)
-                {
-                    continue;
-                }
-                let sources: Vec<usize> = (0..ps.len())
-                    .filter(|&a| a != b)
-                    .filter(|&a| {
-                        ps[a]
-                            .description
-                            .variable(&vb.name)
-                            .is_some_and(|v| v.causality == "output")
-                    })
-                    .collect();
-                match sources.as_slice() {
-                    [] => {}
-                    [a] => {
-                        let va = ps[*a].description.variable(&vb.name).unwrap().clone();
-                        if va.base_type() != vb.base_type() {
-                            return Err(format!(
-                                "{}.{n} -> {}.{n}: incompatible types ({:?} output to {:?} input)",
-                                ps[*a].name,
-                                ps[b].name,
-                                va.base_type(),
-                                vb.base_type(),
-                                n = vb.name
-                            ));
-                        }
-                        pairs.push((*a, va, b, vb.clone()));
-                    }
-                    many => {
+    Ok(pairs)
+}
+
+/// Connects by name every input not yet driven to the one output of that name on another
+/// FMU; an input two FMUs could feed is an error (the scenario must say which).
+fn connect_by_name(ps: &[Member], drives: &[Drive], pairs: &mut Vec<Pair>) -> Result<(), String> {
+    for b in 0..ps.len() {
+        for vb in &ps[b].description.model_variables.vars {
+            if vb.causality != "input" || is_driven(pairs, drives, b, &vb.name) {
+                continue;
+            }
+            let sources: Vec<usize> = (0..ps.len())
+                .filter(|&a| a != b)
+                .filter(|&a| {
+                    ps[a]
+                        .description
+                        .variable(&vb.name)
+                        .is_some_and(|v| v.causality == "output")
+                })
+                .collect();
+            match sources.as_slice() {
+                [] => {}
+                [a] => {
+                    let va = ps[*a].description.variable(&vb.name).unwrap().clone();
+                    if va.base_type() != vb.base_type() {
                         return Err(format!(
-                            "input {}.{} could be connected to the outputs of several FMUs ({}): give it in the scenario's connections",
+                            "{}.{n} -> {}.{n}: incompatible types ({:?} output to {:?} input)",
+                            ps[*a].name,
                             ps[b].name,
-                            vb.name,
-                            many.iter().map(|&a| ps[a].name).collect::<Vec<_>>().join(", ")
-                        ))
+                            va.base_type(),
+                            vb.base_type(),
+                            n = vb.name
+                        ));
                     }
+                    pairs.push((*a, va, b, vb.clone()));
+                }
+                many => {
+                    return Err(format!(
+                        "input {}.{} could be connected to the outputs of several FMUs ({}): give it in the scenario's connections",
+                        ps[b].name,
+                        vb.name,
+                        many.iter().map(|&a| ps[a].name).collect::<Vec<_>>().join(", ")
+                    ))
                 }
             }
         }
     }
+    Ok(())
+}
+
+/// Groups the connections into links, one per (source, destination, base type), in the order
+/// each group first appears.
+fn group_links(ps: &[Member], pairs: &[Pair]) -> Vec<Link> {
     let mut links: Vec<Link> = Vec::new();
-    for (a, va, b, vb) in &pairs {
+    for (a, va, b, vb) in pairs {
         let bt = va.base_type();
         let name = format!("{}.{} -> {}.{}", ps[*a].name, va.name, ps[*b].name, vb.name);
         if let Some(l) = links
@@ -335,9 +373,12 @@ pub fn plan(ps: &[Member], scenario: &Scenario) -> Result<Plan, String> {
             });
         }
     }
-    let (links, algebraic_loop) = order_links(ps, links);
-    // --- parameters, in the type of the variable each is set on: "FMU.name" on that FMU,
-    // a bare name on every FMU that has it
+    links
+}
+
+/// The parameters, in the type of the variable each is set on: `"FMU.name"` on that FMU, a
+/// bare name on every FMU that has it.
+fn plan_params(ps: &[Member], scenario: &Scenario) -> Result<Vec<Param>, String> {
     let mut params = Vec::new();
     for (name, value) in &scenario.parameters {
         let targets = named_variables(ps, name);
@@ -362,7 +403,12 @@ pub fn plan(ps: &[Member], scenario: &Scenario) -> Result<Plan, String> {
             });
         }
     }
-    // --- recording: one get per participant and type
+    Ok(params)
+}
+
+/// What is recorded: one get per participant and base type, and the columns (`time`, the
+/// signals, then the outputs).
+fn plan_record(ps: &[Member], scenario: &Scenario) -> (Vec<RecordGroup>, Vec<String>) {
     let mut columns = vec!["time".to_string()];
     columns.extend(scenario.signals.keys().cloned());
     let mut record: Vec<RecordGroup> = Vec::new();
@@ -378,14 +424,7 @@ pub fn plan(ps: &[Member], scenario: &Scenario) -> Result<Plan, String> {
             }),
         }
     }
-    Ok(Plan {
-        drives,
-        links,
-        algebraic_loop,
-        params,
-        record,
-        columns,
-    })
+    (record, columns)
 }
 
 /// Orders the links so that one pass propagates every value: the FMUs are sorted so that an
