@@ -5,8 +5,9 @@
 //! per case as soon as the case ends, so a batch cut short loses no finished case.
 
 use super::master::{self, RunOptions};
-use super::metrics::{is_angle, scenario_metrics};
+use super::metrics::{is_angle, scenario_metrics, StepMetrics};
 use super::scenario::Scenario;
+use super::trace::Trace;
 use serde::{Deserialize, Serialize};
 use std::path::PathBuf;
 use std::time::Instant;
@@ -76,92 +77,15 @@ fn max_opt(it: impl Iterator<Item = Option<f64>>) -> Option<f64> {
 /// Runs one case.
 pub fn run_case(case: &Case) -> CaseResult {
     let start = Instant::now();
-    let mut r = CaseResult {
-        id: case.id.clone(),
-        ok: false,
-        error: None,
-        diverged: false,
-        steps: 0,
-        rise_max: None,
-        settling_max: None,
-        overshoot_max_pct: None,
-        end_error_angle_max: None,
-        end_error_distance_max: None,
-        peak_v_cmd: None,
-        time_out_of_design: None,
-        terminated_by: None,
-        wall_s: 0.0,
-    };
+    let mut r = CaseResult::empty(&case.id);
     let outcome = (|| -> Result<(), String> {
         let sc = Scenario::parse(&case.scenario)?;
-        // every point is simulated and measured; the stored trace is decimated
-        let every = case.output_interval.max(1);
         let run = master::simulate(&case.fmus, &sc, RunOptions::default(), None)?;
         if let Some(p) = &case.trace {
-            // decimate the recorded trace for storage; the metrics use every point
-            let w = run.trace.columns.len();
-            let n = run.trace.rows();
-            let mut cols = vec![0];
-            for c in &case.columns {
-                cols.push(
-                    run.trace
-                        .column_index(c)
-                        .ok_or_else(|| format!("trace column '{c}' is not recorded in this run"))?,
-                );
-            }
-            if case.columns.is_empty() {
-                cols = (0..w).collect();
-            }
-            let mut data = Vec::new();
-            for k in (0..n).filter(|k| k % every == 0 || *k + 1 == n) {
-                data.extend(cols.iter().map(|&j| run.trace.data[k * w + j]));
-            }
-            super::trace::Trace {
-                columns: cols.iter().map(|&j| run.trace.columns[j].clone()).collect(),
-                data,
-            }
-            .write_csv(p)?;
+            stored_trace(case, &run.trace)?.write_csv(p)?;
         }
-        let ms = scenario_metrics(&run.trace, &sc)?;
-        r.steps = ms.len();
-        r.diverged = ms.iter().any(|m| m.diverged) || run.trace.data.iter().any(|x| !x.is_finite());
-        // the step figures of a diverged run mean nothing: only the flag and the peaks are kept
-        let ms: Vec<_> = if r.diverged { Vec::new() } else { ms };
-        r.rise_max = max_opt(ms.iter().map(|m| m.rise_time));
-        r.settling_max = if ms.is_empty() || ms.iter().any(|m| m.settling_time.is_none()) {
-            None
-        } else {
-            max_opt(ms.iter().map(|m| m.settling_time))
-        };
-        r.overshoot_max_pct = max_opt(ms.iter().map(|m| Some(m.overshoot_pct)));
-        let angle = |m: &&super::metrics::StepMetrics| is_angle(m.output.trim_start_matches("c."));
-        r.end_error_angle_max = max_opt(ms.iter().filter(angle).map(|m| Some(m.final_error.abs())));
-        r.end_error_distance_max = max_opt(
-            ms.iter()
-                .filter(|m| !angle(m))
-                .map(|m| Some(m.final_error.abs())),
-        );
-        let v_cmd: Vec<usize> = (0..run.trace.columns.len())
-            .filter(|&j| run.trace.columns[j].starts_with("v_cmd."))
-            .collect();
-        let w = run.trace.columns.len();
-        if !v_cmd.is_empty() {
-            let mut peak: f64 = 0.0;
-            for row in run.trace.data.chunks(w) {
-                for &j in &v_cmd {
-                    peak = peak.max(row[j].abs());
-                }
-            }
-            r.peak_v_cmd = Some(peak);
-            if !(peak <= DIVERGED_COMMAND) {
-                r.diverged = true;
-                r.rise_max = None;
-                r.settling_max = None;
-                r.overshoot_max_pct = None;
-                r.end_error_angle_max = None;
-                r.end_error_distance_max = None;
-            }
-        }
+        r.step_figures(&run.trace, &sc)?;
+        r.peak_command(&run.trace);
         if let Some(flag) = run.trace.column("out_of_design") {
             r.time_out_of_design =
                 Some(flag.iter().filter(|&&x| x != 0.0).count() as f64 * sc.step);
@@ -175,4 +99,106 @@ pub fn run_case(case: &Case) -> CaseResult {
     }
     r.wall_s = start.elapsed().as_secs_f64();
     r
+}
+
+/// The trace as stored: the case's columns (all if none are named) after `time`, every
+/// `output_interval`-th point and the last; the metrics use every point.
+fn stored_trace(case: &Case, trace: &Trace) -> Result<Trace, String> {
+    let every = case.output_interval.max(1);
+    let w = trace.columns.len();
+    let n = trace.rows();
+    let mut cols = vec![0];
+    for c in &case.columns {
+        cols.push(
+            trace
+                .column_index(c)
+                .ok_or_else(|| format!("trace column '{c}' is not recorded in this run"))?,
+        );
+    }
+    if case.columns.is_empty() {
+        cols = (0..w).collect();
+    }
+    let mut data = Vec::new();
+    for k in (0..n).filter(|k| k % every == 0 || *k + 1 == n) {
+        data.extend(cols.iter().map(|&j| trace.data[k * w + j]));
+    }
+    Ok(Trace {
+        columns: cols.iter().map(|&j| trace.columns[j].clone()).collect(),
+        data,
+    })
+}
+
+impl CaseResult {
+    /// A case that has not run yet.
+    fn empty(id: &str) -> Self {
+        CaseResult {
+            id: id.to_string(),
+            ok: false,
+            error: None,
+            diverged: false,
+            steps: 0,
+            rise_max: None,
+            settling_max: None,
+            overshoot_max_pct: None,
+            end_error_angle_max: None,
+            end_error_distance_max: None,
+            peak_v_cmd: None,
+            time_out_of_design: None,
+            terminated_by: None,
+            wall_s: 0.0,
+        }
+    }
+
+    /// The worst step figures over the scenario's reference steps, and whether the run
+    /// diverged (some step did, or a recorded value is not finite; then no figures).
+    fn step_figures(&mut self, trace: &Trace, sc: &Scenario) -> Result<(), String> {
+        let ms = scenario_metrics(trace, sc)?;
+        self.steps = ms.len();
+        self.diverged = ms.iter().any(|m| m.diverged) || trace.data.iter().any(|x| !x.is_finite());
+        // the step figures of a diverged run mean nothing: only the flag and the peaks are kept
+        let ms: Vec<_> = if self.diverged { Vec::new() } else { ms };
+        self.rise_max = max_opt(ms.iter().map(|m| m.rise_time));
+        self.settling_max = if ms.is_empty() || ms.iter().any(|m| m.settling_time.is_none()) {
+            None
+        } else {
+            max_opt(ms.iter().map(|m| m.settling_time))
+        };
+        self.overshoot_max_pct = max_opt(ms.iter().map(|m| Some(m.overshoot_pct)));
+        let angle = |m: &&StepMetrics| is_angle(m.output.trim_start_matches("c."));
+        self.end_error_angle_max =
+            max_opt(ms.iter().filter(angle).map(|m| Some(m.final_error.abs())));
+        self.end_error_distance_max = max_opt(
+            ms.iter()
+                .filter(|m| !angle(m))
+                .map(|m| Some(m.final_error.abs())),
+        );
+        Ok(())
+    }
+
+    /// The peak |v_cmd.*| over the run, if the trace records a command; a peak beyond
+    /// [`DIVERGED_COMMAND`] (or not a number) marks the run diverged and clears its figures.
+    fn peak_command(&mut self, trace: &Trace) {
+        let v_cmd: Vec<usize> = (0..trace.columns.len())
+            .filter(|&j| trace.columns[j].starts_with("v_cmd."))
+            .collect();
+        let w = trace.columns.len();
+        if v_cmd.is_empty() {
+            return;
+        }
+        let mut peak: f64 = 0.0;
+        for row in trace.data.chunks(w) {
+            for &j in &v_cmd {
+                peak = peak.max(row[j].abs());
+            }
+        }
+        self.peak_v_cmd = Some(peak);
+        if !(peak <= DIVERGED_COMMAND) {
+            self.diverged = true;
+            self.rise_max = None;
+            self.settling_max = None;
+            self.overshoot_max_pct = None;
+            self.end_error_angle_max = None;
+            self.end_error_distance_max = None;
+        }
+    }
 }

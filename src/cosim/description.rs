@@ -231,6 +231,47 @@ impl ModelDescription {
     /// A one-screen description: model, interface, default experiment and every variable with
     /// its causality, type, variability, start value and unit (like `fmpy info`).
     pub fn summary(&self) -> String {
+        let mut s = self.summary_head();
+        let vars = &self.model_variables.vars;
+        let _ = writeln!(s, "\nVariables ({}):", vars.len());
+        if !self.unsupported.is_empty() {
+            let _ = writeln!(
+                s,
+                "  (not transferable by this importer: {})",
+                self.unsupported.join(", ")
+            );
+        }
+        let rows: Vec<[String; 6]> = vars.iter().map(|v| self.summary_row(v)).collect();
+        let head = ["name", "causality", "type", "variability", "start", "unit"];
+        let mut w: Vec<usize> = head.iter().map(|h| h.len()).collect();
+        for r in &rows {
+            for (k, c) in r.iter().enumerate() {
+                w[k] = w[k].max(c.chars().count());
+            }
+        }
+        let line = |cells: &[&str], desc: &str| {
+            let mut l = String::from("  ");
+            for (k, c) in cells.iter().enumerate() {
+                let _ = write!(l, "{c:<width$}  ", width = w[k]);
+            }
+            l.push_str(desc);
+            l.trim_end().to_string()
+        };
+        let _ = writeln!(s, "{}", line(&head, "description"));
+        for (r, v) in rows.iter().zip(vars) {
+            let cells: Vec<&str> = r.iter().map(|c| c.as_str()).collect();
+            let _ = writeln!(
+                s,
+                "{}",
+                line(&cells, v.description.as_deref().unwrap_or(""))
+            );
+        }
+        s
+    }
+
+    /// The summary's lines above the variables: model, description, GUID or token, tool,
+    /// default experiment.
+    fn summary_head(&self) -> String {
         let mut s = String::new();
         let kind = match &self.co_simulation {
             Some(cs) => format!("co-simulation, model identifier {}", cs.model_identifier),
@@ -259,65 +300,30 @@ impl ModelDescription {
                 f(e.step_size)
             );
         }
-        let vars = &self.model_variables.vars;
-        let _ = writeln!(s, "\nVariables ({}):", vars.len());
-        if !self.unsupported.is_empty() {
-            let _ = writeln!(
-                s,
-                "  (not transferable by this importer: {})",
-                self.unsupported.join(", ")
-            );
-        }
-        let rows: Vec<[String; 6]> = vars
-            .iter()
-            .map(|v| {
-                let t = v.type_xml();
-                [
-                    v.name.clone(),
-                    v.causality.clone(),
-                    {
-                        // FMI 3.0 names its types Float64 and Int32
-                        let t = match (self.is_fmi3(), v.type_name()) {
-                            (true, "Real") => "Float64",
-                            (true, "Integer") => "Int32",
-                            (_, t) => t,
-                        };
-                        match v.array_len {
-                            Some(n) => format!("{t}[{n}]"),
-                            None => t.to_string(),
-                        }
-                    },
-                    v.variability.clone(),
-                    t.and_then(|t| t.start.clone()).unwrap_or_default(),
-                    t.and_then(|t| t.unit.clone()).unwrap_or_default(),
-                ]
-            })
-            .collect();
-        let head = ["name", "causality", "type", "variability", "start", "unit"];
-        let mut w: Vec<usize> = head.iter().map(|h| h.len()).collect();
-        for r in &rows {
-            for (k, c) in r.iter().enumerate() {
-                w[k] = w[k].max(c.chars().count());
-            }
-        }
-        let line = |cells: &[&str], desc: &str| {
-            let mut l = String::from("  ");
-            for (k, c) in cells.iter().enumerate() {
-                let _ = write!(l, "{c:<width$}  ", width = w[k]);
-            }
-            l.push_str(desc);
-            l.trim_end().to_string()
-        };
-        let _ = writeln!(s, "{}", line(&head, "description"));
-        for (r, v) in rows.iter().zip(vars) {
-            let cells: Vec<&str> = r.iter().map(|c| c.as_str()).collect();
-            let _ = writeln!(
-                s,
-                "{}",
-                line(&cells, v.description.as_deref().unwrap_or(""))
-            );
-        }
         s
+    }
+
+    /// One variable's cells in the summary: name, causality, type (in this FMI version's
+    /// words, with an array's length), variability, start, unit.
+    fn summary_row(&self, v: &ScalarVariableXml) -> [String; 6] {
+        let t = v.type_xml();
+        // FMI 3.0 names its types Float64 and Int32
+        let type_name = match (self.is_fmi3(), v.type_name()) {
+            (true, "Real") => "Float64",
+            (true, "Integer") => "Int32",
+            (_, t) => t,
+        };
+        [
+            v.name.clone(),
+            v.causality.clone(),
+            match v.array_len {
+                Some(n) => format!("{type_name}[{n}]"),
+                None => type_name.to_string(),
+            },
+            v.variability.clone(),
+            t.and_then(|t| t.start.clone()).unwrap_or_default(),
+            t.and_then(|t| t.unit.clone()).unwrap_or_default(),
+        ]
     }
 }
 

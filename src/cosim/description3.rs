@@ -133,7 +133,38 @@ pub fn parse3(xml: &str) -> Result<ModelDescription, String> {
     let mut vars = Vec::new();
     let mut unsupported = Vec::new();
     for v in md.model_variables.vars {
-        let (kind, t) = match v {
+        let (kind, t) = v.split();
+        let len = array_len(&t, kind, &mut unsupported)?;
+        if !matches!(kind, "Float64" | "Int32" | "Boolean" | "String") {
+            unsupported.push(format!("{} ({kind})", t.name));
+            continue;
+        }
+        if len == 0 {
+            continue;
+        }
+        vars.push(scalar_variable(t, kind, len));
+    }
+    let outputs = outputs(&md.model_structure, &vars);
+    Ok(ModelDescription {
+        fmi_version: md.fmi_version,
+        model_name: md.model_name,
+        guid: md.token,
+        description: md.description,
+        generation_tool: md.generation_tool,
+        co_simulation: md.co_simulation,
+        default_experiment: md.default_experiment,
+        model_variables: ModelVariablesXml { vars },
+        model_structure: ModelStructureXml {
+            outputs: UnknownsXml { unknowns: outputs },
+        },
+        unsupported,
+    })
+}
+
+impl Var3 {
+    /// The element name and its attributes.
+    fn split(self) -> (&'static str, Typed3) {
+        match self {
             Var3::Float64(t) => ("Float64", t),
             Var3::Int32(t) => ("Int32", t),
             Var3::Boolean(t) => ("Boolean", t),
@@ -149,72 +180,83 @@ pub fn parse3(xml: &str) -> Result<ModelDescription, String> {
             Var3::Binary(t) => ("Binary", t),
             Var3::Enumeration(t) => ("Enumeration", t),
             Var3::Clock(t) => ("Clock", t),
-        };
-        let mut len = 1usize;
-        for d in &t.dimensions {
-            match (d.start, d.value_reference) {
-                (Some(n), _) => len *= n,
-                (None, Some(vr)) => {
-                    unsupported.push(format!(
-                        "{} ({kind} array sized by structural parameter {vr})",
-                        t.name
-                    ));
-                    len = 0;
-                }
-                (None, None) => {
-                    return Err(format!(
-                        "modelDescription.xml: variable '{}': a Dimension has neither start nor valueReference",
-                        t.name
-                    ))
-                }
-            }
         }
-        if !matches!(kind, "Float64" | "Int32" | "Boolean" | "String") {
-            unsupported.push(format!("{} ({kind})", t.name));
-            continue;
-        }
-        if len == 0 {
-            continue;
-        }
-        let start = if kind == "String" {
-            (!t.string_starts.is_empty()).then(|| {
-                t.string_starts
-                    .iter()
-                    .map(|s| s.value.clone())
-                    .collect::<Vec<_>>()
-                    .join(" ")
-            })
-        } else {
-            t.start.clone()
-        };
-        let typed = Some(TypeXml {
-            start,
-            unit: t.unit.clone(),
-        });
-        let variability = t.variability.clone().unwrap_or_else(|| {
-            if kind == "Float64" {
-                "continuous".into()
-            } else {
-                "discrete".into()
-            }
-        });
-        vars.push(ScalarVariableXml {
-            name: t.name,
-            value_reference: t.value_reference,
-            causality: t.causality,
-            variability,
-            description: t.description,
-            real: (kind == "Float64").then(|| typed.clone()).flatten(),
-            integer: (kind == "Int32").then(|| typed.clone()).flatten(),
-            boolean: (kind == "Boolean").then(|| typed.clone()).flatten(),
-            string: (kind == "String").then(|| typed.clone()).flatten(),
-            enumeration: None,
-            array_len: (!t.dimensions.is_empty()).then_some(len),
-        });
     }
+}
+
+/// The number of scalars of variable `t` (1 for a scalar, the product of the `<Dimension>`
+/// starts for an array); 0, with a line in `unsupported`, for an array sized by a structural
+/// parameter (FMI 3.0 section 2.4.7.3), which the importer does not resolve.
+fn array_len(t: &Typed3, kind: &str, unsupported: &mut Vec<String>) -> Result<usize, String> {
+    let mut len = 1usize;
+    for d in &t.dimensions {
+        match (d.start, d.value_reference) {
+            (Some(n), _) => len *= n,
+            (None, Some(vr)) => {
+                unsupported.push(format!(
+                    "{} ({kind} array sized by structural parameter {vr})",
+                    t.name
+                ));
+                len = 0;
+            }
+            (None, None) => {
+                return Err(format!(
+                    "modelDescription.xml: variable '{}': a Dimension has neither start nor valueReference",
+                    t.name
+                ))
+            }
+        }
+    }
+    Ok(len)
+}
+
+/// Variable `t` of a transferable `kind` in the FMI 2.0 shape: `Float64` as Real, `Int32` as
+/// Integer; a String's `<Start>` values joined by spaces; the variability defaulting as FMI 3.0
+/// says (continuous for floats, discrete otherwise).
+fn scalar_variable(t: Typed3, kind: &str, len: usize) -> ScalarVariableXml {
+    let start = if kind == "String" {
+        (!t.string_starts.is_empty()).then(|| {
+            t.string_starts
+                .iter()
+                .map(|s| s.value.clone())
+                .collect::<Vec<_>>()
+                .join(" ")
+        })
+    } else {
+        t.start.clone()
+    };
+    let typed = Some(TypeXml {
+        start,
+        unit: t.unit.clone(),
+    });
+    let variability = t.variability.clone().unwrap_or_else(|| {
+        if kind == "Float64" {
+            "continuous".into()
+        } else {
+            "discrete".into()
+        }
+    });
+    ScalarVariableXml {
+        name: t.name,
+        value_reference: t.value_reference,
+        causality: t.causality,
+        variability,
+        description: t.description,
+        real: (kind == "Float64").then(|| typed.clone()).flatten(),
+        integer: (kind == "Int32").then(|| typed.clone()).flatten(),
+        boolean: (kind == "Boolean").then(|| typed.clone()).flatten(),
+        string: (kind == "String").then(|| typed.clone()).flatten(),
+        enumeration: None,
+        array_len: (!t.dimensions.is_empty()).then_some(len),
+    }
+}
+
+/// The outputs of `ModelStructure` as FMI 2.0 unknowns: 1-based indices into `vars`, the
+/// dependencies too; outputs and dependencies of types the importer does not transfer dropped.
+fn outputs(structure: &Structure3, vars: &[ScalarVariableXml]) -> Vec<UnknownXml> {
     let index_of = |vr: u32| vars.iter().position(|v| v.value_reference == vr);
     let mut outputs = Vec::new();
-    for u in &md.model_structure.unknowns {
+    for u in &structure.unknowns {
         let Unknown3::Output(d) = u else { continue };
         let Some(i) = index_of(d.value_reference) else {
             continue; // an output of a type the importer does not transfer
@@ -233,18 +275,5 @@ pub fn parse3(xml: &str) -> Result<ModelDescription, String> {
             dependencies,
         });
     }
-    Ok(ModelDescription {
-        fmi_version: md.fmi_version,
-        model_name: md.model_name,
-        guid: md.token,
-        description: md.description,
-        generation_tool: md.generation_tool,
-        co_simulation: md.co_simulation,
-        default_experiment: md.default_experiment,
-        model_variables: ModelVariablesXml { vars },
-        model_structure: ModelStructureXml {
-            outputs: UnknownsXml { unknowns: outputs },
-        },
-        unsupported,
-    })
+    outputs
 }
