@@ -9,9 +9,19 @@ pub mod terminating;
 pub mod vanderpol;
 pub(crate) mod vr;
 
+use crate::fmi::model::DefaultExperiment;
 use crate::fmi::ModelFactory;
 use sha2::{Digest, Sha256};
 use std::path::Path;
+
+/// The default experiment of the plants and the controllers: the paper's scenario, 25 s
+/// (section III), at the 1 ms communication step the FMUs are verified at.
+pub(crate) const PAPER_EXPERIMENT: DefaultExperiment = DefaultExperiment {
+    start_time: 0.0,
+    stop_time: 25.0,
+    tolerance: None,
+    step_size: 1e-3,
+};
 
 /// The text of a model's resource file, for a factory: `None` when the resource folder or the
 /// file is absent (the FMU is not this factory's), else the text or why it cannot be read.

@@ -23,7 +23,7 @@
 //! model (`three.rs`, [`Pi3Model`]): the table above and [`ControllerModel`]'s law, limits and
 //! anti-windup are six-channel. [`ControllerSpec::instantiate`] picks the model.
 
-use crate::fmi::model::{DefaultExperiment, Values, VariableTable};
+use crate::fmi::model::{Values, VariableTable};
 use crate::fmi::{Logger, Model, ModelFactory, ModelInfo, Status};
 use crate::lpv::artifact::{Artifact, ControllerData, SchedulingBox};
 use crate::lpv::law::{self, ControlLaw, Inputs, LawCounts, Measurement};
@@ -109,12 +109,7 @@ impl ControllerSpec {
             model_name: id,
             description: kind.description(),
             variables: table,
-            default_experiment: DefaultExperiment {
-                start_time: 0.0,
-                stop_time: 25.0,
-                tolerance: None,
-                step_size: 1e-3,
-            },
+            default_experiment: super::PAPER_EXPERIMENT,
             documentation_html: documentation(&artifact, kind.as_ref()),
             guid_salt: sha256_hex(text.as_bytes()),
             variable_step: true,

@@ -7,6 +7,7 @@
 //! anti-windup yet (the two-rover laws' `LimitedLaw` is six-channel).
 
 use super::kind::ControllerKind;
+use super::variables::error_variable;
 use super::ControllerSpec;
 use crate::fmi::model::{Values, Variable, VariableTable};
 use crate::fmi::{Logger, Model, ModelInfo, Status};
@@ -121,46 +122,7 @@ pub(super) fn table(kind: &dyn ControllerKind) -> Result<(VariableTable, Vrs3), 
             &format!("measured cluster variable {n} (the plant's c.{n})"),
         )
     });
-    let all: Vec<usize> = c_ref_at.iter().chain(c_at.iter()).copied().collect();
-    let (v_cmd, _) = nine(&mut b, |k| {
-        let (n, u) = ROBOT3[k];
-        let v = Variable::real_output(
-            &format!("v_cmd.{n}"),
-            Some(u),
-            &format!("robot-space velocity command {n} (to the plant's v_cmd.{n})"),
-        );
-        output(v, all.clone(), Some(&x0_at))
-    });
-    let (v_cmd_cluster, _) = nine(&mut b, |k| {
-        let (n, _, u, _) = CLUSTER3[k];
-        let v = Variable::real_output(
-            &format!("v_cmd_cluster.{n}"),
-            Some(u),
-            &format!("cluster-space control action J v_cmd = Kp e + Ki q, channel {n}"),
-        );
-        output(v, all.clone(), Some(&x0_at))
-    });
-    let (e, _) = nine(&mut b, |k| {
-        let (n, u, _, _) = CLUSTER3[k];
-        let wrap = if IS_ANGLE[k] {
-            ", wrapped to (-pi, pi]"
-        } else {
-            ""
-        };
-        let v = Variable::real_output(
-            &format!("e.{n}"),
-            Some(u),
-            &format!("tracking error c_ref.{n} - c.{n}{wrap}"),
-        );
-        output(v, vec![c_ref_at[k], c_at[k]], None)
-    });
-    // the chart is singular by the shape alone (p, q, beta)
-    let shape = vec![c_at[3], c_at[4], c_at[5]];
-    let out_of_design = b.boolean(output(
-        Variable::boolean_output("out_of_design", words.out_of_design),
-        shape,
-        None,
-    ));
+    let outputs = Outputs3::add(&mut b, words.out_of_design, &c_ref_at, &c_at, &x0_at);
     let table = b
         .build()
         .map_err(|e| format!("three-rover controller variable table: {e}"))?;
@@ -172,12 +134,72 @@ pub(super) fn table(kind: &dyn ControllerKind) -> Result<(VariableTable, Vrs3), 
             x0,
             c_ref,
             c,
+            v_cmd: outputs.v_cmd,
+            v_cmd_cluster: outputs.v_cmd_cluster,
+            e: outputs.e,
+            out_of_design: outputs.out_of_design,
+        },
+    ))
+}
+
+/// The outputs' value references.
+struct Outputs3 {
+    v_cmd: [RealVr; N3],
+    v_cmd_cluster: [RealVr; N3],
+    e: [RealVr; N3],
+    out_of_design: BoolVr,
+}
+
+impl Outputs3 {
+    /// Adds the outputs to the table, with their dependencies on the inputs at the table
+    /// positions `c_ref_at`, `c_at` (and initially on the state `x0_at`): the commands on every
+    /// input, an error on its two inputs, `out_of_design` (described by `out_of_design_text`)
+    /// on the formation's shape.
+    fn add(
+        b: &mut TableBuilder,
+        out_of_design_text: &str,
+        c_ref_at: &[usize; N3],
+        c_at: &[usize; N3],
+        x0_at: &[usize; N3],
+    ) -> Self {
+        let all: Vec<usize> = c_ref_at.iter().chain(c_at.iter()).copied().collect();
+        let (v_cmd, _) = nine(b, |k| {
+            let (n, u) = ROBOT3[k];
+            let v = Variable::real_output(
+                &format!("v_cmd.{n}"),
+                Some(u),
+                &format!("robot-space velocity command {n} (to the plant's v_cmd.{n})"),
+            );
+            output(v, all.clone(), Some(x0_at))
+        });
+        let (v_cmd_cluster, _) = nine(b, |k| {
+            let (n, _, u, _) = CLUSTER3[k];
+            let v = Variable::real_output(
+                &format!("v_cmd_cluster.{n}"),
+                Some(u),
+                &format!("cluster-space control action J v_cmd = Kp e + Ki q, channel {n}"),
+            );
+            output(v, all.clone(), Some(x0_at))
+        });
+        let (e, _) = nine(b, |k| {
+            let (n, u, _, _) = CLUSTER3[k];
+            let v = error_variable(n, u, IS_ANGLE[k]);
+            output(v, vec![c_ref_at[k], c_at[k]], None)
+        });
+        // the chart is singular by the shape alone (p, q, beta)
+        let shape = vec![c_at[3], c_at[4], c_at[5]];
+        let out_of_design = b.boolean(output(
+            Variable::boolean_output("out_of_design", out_of_design_text),
+            shape,
+            None,
+        ));
+        Outputs3 {
             v_cmd,
             v_cmd_cluster,
             e,
             out_of_design,
-        },
-    ))
+        }
+    }
 }
 
 /// The three-rover PI's FMU model.

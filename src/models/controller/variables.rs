@@ -334,19 +334,21 @@ fn commands(
 fn errors(b: &mut TableBuilder, i: &Inputs) -> [RealVr; 6] {
     six(b, |k| {
         let (n, u, _) = CLUSTER[k];
-        let wrap = if CLUSTER_IS_ANGLE[k] {
-            ", wrapped to (-pi, pi]"
-        } else {
-            ""
-        };
-        let v = Variable::real_output(
-            &format!("e.{n}"),
-            Some(u),
-            &format!("tracking error c_ref.{n} - c.{n}{wrap}"),
-        );
+        let v = error_variable(n, u, CLUSTER_IS_ANGLE[k]);
         output(v, vec![i.c_ref.at[k], i.c.at[k]], false, &i.x0)
     })
     .vr
+}
+
+/// The tracking error output `e.<n>` of cluster variable `n` (unit `u`), wrapped if an angle;
+/// for two and three rovers alike.
+pub(super) fn error_variable(n: &str, u: &'static str, angle: bool) -> Variable {
+    let wrap = if angle { ", wrapped to (-pi, pi]" } else { "" };
+    Variable::real_output(
+        &format!("e.{n}"),
+        Some(u),
+        &format!("tracking error c_ref.{n} - c.{n}{wrap}"),
+    )
 }
 
 /// `rho_d`, the kind's second scheduling value and `out_of_design`.

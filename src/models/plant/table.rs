@@ -3,7 +3,7 @@
 //! variable (the golden model descriptions check it).
 
 use super::spec::PlantSpec;
-use crate::fmi::model::{DefaultExperiment, Variable, VariableTable};
+use crate::fmi::model::{Variable, VariableTable};
 use crate::fmi::ModelInfo;
 
 /// Value references, resolved once from the table by name (indices into the values of their
@@ -44,8 +44,11 @@ pub(super) struct PlantInfo {
     pub spec: &'static PlantSpec,
 }
 
-/// Robot-space coordinates of rover `i` (from 1): name, unit, rate unit, description.
-fn robot(i: usize, drive: bool) -> [(String, &'static str, &'static str, String); 3] {
+/// A robot-space coordinate: name, unit, rate unit, description.
+type Coord = (String, &'static str, &'static str, String);
+
+/// Robot-space coordinates of rover `i` (from 1).
+fn robot(i: usize, drive: bool) -> [Coord; 3] {
     let point = if drive {
         " (of its control point with differential drive)"
     } else {
@@ -73,7 +76,46 @@ fn robot(i: usize, drive: bool) -> [(String, &'static str, &'static str, String)
     ]
 }
 
+/// The variable table by group, in the order of the table (value references follow it): the
+/// body, the initial pose, realism, differential drive, then the commands and the measurements.
 pub(super) fn build(spec: &'static PlantSpec, doc_html: String) -> PlantInfo {
+    let mut vars = body_parameters(spec);
+    let c0_first = vars.len();
+    vars.extend(initial_pose(spec));
+    vars.extend(realism_parameters(spec));
+    if spec.drive_option {
+        vars.extend(drive_parameters());
+    }
+    let coords: Vec<_> = (1..=spec.robots)
+        .flat_map(|i| robot(i, spec.drive_option))
+        .collect();
+    vars.extend(inputs_and_outputs(spec, &coords));
+    // Outputs depend on the state only (no direct feedthrough from v_cmd); initially, r and c
+    // follow from the initial cluster pose, v starts at rest.
+    let c0_idx: Vec<usize> = (c0_first..c0_first + spec.cluster.len()).collect();
+    for v in vars.iter_mut() {
+        if v.name.starts_with("r.") || v.name.starts_with("c.") {
+            v.initial_dependencies = c0_idx.clone();
+        }
+    }
+    let table = VariableTable::new(vars).expect("plant variable table is valid");
+    let vrs = resolve(&table, spec, &coords);
+    let info = ModelInfo {
+        model_identifier: spec.identifier.into(),
+        model_name: spec.identifier.into(),
+        description: spec.description.into(),
+        variables: table,
+        default_experiment: crate::models::PAPER_EXPERIMENT,
+        documentation_html: doc_html,
+        guid_salt: String::new(),
+        variable_step: true,
+    };
+    PlantInfo { info, vrs, spec }
+}
+
+/// The body: masses, inertias, friction, the inner loop's bandwidth and its friction
+/// compensation (section I.B of the paper).
+fn body_parameters(spec: &PlantSpec) -> Vec<Variable> {
     let n = spec.robots;
     let all = if n == 2 { "both rovers" } else { "every rover" };
     let mut vars = Vec::new();
@@ -103,7 +145,12 @@ pub(super) fn build(spec: &'static PlantSpec, doc_html: String) -> PlantInfo {
             "the inner loop cancels the friction (Gamma = b v + A K (v_cmd - v)); if false, Gamma = A K (v_cmd - v)",
         ),
     ]);
-    let c0_first = vars.len();
+    vars
+}
+
+/// The initial cluster pose `c0.*`, with its range.
+fn initial_pose(spec: &PlantSpec) -> Vec<Variable> {
+    let mut vars = Vec::new();
     for (k, (name, unit, _)) in spec.cluster.iter().enumerate() {
         let (min, max) = spec.pose_range[k];
         let mut p = Variable::real_parameter(
@@ -115,8 +162,14 @@ pub(super) fn build(spec: &'static PlantSpec, doc_html: String) -> PlantInfo {
         (p.min, p.max) = (Some(min), Some(max));
         vars.push(p);
     }
-    // realism, off by default: the inner loop's nominal body, actuator limits, sensor noise
-    // and delay (see crate::plant)
+    vars
+}
+
+/// Realism, off by default: the inner loop's nominal body, actuator limits, sensor noise and
+/// delay (see crate::plant).
+fn realism_parameters(spec: &PlantSpec) -> Vec<Variable> {
+    let n = spec.robots;
+    let mut vars = Vec::new();
     let nominal_names: Vec<String> = (1..=n)
         .map(|i| format!("m{i}_nom"))
         .chain((1..=n).map(|i| format!("I{i}_nom")))
@@ -150,14 +203,21 @@ pub(super) fn build(spec: &'static PlantSpec, doc_html: String) -> PlantInfo {
         Variable::integer_parameter("noise_seed", 1, "seed of the measurement noise: the same seed gives the same noise"),
         Variable::integer_parameter("delay_steps", 0, "the measured outputs (r.*, v.*, c.*) are those of this many communication steps ago (0: none)"),
     ]);
-    if spec.drive_option {
-        vars.extend([
-            Variable::boolean_parameter("differential_drive", false, "if true, every rover is differential-drive (a unicycle): the point control_point_offset ahead of its axle is commanded (v_cmd.x_i, v_cmd.y_i; r.x_i, r.y_i are its position) and the heading follows, theta_i' = (-sin theta_i vx_i + cos theta_i vy_i)/control_point_offset (v_cmd.theta_i unused, no rotation limit); false: holonomic rovers, the paper's plant"),
-            Variable::real_parameter("control_point_offset", 0.1, Some("m"), "differential drive: distance l > 0 of the commanded point ahead of the axle centre (unused by holonomic rovers)"),
-        ]);
-    }
-    let coords: Vec<_> = (1..=n).flat_map(|i| robot(i, spec.drive_option)).collect();
-    for (name, _, rate_unit, d) in &coords {
+    vars
+}
+
+/// Differential drive, for the plants that offer it ([`PlantSpec::drive_option`]).
+fn drive_parameters() -> [Variable; 2] {
+    [
+        Variable::boolean_parameter("differential_drive", false, "if true, every rover is differential-drive (a unicycle): the point control_point_offset ahead of its axle is commanded (v_cmd.x_i, v_cmd.y_i; r.x_i, r.y_i are its position) and the heading follows, theta_i' = (-sin theta_i vx_i + cos theta_i vy_i)/control_point_offset (v_cmd.theta_i unused, no rotation limit); false: holonomic rovers, the paper's plant"),
+        Variable::real_parameter("control_point_offset", 0.1, Some("m"), "differential drive: distance l > 0 of the commanded point ahead of the axle centre (unused by holonomic rovers)"),
+    ]
+}
+
+/// The commands `v_cmd.*` (inputs), then the measurements `r.*`, `v.*`, `c.*` (outputs).
+fn inputs_and_outputs(spec: &PlantSpec, coords: &[Coord]) -> Vec<Variable> {
+    let mut vars = Vec::new();
+    for (name, _, rate_unit, d) in coords {
         let unused = if spec.drive_option && name.starts_with("theta") {
             " (unused with differential drive: the heading follows)"
         } else {
@@ -170,10 +230,10 @@ pub(super) fn build(spec: &'static PlantSpec, doc_html: String) -> PlantInfo {
             &format!("commanded velocity: {d} rate{unused}"),
         ));
     }
-    for (name, unit, _, d) in &coords {
+    for (name, unit, _, d) in coords {
         vars.push(Variable::real_output(&format!("r.{name}"), Some(unit), d));
     }
-    for (name, _, rate_unit, d) in &coords {
+    for (name, _, rate_unit, d) in coords {
         vars.push(Variable::real_output(
             &format!("v.{name}"),
             Some(rate_unit),
@@ -183,15 +243,12 @@ pub(super) fn build(spec: &'static PlantSpec, doc_html: String) -> PlantInfo {
     for (name, unit, d) in spec.cluster {
         vars.push(Variable::real_output(&format!("c.{name}"), Some(unit), d));
     }
-    // Outputs depend on the state only (no direct feedthrough from v_cmd); initially, r and c
-    // follow from the initial cluster pose, v starts at rest.
-    let c0_idx: Vec<usize> = (c0_first..c0_first + spec.cluster.len()).collect();
-    for v in vars.iter_mut() {
-        if v.name.starts_with("r.") || v.name.starts_with("c.") {
-            v.initial_dependencies = c0_idx.clone();
-        }
-    }
-    let table = VariableTable::new(vars).expect("plant variable table is valid");
+    vars
+}
+
+/// The value references the step uses, resolved once by name.
+fn resolve(table: &VariableTable, spec: &PlantSpec, coords: &[Coord]) -> Vrs {
+    let n = spec.robots;
     let vr = |name: &str| {
         table
             .vr_of(name)
@@ -242,20 +299,5 @@ pub(super) fn build(spec: &'static PlantSpec, doc_html: String) -> PlantInfo {
         vrs.v_cmd.windows(2).all(|w| w[1] == w[0] + 1),
         "the v_cmd inputs must be consecutive in the table"
     );
-    let info = ModelInfo {
-        model_identifier: spec.identifier.into(),
-        model_name: spec.identifier.into(),
-        description: spec.description.into(),
-        variables: table,
-        default_experiment: DefaultExperiment {
-            start_time: 0.0,
-            stop_time: 25.0,
-            tolerance: None,
-            step_size: 1e-3,
-        },
-        documentation_html: doc_html,
-        guid_salt: String::new(),
-        variable_step: true,
-    };
-    PlantInfo { info, vrs, spec }
+    vrs
 }
