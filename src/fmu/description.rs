@@ -7,27 +7,41 @@
 use crate::fmi::model::{
     Causality, Initial, ModelInfo, Start, VarType, Variability, Variable, LOG_CATEGORIES, UNITS,
 };
+use crate::fmi::FmiVersion;
 use serde::Serialize;
 
 pub const GENERATION_TOOL: &str = concat!("cluster-lpv ", env!("CARGO_PKG_VERSION"));
 
+/// The document element of either version's model description (FMI 2.0 section 2.2.1, FMI 3.0
+/// section 2.4.1): the attributes both have, the one naming the content hash in the version's
+/// word (`guid`, `instantiationToken`), then the elements in the schema's order; what differs
+/// inside an element (`CoSimulation`, the variables, `ModelStructure`) is the version's own type.
 #[derive(Serialize)]
 #[serde(rename = "fmiModelDescription")]
-struct Md {
+pub(super) struct Md<Cs, Vars, Structure> {
     #[serde(rename = "@fmiVersion")]
     fmi_version: &'static str,
     #[serde(rename = "@modelName")]
     model_name: String,
-    #[serde(rename = "@guid")]
-    guid: String,
+    #[serde(rename = "@guid", skip_serializing_if = "Option::is_none")]
+    guid: Option<String>,
+    #[serde(
+        rename = "@instantiationToken",
+        skip_serializing_if = "Option::is_none"
+    )]
+    token: Option<String>,
     #[serde(rename = "@description")]
     description: String,
     #[serde(rename = "@generationTool")]
     generation_tool: &'static str,
     #[serde(rename = "@variableNamingConvention")]
     naming: &'static str,
-    #[serde(rename = "@numberOfEventIndicators")]
-    event_indicators: u32,
+    /// FMI 2.0 only (FMI 3.0 lists event indicators in `ModelStructure`).
+    #[serde(
+        rename = "@numberOfEventIndicators",
+        skip_serializing_if = "Option::is_none"
+    )]
+    event_indicators: Option<u32>,
     #[serde(rename = "CoSimulation")]
     co_simulation: Cs,
     /// Omitted when no variable has a unit: the schema wants at least one `Unit` inside.
@@ -38,9 +52,47 @@ struct Md {
     #[serde(rename = "DefaultExperiment")]
     default_experiment: DefExp,
     #[serde(rename = "ModelVariables")]
-    model_variables: ModelVariables,
+    model_variables: Vars,
     #[serde(rename = "ModelStructure")]
-    model_structure: ModelStructure,
+    model_structure: Structure,
+}
+
+impl<Cs: Serialize, Vars: Serialize, Structure: Serialize> Md<Cs, Vars, Structure> {
+    /// The model description of `info` in `version`, with the units `used` and the version's
+    /// elements; its text is [`Md::text`].
+    pub(super) fn new(
+        info: &ModelInfo,
+        version: FmiVersion,
+        used: &std::collections::BTreeSet<&str>,
+        (co_simulation, model_variables, model_structure): (Cs, Vars, Structure),
+    ) -> Self {
+        let fmi2 = version == FmiVersion::Fmi2;
+        Md {
+            fmi_version: if fmi2 { "2.0" } else { "3.0" },
+            model_name: info.model_name.clone(),
+            guid: fmi2.then(|| info.guid()),
+            token: (!fmi2).then(|| info.guid()),
+            description: info.description.clone(),
+            generation_tool: GENERATION_TOOL,
+            naming: "structured",
+            event_indicators: fmi2.then_some(0),
+            co_simulation,
+            units: units_xml(used),
+            log_categories: log_categories(),
+            default_experiment: default_experiment(info),
+            model_variables,
+            model_structure,
+        }
+    }
+
+    /// The text: the XML declaration, the document indented by two spaces.
+    pub(super) fn text(&self) -> String {
+        let mut body = String::new();
+        let mut ser = quick_xml::se::Serializer::new(&mut body);
+        ser.indent(' ', 2);
+        self.serialize(ser).expect("model description serialises");
+        format!("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n{body}\n")
+    }
 }
 
 #[derive(Serialize)]
@@ -375,59 +427,53 @@ pub fn model_description_xml_with_sources(info: &ModelInfo, source_files: &[Stri
     let initial_unknowns: Vec<Unknown> = vars
         .iter()
         .enumerate()
-        .filter(|(_, v)| {
-            (v.causality == Causality::Output
-                && matches!(v.initial, Some(Initial::Approx) | Some(Initial::Calculated)))
-                || v.causality == Causality::CalculatedParameter
-        })
+        .filter(|(_, v)| is_initial_unknown(v))
         .map(|(i, v)| Unknown {
             index: i + 1,
             dependencies: deps(&v.initial_dependencies),
         })
         .collect();
-    let md = Md {
-        fmi_version: "2.0",
-        model_name: info.model_name.clone(),
-        guid: info.guid(),
-        description: info.description.clone(),
-        generation_tool: GENERATION_TOOL,
-        naming: "structured",
-        event_indicators: 0,
-        co_simulation: Cs {
-            model_identifier: info.model_identifier.clone(),
-            needs_execution_tool: false,
-            variable_step: info.variable_step,
-            interpolate_inputs: false,
-            max_output_derivative_order: 0,
-            asynchronous: false,
-            once_per_process: false,
-            no_memory_functions: true,
-            get_set_state: true,
-            serialize_state: true,
-            directional_derivative: false,
-            source_files: (!source_files.is_empty()).then(|| SourceFiles {
-                file: source_files
-                    .iter()
-                    .map(|n| SourceFile { name: n.clone() })
-                    .collect(),
-            }),
-        },
-        units: units_xml(&used_units),
-        log_categories: log_categories(),
-        default_experiment: default_experiment(info),
-        model_variables: ModelVariables {
-            vars: vars.iter().map(scalar).collect(),
-        },
-        model_structure: ModelStructure {
-            outputs: (!outputs.is_empty()).then_some(Unknowns { unknown: outputs }),
-            initial_unknowns: (!initial_unknowns.is_empty()).then_some(Unknowns {
-                unknown: initial_unknowns,
-            }),
-        },
+    let co_simulation = Cs {
+        model_identifier: info.model_identifier.clone(),
+        needs_execution_tool: false,
+        variable_step: info.variable_step,
+        interpolate_inputs: false,
+        max_output_derivative_order: 0,
+        asynchronous: false,
+        once_per_process: false,
+        no_memory_functions: true,
+        get_set_state: true,
+        serialize_state: true,
+        directional_derivative: false,
+        source_files: (!source_files.is_empty()).then(|| SourceFiles {
+            file: source_files
+                .iter()
+                .map(|n| SourceFile { name: n.clone() })
+                .collect(),
+        }),
     };
-    let mut body = String::new();
-    let mut ser = quick_xml::se::Serializer::new(&mut body);
-    ser.indent(' ', 2);
-    md.serialize(ser).expect("model description serialises");
-    format!("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n{body}\n")
+    let model_variables = ModelVariables {
+        vars: vars.iter().map(scalar).collect(),
+    };
+    let model_structure = ModelStructure {
+        outputs: (!outputs.is_empty()).then_some(Unknowns { unknown: outputs }),
+        initial_unknowns: (!initial_unknowns.is_empty()).then_some(Unknowns {
+            unknown: initial_unknowns,
+        }),
+    };
+    Md::new(
+        info,
+        FmiVersion::Fmi2,
+        &used_units,
+        (co_simulation, model_variables, model_structure),
+    )
+    .text()
+}
+
+/// Whether a variable is an initial unknown (FMI 2.0 section 2.2.8, FMI 3.0 section 2.4.8):
+/// an output with initial approx or calculated, or a calculated parameter.
+pub(super) fn is_initial_unknown(v: &Variable) -> bool {
+    (v.causality == Causality::Output
+        && matches!(v.initial, Some(Initial::Approx) | Some(Initial::Calculated)))
+        || v.causality == Causality::CalculatedParameter
 }

@@ -8,42 +8,10 @@
 //! Element order follows `fmi3ModelDescription.xsd`: CoSimulation, UnitDefinitions,
 //! LogCategories, DefaultExperiment, ModelVariables, ModelStructure.
 
-use super::description::{
-    causality, default_experiment, initial, log_categories, units_xml, variability, DefExp,
-    LogCats, Units, GENERATION_TOOL,
-};
-use crate::fmi::model::{Causality, Initial, Layout3, ModelInfo, Start, VarType, Variable};
+use super::description::{causality, initial, is_initial_unknown, variability, Md};
+use crate::fmi::model::{Causality, Layout3, ModelInfo, Start, VarType, Variable};
 use crate::fmi::FmiVersion;
 use serde::Serialize;
-
-#[derive(Serialize)]
-#[serde(rename = "fmiModelDescription")]
-struct Md {
-    #[serde(rename = "@fmiVersion")]
-    fmi_version: &'static str,
-    #[serde(rename = "@modelName")]
-    model_name: String,
-    #[serde(rename = "@instantiationToken")]
-    token: String,
-    #[serde(rename = "@description")]
-    description: String,
-    #[serde(rename = "@generationTool")]
-    generation_tool: &'static str,
-    #[serde(rename = "@variableNamingConvention")]
-    naming: &'static str,
-    #[serde(rename = "CoSimulation")]
-    co_simulation: Cs,
-    #[serde(rename = "UnitDefinitions", skip_serializing_if = "Option::is_none")]
-    units: Option<Units>,
-    #[serde(rename = "LogCategories")]
-    log_categories: LogCats,
-    #[serde(rename = "DefaultExperiment")]
-    default_experiment: DefExp,
-    #[serde(rename = "ModelVariables")]
-    model_variables: ModelVariables,
-    #[serde(rename = "ModelStructure")]
-    model_structure: ModelStructure,
-}
 
 #[derive(Serialize)]
 struct Cs {
@@ -225,7 +193,41 @@ pub fn model_description_xml3(info: &ModelInfo) -> String {
     // "s" for the independent variable time
     let used_units: std::collections::BTreeSet<&str> =
         entries.iter().filter_map(|v| v.unit).chain(["s"]).collect();
-    let vars: Vec<Var> = layout
+    let elements = (
+        co_simulation(info),
+        ModelVariables {
+            vars: variables(entries, &layout),
+        },
+        model_structure(entries, &layout),
+    );
+    Md::new(info, FmiVersion::Fmi3, &used_units, elements).text()
+}
+
+/// `CoSimulation`: what this runtime offers (state get/set and serialisation) and does not
+/// (derivatives, intermediate update, early return, event mode).
+fn co_simulation(info: &ModelInfo) -> Cs {
+    Cs {
+        model_identifier: info.model_identifier.clone(),
+        needs_execution_tool: false,
+        once_per_process: false,
+        get_set_state: true,
+        serialize_state: true,
+        directional: false,
+        adjoint: false,
+        per_element: false,
+        variable_step: info.variable_step,
+        max_output_derivative_order: 0,
+        intermediate_update: false,
+        early_return: false,
+        event_mode: false,
+        evaluate_discrete_states: false,
+    }
+}
+
+/// The variable elements in value-reference order: `time` (the independent variable, FMI 3.0
+/// section 2.4.7.5), then one element per run of the layout (an array or a scalar).
+fn variables(entries: &[Variable], layout: &Layout3) -> Vec<Var> {
+    layout
         .vars
         .iter()
         .map(|v| {
@@ -252,68 +254,28 @@ pub fn model_description_xml3(info: &ModelInfo) -> String {
                 v.array.as_deref(),
             )
         })
-        .collect();
-    let outputs: Vec<Unknown> = layout
-        .vars
-        .iter()
-        .filter(|v| !v.independent && entries[v.first].causality == Causality::Output)
-        .map(|v| Unknown {
-            vr: v.vr,
-            dependencies: deps(&layout, &entries[v.first].output_dependencies),
-        })
-        .collect();
-    // FMI 3.0 section 2.4.8: InitialUnknown lists the outputs with initial approx/calculated
-    // and the calculated parameters, ordered by value reference.
-    let initial_unknowns: Vec<Unknown> = layout
-        .vars
-        .iter()
-        .filter(|v| !v.independent)
-        .filter(|v| {
-            let e = &entries[v.first];
-            (e.causality == Causality::Output
-                && matches!(e.initial, Some(Initial::Approx) | Some(Initial::Calculated)))
-                || e.causality == Causality::CalculatedParameter
-        })
-        .map(|v| Unknown {
-            vr: v.vr,
-            dependencies: deps(&layout, &entries[v.first].initial_dependencies),
-        })
-        .collect();
-    let md = Md {
-        fmi_version: "3.0",
-        model_name: info.model_name.clone(),
-        token: info.guid(),
-        description: info.description.clone(),
-        generation_tool: GENERATION_TOOL,
-        naming: "structured",
-        co_simulation: Cs {
-            model_identifier: info.model_identifier.clone(),
-            needs_execution_tool: false,
-            once_per_process: false,
-            get_set_state: true,
-            serialize_state: true,
-            directional: false,
-            adjoint: false,
-            per_element: false,
-            variable_step: info.variable_step,
-            max_output_derivative_order: 0,
-            intermediate_update: false,
-            early_return: false,
-            event_mode: false,
-            evaluate_discrete_states: false,
-        },
-        units: units_xml(&used_units),
-        log_categories: log_categories(),
-        default_experiment: default_experiment(info),
-        model_variables: ModelVariables { vars },
-        model_structure: ModelStructure {
-            outputs,
-            initial_unknowns,
-        },
+        .collect()
+}
+
+/// `ModelStructure`: the outputs, then (FMI 3.0 section 2.4.8) the initial unknowns, each
+/// with its dependencies by value reference, ordered by value reference.
+fn model_structure(entries: &[Variable], layout: &Layout3) -> ModelStructure {
+    let unknowns = |keep: fn(&Variable) -> bool, list: fn(&Variable) -> &[usize]| -> Vec<Unknown> {
+        layout
+            .vars
+            .iter()
+            .filter(|v| !v.independent && keep(&entries[v.first]))
+            .map(|v| Unknown {
+                vr: v.vr,
+                dependencies: deps(layout, list(&entries[v.first])),
+            })
+            .collect()
     };
-    let mut body = String::new();
-    let mut ser = quick_xml::se::Serializer::new(&mut body);
-    ser.indent(' ', 2);
-    md.serialize(ser).expect("model description serialises");
-    format!("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n{body}\n")
+    ModelStructure {
+        outputs: unknowns(
+            |e| e.causality == Causality::Output,
+            |e| &e.output_dependencies,
+        ),
+        initial_unknowns: unknowns(is_initial_unknown, |e| &e.initial_dependencies),
+    }
 }

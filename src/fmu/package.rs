@@ -52,18 +52,7 @@ pub fn write_fmu_with(
     out_dir: &Path,
 ) -> Result<PathBuf, String> {
     let info = contents.info;
-    let so = std::fs::read(contents.binary).map_err(|e| {
-        format!(
-            "cannot read the FMU runtime binary {}: {e}",
-            contents.binary.display()
-        )
-    })?;
-    if so.len() < 4 || &so[..4] != b"\x7fELF" {
-        return Err(format!(
-            "{} is not an ELF shared library",
-            contents.binary.display()
-        ));
-    }
+    let so = read_runtime(contents.binary)?;
     std::fs::create_dir_all(out_dir)
         .map_err(|e| format!("cannot create {}: {e}", out_dir.display()))?;
     let path = out_dir.join(fmu_file_name(&info.model_identifier, contents.fmi_version));
@@ -81,7 +70,7 @@ pub fn write_fmu_with(
         ),
         FmiVersion::Fmi3 => (super::model_description_xml3(info), "x86_64-linux"),
     };
-    let mut entries: Vec<(String, Vec<u8>, u32)> = vec![
+    let mut entries: Vec<Entry> = vec![
         (
             "modelDescription.xml".into(),
             description.into_bytes(),
@@ -98,6 +87,33 @@ pub fn write_fmu_with(
             0o644,
         ),
     ];
+    entries.extend(extra_entries(extras, platform)?);
+    entries.extend(resource_entries(&contents.resources)?);
+    write_zip(&path, entries)?;
+    Ok(path)
+}
+
+/// One zip entry: its path in the FMU, its bytes, its Unix permissions.
+type Entry = (String, Vec<u8>, u32);
+
+/// The runtime shared library's bytes, checked to be ELF.
+fn read_runtime(binary: &Path) -> Result<Vec<u8>, String> {
+    let so = std::fs::read(binary).map_err(|e| {
+        format!(
+            "cannot read the FMU runtime binary {}: {e}",
+            binary.display()
+        )
+    })?;
+    if so.len() < 4 || &so[..4] != b"\x7fELF" {
+        return Err(format!("{} is not an ELF shared library", binary.display()));
+    }
+    Ok(so)
+}
+
+/// The other platforms' binaries (each in one folder under `binaries/` other than the Rust
+/// runtime's `platform`), then the C sources under `sources/`.
+fn extra_entries(extras: &FmuExtras, platform: &str) -> Result<Vec<Entry>, String> {
+    let mut entries = Vec::new();
     for (dir, file, bytes) in &extras.binaries {
         if dir == platform || dir.contains('/') || dir.contains("..") || file.contains('/') {
             return Err(format!(
@@ -114,8 +130,15 @@ pub fn write_fmu_with(
         }
         entries.push((format!("sources/{name}"), text.clone().into_bytes(), 0o644));
     }
-    let mut res = contents.resources.clone();
+    Ok(entries)
+}
+
+/// The resources under `resources/`, sorted by name (a fixed order: the same inputs give the
+/// same bytes).
+fn resource_entries(resources: &[(String, Vec<u8>)]) -> Result<Vec<Entry>, String> {
+    let mut res = resources.to_vec();
     res.sort_by(|a, b| a.0.cmp(&b.0));
+    let mut entries = Vec::new();
     for (name, bytes) in res {
         if name.contains("..") || name.starts_with('/') {
             return Err(format!(
@@ -124,6 +147,12 @@ pub fn write_fmu_with(
         }
         entries.push((format!("resources/{name}"), bytes, 0o644));
     }
+    Ok(entries)
+}
+
+/// Zips `entries` in their order with a fixed timestamp into `path.tmp`, then moves it to
+/// `path` (a reader never sees half an FMU).
+fn write_zip(path: &Path, entries: Vec<Entry>) -> Result<(), String> {
     let tmp = path.with_extension("fmu.tmp");
     let file =
         std::fs::File::create(&tmp).map_err(|e| format!("cannot create {}: {e}", tmp.display()))?;
@@ -139,6 +168,6 @@ pub fn write_fmu_with(
         zip.write_all(&bytes).map_err(|e| format!("zip: {e}"))?;
     }
     zip.finish().map_err(|e| format!("zip: {e}"))?;
-    std::fs::rename(&tmp, &path).map_err(|e| format!("cannot move the FMU into place: {e}"))?;
-    Ok(path)
+    std::fs::rename(&tmp, path).map_err(|e| format!("cannot move the FMU into place: {e}"))?;
+    Ok(())
 }
