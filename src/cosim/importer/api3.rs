@@ -24,114 +24,75 @@ pub(super) type Fn3Set<T> = unsafe extern "C" fn(
     usize,
 ) -> fmi3Status;
 
-/// The FMI 3.0 functions this importer uses, resolved at load time.
-pub struct Fmi3Api {
-    pub fmi3GetVersion: unsafe extern "C" fn() -> *const c_char,
-    pub fmi3SetDebugLogging:
-        unsafe extern "C" fn(fmi3Instance, fmi3Boolean, usize, *const fmi3String) -> fmi3Status,
-    pub fmi3InstantiateCoSimulation: unsafe extern "C" fn(
-        fmi3String,
-        fmi3String,
-        fmi3String,
-        fmi3Boolean,
-        fmi3Boolean,
-        fmi3Boolean,
-        fmi3Boolean,
-        *const fmi3ValueReference,
-        usize,
-        fmi3InstanceEnvironment,
-        fmi3LogMessageCallback,
-        fmi3IntermediateUpdateCallback,
-    ) -> fmi3Instance,
-    pub fmi3FreeInstance: unsafe extern "C" fn(fmi3Instance),
-    pub fmi3EnterInitializationMode: unsafe extern "C" fn(
-        fmi3Instance,
-        fmi3Boolean,
-        fmi3Float64,
-        fmi3Float64,
-        fmi3Boolean,
-        fmi3Float64,
-    ) -> fmi3Status,
-    pub fmi3ExitInitializationMode: Fn3C,
-    pub fmi3EnterEventMode: Fn3C,
-    pub fmi3Terminate: Fn3C,
-    pub fmi3Reset: Fn3C,
-    pub fmi3GetFloat64: Fn3Get<fmi3Float64>,
-    pub fmi3GetInt32: Fn3Get<fmi3Int32>,
-    pub fmi3GetBoolean: Fn3Get<fmi3Boolean>,
-    pub fmi3GetString: Fn3Get<fmi3String>,
-    pub fmi3SetFloat64: Fn3Set<fmi3Float64>,
-    pub fmi3SetInt32: Fn3Set<fmi3Int32>,
-    pub fmi3SetBoolean: Fn3Set<fmi3Boolean>,
-    pub fmi3SetString: Fn3Set<fmi3String>,
-    pub fmi3GetFMUState: unsafe extern "C" fn(fmi3Instance, *mut fmi3FMUState) -> fmi3Status,
-    pub fmi3SetFMUState: unsafe extern "C" fn(fmi3Instance, fmi3FMUState) -> fmi3Status,
-    pub fmi3FreeFMUState: unsafe extern "C" fn(fmi3Instance, *mut fmi3FMUState) -> fmi3Status,
-    pub fmi3SerializedFMUStateSize:
-        unsafe extern "C" fn(fmi3Instance, fmi3FMUState, *mut usize) -> fmi3Status,
-    pub fmi3SerializeFMUState:
-        unsafe extern "C" fn(fmi3Instance, fmi3FMUState, *mut fmi3Byte, usize) -> fmi3Status,
-    pub fmi3DeserializeFMUState:
-        unsafe extern "C" fn(fmi3Instance, *const fmi3Byte, usize, *mut fmi3FMUState) -> fmi3Status,
-    pub fmi3EnterStepMode: Fn3C,
-    pub fmi3DoStep: unsafe extern "C" fn(
-        fmi3Instance,
-        fmi3Float64,
-        fmi3Float64,
-        fmi3Boolean,
-        *mut fmi3Boolean,
-        *mut fmi3Boolean,
-        *mut fmi3Boolean,
-        *mut fmi3Float64,
-    ) -> fmi3Status,
-}
-
-impl Fmi3Api {
-    /// Resolves every function; a missing one is an error naming it.
-    ///
-    /// # Safety
-    /// The library must export the FMI 3.0 functions with their standard signatures.
-    pub unsafe fn load(lib: &Library) -> Result<Self, ImportError> {
-        macro_rules! sym {
-            ($name:ident) => {{
-                let s: libloading::Symbol<_> = lib
-                    .get(concat!(stringify!($name), "\0").as_bytes())
-                    .map_err(|e| {
-                        ImportError(format!(
-                            "the FMU binary does not export {}: {e}",
-                            stringify!($name)
-                        ))
-                    })?;
-                *s
-            }};
-        }
-        Ok(Fmi3Api {
-            fmi3GetVersion: sym!(fmi3GetVersion),
-            fmi3SetDebugLogging: sym!(fmi3SetDebugLogging),
-            fmi3InstantiateCoSimulation: sym!(fmi3InstantiateCoSimulation),
-            fmi3FreeInstance: sym!(fmi3FreeInstance),
-            fmi3EnterInitializationMode: sym!(fmi3EnterInitializationMode),
-            fmi3ExitInitializationMode: sym!(fmi3ExitInitializationMode),
-            fmi3EnterEventMode: sym!(fmi3EnterEventMode),
-            fmi3Terminate: sym!(fmi3Terminate),
-            fmi3Reset: sym!(fmi3Reset),
-            fmi3GetFloat64: sym!(fmi3GetFloat64),
-            fmi3GetInt32: sym!(fmi3GetInt32),
-            fmi3GetBoolean: sym!(fmi3GetBoolean),
-            fmi3GetString: sym!(fmi3GetString),
-            fmi3SetFloat64: sym!(fmi3SetFloat64),
-            fmi3SetInt32: sym!(fmi3SetInt32),
-            fmi3SetBoolean: sym!(fmi3SetBoolean),
-            fmi3SetString: sym!(fmi3SetString),
-            fmi3GetFMUState: sym!(fmi3GetFMUState),
-            fmi3SetFMUState: sym!(fmi3SetFMUState),
-            fmi3FreeFMUState: sym!(fmi3FreeFMUState),
-            fmi3SerializedFMUStateSize: sym!(fmi3SerializedFMUStateSize),
-            fmi3SerializeFMUState: sym!(fmi3SerializeFMUState),
-            fmi3DeserializeFMUState: sym!(fmi3DeserializeFMUState),
-            fmi3EnterStepMode: sym!(fmi3EnterStepMode),
-            fmi3DoStep: sym!(fmi3DoStep),
-        })
+function_table! {
+    /// The FMI 3.0 functions this importer uses, resolved at load time.
+    pub struct Fmi3Api {
+        fmi3GetVersion: unsafe extern "C" fn() -> *const c_char,
+        fmi3SetDebugLogging: unsafe extern "C" fn(
+            fmi3Instance,
+            fmi3Boolean,
+            usize,
+            *const fmi3String,
+        ) -> fmi3Status,
+        fmi3InstantiateCoSimulation: unsafe extern "C" fn(
+            fmi3String,
+            fmi3String,
+            fmi3String,
+            fmi3Boolean,
+            fmi3Boolean,
+            fmi3Boolean,
+            fmi3Boolean,
+            *const fmi3ValueReference,
+            usize,
+            fmi3InstanceEnvironment,
+            fmi3LogMessageCallback,
+            fmi3IntermediateUpdateCallback,
+        ) -> fmi3Instance,
+        fmi3FreeInstance: unsafe extern "C" fn(fmi3Instance),
+        fmi3EnterInitializationMode: unsafe extern "C" fn(
+            fmi3Instance,
+            fmi3Boolean,
+            fmi3Float64,
+            fmi3Float64,
+            fmi3Boolean,
+            fmi3Float64,
+        ) -> fmi3Status,
+        fmi3ExitInitializationMode: Fn3C,
+        fmi3EnterEventMode: Fn3C,
+        fmi3Terminate: Fn3C,
+        fmi3Reset: Fn3C,
+        fmi3GetFloat64: Fn3Get<fmi3Float64>,
+        fmi3GetInt32: Fn3Get<fmi3Int32>,
+        fmi3GetBoolean: Fn3Get<fmi3Boolean>,
+        fmi3GetString: Fn3Get<fmi3String>,
+        fmi3SetFloat64: Fn3Set<fmi3Float64>,
+        fmi3SetInt32: Fn3Set<fmi3Int32>,
+        fmi3SetBoolean: Fn3Set<fmi3Boolean>,
+        fmi3SetString: Fn3Set<fmi3String>,
+        fmi3GetFMUState: unsafe extern "C" fn(fmi3Instance, *mut fmi3FMUState) -> fmi3Status,
+        fmi3SetFMUState: unsafe extern "C" fn(fmi3Instance, fmi3FMUState) -> fmi3Status,
+        fmi3FreeFMUState: unsafe extern "C" fn(fmi3Instance, *mut fmi3FMUState) -> fmi3Status,
+        fmi3SerializedFMUStateSize:
+            unsafe extern "C" fn(fmi3Instance, fmi3FMUState, *mut usize) -> fmi3Status,
+        fmi3SerializeFMUState:
+            unsafe extern "C" fn(fmi3Instance, fmi3FMUState, *mut fmi3Byte, usize) -> fmi3Status,
+        fmi3DeserializeFMUState: unsafe extern "C" fn(
+            fmi3Instance,
+            *const fmi3Byte,
+            usize,
+            *mut fmi3FMUState,
+        ) -> fmi3Status,
+        fmi3EnterStepMode: Fn3C,
+        fmi3DoStep: unsafe extern "C" fn(
+            fmi3Instance,
+            fmi3Float64,
+            fmi3Float64,
+            fmi3Boolean,
+            *mut fmi3Boolean,
+            *mut fmi3Boolean,
+            *mut fmi3Boolean,
+            *mut fmi3Float64,
+        ) -> fmi3Status,
     }
 }
 
@@ -154,29 +115,13 @@ pub(super) unsafe extern "C" fn log3(
             return;
         }
         let e = &*(env as *const Log3Env);
-        let s = |p: *const c_char| {
-            if p.is_null() {
-                String::new()
-            } else {
-                CStr::from_ptr(p).to_string_lossy().into_owned()
-            }
-        };
         let rec = LogRecord {
             instance: e.instance.clone(),
             status,
-            category: s(category),
-            message: s(message),
+            category: text(category),
+            message: text(message),
         };
-        if let Ok(mut l) = e.log.lock() {
-            // debugging aid: every FMU log message also to stderr (docs/environment.md)
-            if std::env::var_os("CLUSTER_LPV_ECHO_FMU_LOG").is_some() {
-                eprintln!(
-                    "[{}] {} {}: {}",
-                    rec.instance, rec.status, rec.category, rec.message
-                );
-            }
-            l.push(rec);
-        }
+        record(&e.log, rec);
     }));
 }
 

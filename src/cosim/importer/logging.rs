@@ -51,32 +51,41 @@ pub(super) unsafe extern "C" fn log_sink(
     category: *const c_char,
     message: *const c_char,
 ) {
-    let s = |p: *const c_char| {
-        if p.is_null() {
-            String::new()
-        } else {
-            CStr::from_ptr(p).to_string_lossy().into_owned()
-        }
-    };
     let rec = LogRecord {
-        instance: s(instance),
+        instance: text(instance),
         status,
-        category: s(category),
-        message: s(message),
+        category: text(category),
+        message: text(message),
     };
     let _ = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
-        let log = &*(user as *const Mutex<Vec<LogRecord>>);
-        if let Ok(mut l) = log.lock() {
-            // debugging aid: every FMU log message also to stderr (docs/environment.md)
-            if std::env::var_os("CLUSTER_LPV_ECHO_FMU_LOG").is_some() {
-                eprintln!(
-                    "[{}] {} {}: {}",
-                    rec.instance, rec.status, rec.category, rec.message
-                );
-            }
-            l.push(rec);
-        }
+        record(&*(user as *const Mutex<Vec<LogRecord>>), rec)
     }));
+}
+
+/// A C string an FMU passed, as text (NULL: empty).
+///
+/// # Safety
+/// `p` is NULL or a NUL-terminated string.
+pub(super) unsafe fn text(p: *const c_char) -> String {
+    if p.is_null() {
+        String::new()
+    } else {
+        CStr::from_ptr(p).to_string_lossy().into_owned()
+    }
+}
+
+/// Records one message of an FMU, either version's.
+pub(super) fn record(log: &Mutex<Vec<LogRecord>>, rec: LogRecord) {
+    if let Ok(mut l) = log.lock() {
+        // debugging aid: every FMU log message also to stderr (docs/environment.md)
+        if std::env::var_os("CLUSTER_LPV_ECHO_FMU_LOG").is_some() {
+            eprintln!(
+                "[{}] {} {}: {}",
+                rec.instance, rec.status, rec.category, rec.message
+            );
+        }
+        l.push(rec);
+    }
 }
 
 // ---------------------------------------------------------------------------------------------

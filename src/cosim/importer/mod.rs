@@ -18,6 +18,34 @@ use std::os::raw::{c_char, c_int, c_void};
 use std::path::{Path, PathBuf};
 use std::sync::{Arc, Mutex};
 
+/// Declares a version's function table, `pub struct $api { $name: $type, ... }`, one field per
+/// C function named as the standard names it, with `NAMES` (the functions, in order) and
+/// `load` (each field the library's function of that name, by [`symbol`]). The versions list
+/// their own functions; the lookup is written once.
+macro_rules! function_table {
+    ($(#[$meta:meta])* pub struct $api:ident { $($name:ident: $ty:ty,)* }) => {
+        $(#[$meta])*
+        pub struct $api {
+            $(pub $name: $ty,)*
+        }
+
+        impl $api {
+            /// The names of the table's functions, in the order of the table.
+            pub const NAMES: &'static [&'static str] = &[$(stringify!($name)),*];
+
+            /// Resolves every function; a missing one is an error naming it.
+            ///
+            /// # Safety
+            /// The library must export the functions with their standard signatures.
+            pub unsafe fn load(lib: &Library) -> Result<Self, ImportError> {
+                Ok($api {
+                    $($name: super::symbol(lib, concat!(stringify!($name), "\0"))?,)*
+                })
+            }
+        }
+    };
+}
+
 mod api;
 mod api3;
 mod logging;
@@ -105,6 +133,20 @@ pub struct Fmu {
     pub(super) dir: tempfile::TempDir,
     pub(super) api: Api,
     pub(super) lib: Arc<Library>,
+}
+
+/// The function `name` (NUL-terminated) of `lib`, as a `T` (a function pointer type).
+///
+/// # Safety
+/// `T` must be the function's C signature.
+pub(super) unsafe fn symbol<T: Copy>(lib: &Library, name: &str) -> Result<T, ImportError> {
+    let s: libloading::Symbol<T> = lib.get(name.as_bytes()).map_err(|e| {
+        ImportError(format!(
+            "the FMU binary does not export {}: {e}",
+            name.trim_end_matches('\0')
+        ))
+    })?;
+    Ok(*s)
 }
 
 pub(super) fn unzip(fmu: &Path, dest: &Path) -> Result<(), ImportError> {
@@ -298,34 +340,22 @@ impl Fmu {
             stepFinished: None,
             componentEnvironment: &*env as *const LogEnv as *mut c_void,
         });
-        let cname =
-            CString::new(name).map_err(|_| ImportError("instance name has a NUL".into()))?;
-        let cguid = CString::new(guid).map_err(|_| ImportError("GUID has a NUL".into()))?;
-        let curi = resource_uri
-            .map(|u| CString::new(u).map_err(|_| ImportError("URI has a NUL".into())))
-            .transpose()?;
+        let cname = c_string(name, "instance name")?;
+        let cguid = c_string(guid, "GUID")?;
+        let curi = resource_uri.map(|u| c_string(u, "URI")).transpose()?;
         let c = unsafe {
             (api.fmi2Instantiate)(
                 cname.as_ptr(),
                 FMI2_CO_SIMULATION,
                 cguid.as_ptr(),
-                curi.as_ref()
-                    .map(|u| u.as_ptr())
-                    .unwrap_or(std::ptr::null()),
+                ptr_or_null(&curi),
                 &*callbacks,
                 FMI2_FALSE,
                 logging_on as fmi2Boolean,
             )
         };
         if c.is_null() {
-            let msgs: Vec<String> = log
-                .lock()
-                .map(|l| l.iter().map(|r: &LogRecord| r.message.clone()).collect())
-                .unwrap_or_default();
-            return Err(ImportError(format!(
-                "fmi2Instantiate returned NULL: {}",
-                msgs.join(" | ")
-            )));
+            return Err(instantiation_failed("fmi2Instantiate", &log));
         }
         Ok(Slave {
             binding: Box::new(api::Binding2 {
@@ -352,21 +382,16 @@ impl Fmu {
             instance: name.to_string(),
             log: log.clone(),
         });
-        let cname =
-            CString::new(name).map_err(|_| ImportError("instance name has a NUL".into()))?;
-        let ctoken =
-            CString::new(token).map_err(|_| ImportError("instantiation token has a NUL".into()))?;
+        let cname = c_string(name, "instance name")?;
+        let ctoken = c_string(token, "instantiation token")?;
         let cpath = resource_path
-            .map(|u| CString::new(u).map_err(|_| ImportError("resource path has a NUL".into())))
+            .map(|u| c_string(u, "resource path"))
             .transpose()?;
         let c = unsafe {
             (api.fmi3InstantiateCoSimulation)(
                 cname.as_ptr(),
                 ctoken.as_ptr(),
-                cpath
-                    .as_ref()
-                    .map(|u| u.as_ptr())
-                    .unwrap_or(std::ptr::null()),
+                ptr_or_null(&cpath),
                 0,
                 logging_on as u8,
                 0, // eventModeUsed: this importer steps without event handling
@@ -379,14 +404,7 @@ impl Fmu {
             )
         };
         if c.is_null() {
-            let msgs: Vec<String> = log
-                .lock()
-                .map(|l| l.iter().map(|r: &LogRecord| r.message.clone()).collect())
-                .unwrap_or_default();
-            return Err(ImportError(format!(
-                "fmi3InstantiateCoSimulation returned NULL: {}",
-                msgs.join(" | ")
-            )));
+            return Err(instantiation_failed("fmi3InstantiateCoSimulation", &log));
         }
         Ok(Slave {
             binding: Box::new(api3::Binding3 {
@@ -400,6 +418,25 @@ impl Fmu {
             log,
         })
     }
+}
+
+/// `text` as a C string; `what` names it in the error.
+fn c_string(text: &str, what: &str) -> Result<CString, ImportError> {
+    CString::new(text).map_err(|_| ImportError(format!("{what} has a NUL")))
+}
+
+/// The string's pointer, or NULL for none.
+fn ptr_or_null(s: &Option<CString>) -> *const c_char {
+    s.as_ref().map(|u| u.as_ptr()).unwrap_or(std::ptr::null())
+}
+
+/// The error of an instantiation `function` that returned NULL, with what the FMU logged.
+fn instantiation_failed(function: &str, log: &Mutex<Vec<LogRecord>>) -> ImportError {
+    let msgs: Vec<String> = log
+        .lock()
+        .map(|l| l.iter().map(|r: &LogRecord| r.message.clone()).collect())
+        .unwrap_or_default();
+    ImportError(format!("{function} returned NULL: {}", msgs.join(" | ")))
 }
 
 // The C shim (src/cosim/logger_shim.c).
