@@ -4,6 +4,7 @@
 //! own types (see `cbindgen.toml`: these aliases are excluded and come from the headers).
 #![allow(non_camel_case_types, non_snake_case)]
 
+use super::version::FmiVersion;
 use std::os::raw::{c_char, c_int, c_uint, c_void};
 
 pub type fmi2Component = *mut c_void;
@@ -50,15 +51,9 @@ impl Status {
             _ => return None,
         })
     }
-    pub fn name(self) -> &'static str {
-        match self {
-            Status::Ok => "fmi2OK",
-            Status::Warning => "fmi2Warning",
-            Status::Discard => "fmi2Discard",
-            Status::Error => "fmi2Error",
-            Status::Fatal => "fmi2Fatal",
-            Status::Pending => "fmi2Pending",
-        }
+    /// The standard's name of the status in version `v` ("fmi2Discard", "fmi3Discard").
+    pub fn name_in(self, v: FmiVersion) -> &'static str {
+        v.words().status[self as usize]
     }
 }
 

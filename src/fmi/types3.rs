@@ -6,7 +6,6 @@
 //! from an importer is refused with a message instead of being undefined behaviour in Rust.
 #![allow(non_camel_case_types, non_snake_case)]
 
-use super::types::Status;
 use std::os::raw::{c_char, c_void};
 
 pub type fmi3Instance = *mut c_void;
@@ -60,14 +59,3 @@ pub type fmi3UnlockPreemptionCallback = Option<unsafe extern "C" fn()>;
 
 /// `fmi3Version` as returned by `fmi3GetVersion`.
 pub const VERSION3: &[u8] = b"3.0\0";
-
-/// The standard's name of a status in FMI 3.0 (which has no `Pending`).
-pub fn status_name3(s: Status) -> &'static str {
-    match s {
-        Status::Ok => "fmi3OK",
-        Status::Warning => "fmi3Warning",
-        Status::Discard => "fmi3Discard",
-        Status::Error => "fmi3Error",
-        Status::Fatal | Status::Pending => "fmi3Fatal",
-    }
-}

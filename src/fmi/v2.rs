@@ -56,6 +56,14 @@ pub const WORDS: Words = Words {
         serialize: "fmi2SerializeFMUstate",
         deserialize: "fmi2DeSerializeFMUstate",
     },
+    status: [
+        "fmi2OK",
+        "fmi2Warning",
+        "fmi2Discard",
+        "fmi2Error",
+        "fmi2Fatal",
+        "fmi2Pending",
+    ],
 };
 
 impl Instance {

@@ -67,6 +67,9 @@ pub struct Words {
     pub rewrites: &'static [(&'static str, &'static str)],
     /// The names of the FMU-state functions.
     pub state: StateNames,
+    /// The standard's names of the statuses, by [`super::types::Status`] number (FMI 3.0 has
+    /// no Pending: it names it fmi3Fatal, what an FMI 3.0 importer makes of it).
+    pub status: [&'static str; 6],
 }
 
 /// The names of the FMU-state functions in one version.

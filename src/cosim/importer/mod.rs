@@ -11,6 +11,7 @@ pub use super::description::{
 };
 use crate::fmi::types::*;
 use crate::fmi::uri::path_to_file_uri;
+use crate::fmi::FmiVersion;
 use libloading::Library;
 use std::ffi::{CStr, CString};
 use std::fmt;
@@ -79,13 +80,12 @@ pub struct CallError {
 
 impl fmt::Display for CallError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        let name = |s: Status| {
-            if self.function.starts_with("fmi3") {
-                crate::fmi::types3::status_name3(s)
-            } else {
-                s.name()
-            }
+        let version = if self.function.starts_with("fmi3") {
+            FmiVersion::Fmi3
+        } else {
+            FmiVersion::Fmi2
         };
+        let name = |s: Status| s.name_in(version);
         write!(
             f,
             "{} returned {}",

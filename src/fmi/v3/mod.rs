@@ -68,6 +68,14 @@ pub const WORDS: Words = Words {
         serialize: "fmi3SerializeFMUState",
         deserialize: "fmi3DeserializeFMUState",
     },
+    status: [
+        "fmi3OK",
+        "fmi3Warning",
+        "fmi3Discard",
+        "fmi3Error",
+        "fmi3Fatal",
+        "fmi3Fatal",
+    ],
 };
 
 impl Instance {
