@@ -198,20 +198,44 @@ struct ModelVariables {
     vars: Vec<Sv>,
 }
 
+/// The attributes a variable has in both versions, first in its element: name, value
+/// reference, description, causality, variability, initial (FMI 2.0 section 2.2.7, FMI 3.0
+/// section 2.4.7).
+#[derive(Serialize)]
+pub(super) struct VarHead {
+    #[serde(rename = "@name")]
+    pub(super) name: String,
+    #[serde(rename = "@valueReference")]
+    pub(super) vr: u32,
+    #[serde(rename = "@description")]
+    pub(super) description: String,
+    #[serde(rename = "@causality")]
+    pub(super) causality: &'static str,
+    #[serde(rename = "@variability")]
+    pub(super) variability: &'static str,
+    #[serde(rename = "@initial", skip_serializing_if = "Option::is_none")]
+    pub(super) initial: Option<&'static str>,
+}
+
+impl VarHead {
+    /// The attributes of table variable `v`, named `name` with value reference `vr` and
+    /// `description` (the version's numbering and words).
+    pub(super) fn of(v: &Variable, name: &str, vr: u32, description: String) -> Self {
+        VarHead {
+            name: name.to_string(),
+            vr,
+            description,
+            causality: causality(v.causality),
+            variability: variability(v.variability),
+            initial: v.initial.map(initial),
+        }
+    }
+}
+
 #[derive(Serialize)]
 struct Sv {
-    #[serde(rename = "@name")]
-    name: String,
-    #[serde(rename = "@valueReference")]
-    vr: u32,
-    #[serde(rename = "@description")]
-    description: String,
-    #[serde(rename = "@causality")]
-    causality: &'static str,
-    #[serde(rename = "@variability")]
-    variability: &'static str,
-    #[serde(rename = "@initial", skip_serializing_if = "Option::is_none")]
-    initial: Option<&'static str>,
+    #[serde(flatten)]
+    head: VarHead,
     #[serde(rename = "Real", skip_serializing_if = "Option::is_none")]
     real: Option<RealXml>,
     #[serde(rename = "Integer", skip_serializing_if = "Option::is_none")]
@@ -224,14 +248,33 @@ struct Sv {
 
 #[derive(Serialize)]
 struct RealXml {
-    #[serde(rename = "@unit", skip_serializing_if = "Option::is_none")]
-    unit: Option<&'static str>,
-    #[serde(rename = "@min", skip_serializing_if = "Option::is_none")]
-    min: Option<f64>,
-    #[serde(rename = "@max", skip_serializing_if = "Option::is_none")]
-    max: Option<f64>,
+    #[serde(flatten)]
+    range: Range,
     #[serde(rename = "@start", skip_serializing_if = "Option::is_none")]
     start: Option<f64>,
+}
+
+/// A variable's unit and range: the same attributes in both versions (FMI 2.0 on `<Real>`,
+/// FMI 3.0 on the variable's element).
+#[derive(Serialize)]
+pub(super) struct Range {
+    #[serde(rename = "@unit", skip_serializing_if = "Option::is_none")]
+    pub(super) unit: Option<&'static str>,
+    #[serde(rename = "@min", skip_serializing_if = "Option::is_none")]
+    pub(super) min: Option<f64>,
+    #[serde(rename = "@max", skip_serializing_if = "Option::is_none")]
+    pub(super) max: Option<f64>,
+}
+
+impl Range {
+    /// The unit and range of table variable `v`.
+    pub(super) fn of(v: &Variable) -> Self {
+        Range {
+            unit: v.unit,
+            min: v.min,
+            max: v.max,
+        }
+    }
 }
 
 #[derive(Serialize)]
@@ -292,12 +335,7 @@ pub(super) fn initial(i: Initial) -> &'static str {
 
 fn scalar(v: &Variable) -> Sv {
     let mut sv = Sv {
-        name: v.name.clone(),
-        vr: v.vr,
-        description: v.description.clone(),
-        causality: causality(v.causality),
-        variability: variability(v.variability),
-        initial: v.initial.map(initial),
+        head: VarHead::of(v, &v.name, v.vr, v.description.clone()),
         real: None,
         integer: None,
         boolean: None,
@@ -306,9 +344,7 @@ fn scalar(v: &Variable) -> Sv {
     match (v.vtype, &v.start) {
         (VarType::Real, s) => {
             sv.real = Some(RealXml {
-                unit: v.unit,
-                min: v.min,
-                max: v.max,
+                range: Range::of(v),
                 start: match s {
                     Some(Start::Real(x)) => Some(*x),
                     _ => None,

@@ -8,7 +8,7 @@
 //! Element order follows `fmi3ModelDescription.xsd`: CoSimulation, UnitDefinitions,
 //! LogCategories, DefaultExperiment, ModelVariables, ModelStructure.
 
-use super::description::{causality, initial, is_initial_unknown, variability, Md};
+use super::description::{is_initial_unknown, Md, Range, VarHead};
 use crate::fmi::model::{Causality, Layout3, ModelInfo, Start, VarType, Variable};
 use crate::fmi::FmiVersion;
 use serde::Serialize;
@@ -62,24 +62,10 @@ enum Var {
 
 #[derive(Serialize)]
 struct Typed {
-    #[serde(rename = "@name")]
-    name: String,
-    #[serde(rename = "@valueReference")]
-    vr: u32,
-    #[serde(rename = "@description")]
-    description: String,
-    #[serde(rename = "@causality")]
-    causality: &'static str,
-    #[serde(rename = "@variability")]
-    variability: &'static str,
-    #[serde(rename = "@initial", skip_serializing_if = "Option::is_none")]
-    initial: Option<&'static str>,
-    #[serde(rename = "@unit", skip_serializing_if = "Option::is_none")]
-    unit: Option<&'static str>,
-    #[serde(rename = "@min", skip_serializing_if = "Option::is_none")]
-    min: Option<f64>,
-    #[serde(rename = "@max", skip_serializing_if = "Option::is_none")]
-    max: Option<f64>,
+    #[serde(flatten)]
+    head: VarHead,
+    #[serde(flatten)]
+    range: Range,
     /// Numbers and Booleans: the start value, or the array's start values space-separated.
     #[serde(rename = "@start", skip_serializing_if = "Option::is_none")]
     start: Option<String>,
@@ -144,19 +130,13 @@ fn element(entries: &[Variable], name: &str, vr: u32, array: Option<&str>) -> Va
             _ => None,
         })
         .collect();
+    // the table's texts name FMI 2.0 calls and statuses; here they are FMI 3.0's
+    let description = FmiVersion::Fmi3
+        .words()
+        .own_words(array.unwrap_or(&v.description));
     let typed = Typed {
-        name: name.to_string(),
-        vr,
-        // the table's texts name FMI 2.0 calls and statuses; here they are FMI 3.0's
-        description: FmiVersion::Fmi3
-            .words()
-            .own_words(array.unwrap_or(&v.description)),
-        causality: causality(v.causality),
-        variability: variability(v.variability),
-        initial: v.initial.map(initial),
-        unit: v.unit,
-        min: v.min,
-        max: v.max,
+        head: VarHead::of(v, name, vr, description),
+        range: Range::of(v),
         start,
         string_start,
         dimension: array.map(|_| Dimension {
@@ -233,15 +213,19 @@ fn variables(entries: &[Variable], layout: &Layout3) -> Vec<Var> {
         .map(|v| {
             if v.independent {
                 return Var::Float64(Typed {
-                    name: v.name.clone(),
-                    vr: v.vr,
-                    description: "simulation time".into(),
-                    causality: "independent",
-                    variability: "continuous",
-                    initial: None,
-                    unit: Some("s"),
-                    min: None,
-                    max: None,
+                    head: VarHead {
+                        name: v.name.clone(),
+                        vr: v.vr,
+                        description: "simulation time".into(),
+                        causality: "independent",
+                        variability: "continuous",
+                        initial: None,
+                    },
+                    range: Range {
+                        unit: Some("s"),
+                        min: None,
+                        max: None,
+                    },
                     start: None,
                     string_start: vec![],
                     dimension: None,
