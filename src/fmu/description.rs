@@ -7,27 +7,41 @@
 use crate::fmi::model::{
     Causality, Initial, ModelInfo, Start, VarType, Variability, Variable, LOG_CATEGORIES, UNITS,
 };
+use crate::fmi::FmiVersion;
 use serde::Serialize;
 
 pub const GENERATION_TOOL: &str = concat!("cluster-lpv ", env!("CARGO_PKG_VERSION"));
 
+/// The document element of either version's model description (FMI 2.0 section 2.2.1, FMI 3.0
+/// section 2.4.1): the attributes both have, the one naming the content hash in the version's
+/// word (`guid`, `instantiationToken`), then the elements in the schema's order; what differs
+/// inside an element (`CoSimulation`, the variables, `ModelStructure`) is the version's own type.
 #[derive(Serialize)]
 #[serde(rename = "fmiModelDescription")]
-struct Md {
+pub(super) struct Md<Cs, Vars, Structure> {
     #[serde(rename = "@fmiVersion")]
     fmi_version: &'static str,
     #[serde(rename = "@modelName")]
     model_name: String,
-    #[serde(rename = "@guid")]
-    guid: String,
+    #[serde(rename = "@guid", skip_serializing_if = "Option::is_none")]
+    guid: Option<String>,
+    #[serde(
+        rename = "@instantiationToken",
+        skip_serializing_if = "Option::is_none"
+    )]
+    token: Option<String>,
     #[serde(rename = "@description")]
     description: String,
     #[serde(rename = "@generationTool")]
     generation_tool: &'static str,
     #[serde(rename = "@variableNamingConvention")]
     naming: &'static str,
-    #[serde(rename = "@numberOfEventIndicators")]
-    event_indicators: u32,
+    /// FMI 2.0 only (FMI 3.0 lists event indicators in `ModelStructure`).
+    #[serde(
+        rename = "@numberOfEventIndicators",
+        skip_serializing_if = "Option::is_none"
+    )]
+    event_indicators: Option<u32>,
     #[serde(rename = "CoSimulation")]
     co_simulation: Cs,
     /// Omitted when no variable has a unit: the schema wants at least one `Unit` inside.
@@ -38,9 +52,47 @@ struct Md {
     #[serde(rename = "DefaultExperiment")]
     default_experiment: DefExp,
     #[serde(rename = "ModelVariables")]
-    model_variables: ModelVariables,
+    model_variables: Vars,
     #[serde(rename = "ModelStructure")]
-    model_structure: ModelStructure,
+    model_structure: Structure,
+}
+
+impl<Cs: Serialize, Vars: Serialize, Structure: Serialize> Md<Cs, Vars, Structure> {
+    /// The model description of `info` in `version`, with the units `used` and the version's
+    /// elements; its text is [`Md::text`].
+    pub(super) fn new(
+        info: &ModelInfo,
+        version: FmiVersion,
+        used: &std::collections::BTreeSet<&str>,
+        (co_simulation, model_variables, model_structure): (Cs, Vars, Structure),
+    ) -> Self {
+        let fmi2 = version == FmiVersion::Fmi2;
+        Md {
+            fmi_version: if fmi2 { "2.0" } else { "3.0" },
+            model_name: info.model_name.clone(),
+            guid: fmi2.then(|| info.guid()),
+            token: (!fmi2).then(|| info.guid()),
+            description: info.description.clone(),
+            generation_tool: GENERATION_TOOL,
+            naming: "structured",
+            event_indicators: fmi2.then_some(0),
+            co_simulation,
+            units: units_xml(used),
+            log_categories: log_categories(),
+            default_experiment: default_experiment(info),
+            model_variables,
+            model_structure,
+        }
+    }
+
+    /// The text: the XML declaration, the document indented by two spaces.
+    pub(super) fn text(&self) -> String {
+        let mut body = String::new();
+        let mut ser = quick_xml::se::Serializer::new(&mut body);
+        ser.indent(' ', 2);
+        self.serialize(ser).expect("model description serialises");
+        format!("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n{body}\n")
+    }
 }
 
 #[derive(Serialize)]
@@ -146,20 +198,44 @@ struct ModelVariables {
     vars: Vec<Sv>,
 }
 
+/// The attributes a variable has in both versions, first in its element: name, value
+/// reference, description, causality, variability, initial (FMI 2.0 section 2.2.7, FMI 3.0
+/// section 2.4.7).
+#[derive(Serialize)]
+pub(super) struct VarHead {
+    #[serde(rename = "@name")]
+    pub(super) name: String,
+    #[serde(rename = "@valueReference")]
+    pub(super) vr: u32,
+    #[serde(rename = "@description")]
+    pub(super) description: String,
+    #[serde(rename = "@causality")]
+    pub(super) causality: &'static str,
+    #[serde(rename = "@variability")]
+    pub(super) variability: &'static str,
+    #[serde(rename = "@initial", skip_serializing_if = "Option::is_none")]
+    pub(super) initial: Option<&'static str>,
+}
+
+impl VarHead {
+    /// The attributes of table variable `v`, named `name` with value reference `vr` and
+    /// `description` (the version's numbering and words).
+    pub(super) fn of(v: &Variable, name: &str, vr: u32, description: String) -> Self {
+        VarHead {
+            name: name.to_string(),
+            vr,
+            description,
+            causality: causality(v.causality),
+            variability: variability(v.variability),
+            initial: v.initial.map(initial),
+        }
+    }
+}
+
 #[derive(Serialize)]
 struct Sv {
-    #[serde(rename = "@name")]
-    name: String,
-    #[serde(rename = "@valueReference")]
-    vr: u32,
-    #[serde(rename = "@description")]
-    description: String,
-    #[serde(rename = "@causality")]
-    causality: &'static str,
-    #[serde(rename = "@variability")]
-    variability: &'static str,
-    #[serde(rename = "@initial", skip_serializing_if = "Option::is_none")]
-    initial: Option<&'static str>,
+    #[serde(flatten)]
+    head: VarHead,
     #[serde(rename = "Real", skip_serializing_if = "Option::is_none")]
     real: Option<RealXml>,
     #[serde(rename = "Integer", skip_serializing_if = "Option::is_none")]
@@ -172,14 +248,33 @@ struct Sv {
 
 #[derive(Serialize)]
 struct RealXml {
-    #[serde(rename = "@unit", skip_serializing_if = "Option::is_none")]
-    unit: Option<&'static str>,
-    #[serde(rename = "@min", skip_serializing_if = "Option::is_none")]
-    min: Option<f64>,
-    #[serde(rename = "@max", skip_serializing_if = "Option::is_none")]
-    max: Option<f64>,
+    #[serde(flatten)]
+    range: Range,
     #[serde(rename = "@start", skip_serializing_if = "Option::is_none")]
     start: Option<f64>,
+}
+
+/// A variable's unit and range: the same attributes in both versions (FMI 2.0 on `<Real>`,
+/// FMI 3.0 on the variable's element).
+#[derive(Serialize)]
+pub(super) struct Range {
+    #[serde(rename = "@unit", skip_serializing_if = "Option::is_none")]
+    pub(super) unit: Option<&'static str>,
+    #[serde(rename = "@min", skip_serializing_if = "Option::is_none")]
+    pub(super) min: Option<f64>,
+    #[serde(rename = "@max", skip_serializing_if = "Option::is_none")]
+    pub(super) max: Option<f64>,
+}
+
+impl Range {
+    /// The unit and range of table variable `v`.
+    pub(super) fn of(v: &Variable) -> Self {
+        Range {
+            unit: v.unit,
+            min: v.min,
+            max: v.max,
+        }
+    }
 }
 
 #[derive(Serialize)]
@@ -240,12 +335,7 @@ pub(super) fn initial(i: Initial) -> &'static str {
 
 fn scalar(v: &Variable) -> Sv {
     let mut sv = Sv {
-        name: v.name.clone(),
-        vr: v.vr,
-        description: v.description.clone(),
-        causality: causality(v.causality),
-        variability: variability(v.variability),
-        initial: v.initial.map(initial),
+        head: VarHead::of(v, &v.name, v.vr, v.description.clone()),
         real: None,
         integer: None,
         boolean: None,
@@ -254,9 +344,7 @@ fn scalar(v: &Variable) -> Sv {
     match (v.vtype, &v.start) {
         (VarType::Real, s) => {
             sv.real = Some(RealXml {
-                unit: v.unit,
-                min: v.min,
-                max: v.max,
+                range: Range::of(v),
                 start: match s {
                     Some(Start::Real(x)) => Some(*x),
                     _ => None,
@@ -375,59 +463,53 @@ pub fn model_description_xml_with_sources(info: &ModelInfo, source_files: &[Stri
     let initial_unknowns: Vec<Unknown> = vars
         .iter()
         .enumerate()
-        .filter(|(_, v)| {
-            (v.causality == Causality::Output
-                && matches!(v.initial, Some(Initial::Approx) | Some(Initial::Calculated)))
-                || v.causality == Causality::CalculatedParameter
-        })
+        .filter(|(_, v)| is_initial_unknown(v))
         .map(|(i, v)| Unknown {
             index: i + 1,
             dependencies: deps(&v.initial_dependencies),
         })
         .collect();
-    let md = Md {
-        fmi_version: "2.0",
-        model_name: info.model_name.clone(),
-        guid: info.guid(),
-        description: info.description.clone(),
-        generation_tool: GENERATION_TOOL,
-        naming: "structured",
-        event_indicators: 0,
-        co_simulation: Cs {
-            model_identifier: info.model_identifier.clone(),
-            needs_execution_tool: false,
-            variable_step: info.variable_step,
-            interpolate_inputs: false,
-            max_output_derivative_order: 0,
-            asynchronous: false,
-            once_per_process: false,
-            no_memory_functions: true,
-            get_set_state: true,
-            serialize_state: true,
-            directional_derivative: false,
-            source_files: (!source_files.is_empty()).then(|| SourceFiles {
-                file: source_files
-                    .iter()
-                    .map(|n| SourceFile { name: n.clone() })
-                    .collect(),
-            }),
-        },
-        units: units_xml(&used_units),
-        log_categories: log_categories(),
-        default_experiment: default_experiment(info),
-        model_variables: ModelVariables {
-            vars: vars.iter().map(scalar).collect(),
-        },
-        model_structure: ModelStructure {
-            outputs: (!outputs.is_empty()).then_some(Unknowns { unknown: outputs }),
-            initial_unknowns: (!initial_unknowns.is_empty()).then_some(Unknowns {
-                unknown: initial_unknowns,
-            }),
-        },
+    let co_simulation = Cs {
+        model_identifier: info.model_identifier.clone(),
+        needs_execution_tool: false,
+        variable_step: info.variable_step,
+        interpolate_inputs: false,
+        max_output_derivative_order: 0,
+        asynchronous: false,
+        once_per_process: false,
+        no_memory_functions: true,
+        get_set_state: true,
+        serialize_state: true,
+        directional_derivative: false,
+        source_files: (!source_files.is_empty()).then(|| SourceFiles {
+            file: source_files
+                .iter()
+                .map(|n| SourceFile { name: n.clone() })
+                .collect(),
+        }),
     };
-    let mut body = String::new();
-    let mut ser = quick_xml::se::Serializer::new(&mut body);
-    ser.indent(' ', 2);
-    md.serialize(ser).expect("model description serialises");
-    format!("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n{body}\n")
+    let model_variables = ModelVariables {
+        vars: vars.iter().map(scalar).collect(),
+    };
+    let model_structure = ModelStructure {
+        outputs: (!outputs.is_empty()).then_some(Unknowns { unknown: outputs }),
+        initial_unknowns: (!initial_unknowns.is_empty()).then_some(Unknowns {
+            unknown: initial_unknowns,
+        }),
+    };
+    Md::new(
+        info,
+        FmiVersion::Fmi2,
+        &used_units,
+        (co_simulation, model_variables, model_structure),
+    )
+    .text()
+}
+
+/// Whether a variable is an initial unknown (FMI 2.0 section 2.2.8, FMI 3.0 section 2.4.8):
+/// an output with initial approx or calculated, or a calculated parameter.
+pub(super) fn is_initial_unknown(v: &Variable) -> bool {
+    (v.causality == Causality::Output
+        && matches!(v.initial, Some(Initial::Approx) | Some(Initial::Calculated)))
+        || v.causality == Causality::CalculatedParameter
 }

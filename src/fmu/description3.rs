@@ -8,42 +8,10 @@
 //! Element order follows `fmi3ModelDescription.xsd`: CoSimulation, UnitDefinitions,
 //! LogCategories, DefaultExperiment, ModelVariables, ModelStructure.
 
-use super::description::{
-    causality, default_experiment, initial, log_categories, units_xml, variability, DefExp,
-    LogCats, Units, GENERATION_TOOL,
-};
-use crate::fmi::model::{Causality, Initial, Layout3, ModelInfo, Start, VarType, Variable};
+use super::description::{is_initial_unknown, Md, Range, VarHead};
+use crate::fmi::model::{Causality, Layout3, ModelInfo, Start, VarType, Variable};
 use crate::fmi::FmiVersion;
 use serde::Serialize;
-
-#[derive(Serialize)]
-#[serde(rename = "fmiModelDescription")]
-struct Md {
-    #[serde(rename = "@fmiVersion")]
-    fmi_version: &'static str,
-    #[serde(rename = "@modelName")]
-    model_name: String,
-    #[serde(rename = "@instantiationToken")]
-    token: String,
-    #[serde(rename = "@description")]
-    description: String,
-    #[serde(rename = "@generationTool")]
-    generation_tool: &'static str,
-    #[serde(rename = "@variableNamingConvention")]
-    naming: &'static str,
-    #[serde(rename = "CoSimulation")]
-    co_simulation: Cs,
-    #[serde(rename = "UnitDefinitions", skip_serializing_if = "Option::is_none")]
-    units: Option<Units>,
-    #[serde(rename = "LogCategories")]
-    log_categories: LogCats,
-    #[serde(rename = "DefaultExperiment")]
-    default_experiment: DefExp,
-    #[serde(rename = "ModelVariables")]
-    model_variables: ModelVariables,
-    #[serde(rename = "ModelStructure")]
-    model_structure: ModelStructure,
-}
 
 #[derive(Serialize)]
 struct Cs {
@@ -94,24 +62,10 @@ enum Var {
 
 #[derive(Serialize)]
 struct Typed {
-    #[serde(rename = "@name")]
-    name: String,
-    #[serde(rename = "@valueReference")]
-    vr: u32,
-    #[serde(rename = "@description")]
-    description: String,
-    #[serde(rename = "@causality")]
-    causality: &'static str,
-    #[serde(rename = "@variability")]
-    variability: &'static str,
-    #[serde(rename = "@initial", skip_serializing_if = "Option::is_none")]
-    initial: Option<&'static str>,
-    #[serde(rename = "@unit", skip_serializing_if = "Option::is_none")]
-    unit: Option<&'static str>,
-    #[serde(rename = "@min", skip_serializing_if = "Option::is_none")]
-    min: Option<f64>,
-    #[serde(rename = "@max", skip_serializing_if = "Option::is_none")]
-    max: Option<f64>,
+    #[serde(flatten)]
+    head: VarHead,
+    #[serde(flatten)]
+    range: Range,
     /// Numbers and Booleans: the start value, or the array's start values space-separated.
     #[serde(rename = "@start", skip_serializing_if = "Option::is_none")]
     start: Option<String>,
@@ -176,19 +130,13 @@ fn element(entries: &[Variable], name: &str, vr: u32, array: Option<&str>) -> Va
             _ => None,
         })
         .collect();
+    // the table's texts name FMI 2.0 calls and statuses; here they are FMI 3.0's
+    let description = FmiVersion::Fmi3
+        .words()
+        .own_words(array.unwrap_or(&v.description));
     let typed = Typed {
-        name: name.to_string(),
-        vr,
-        // the table's texts name FMI 2.0 calls and statuses; here they are FMI 3.0's
-        description: FmiVersion::Fmi3
-            .words()
-            .own_words(array.unwrap_or(&v.description)),
-        causality: causality(v.causality),
-        variability: variability(v.variability),
-        initial: v.initial.map(initial),
-        unit: v.unit,
-        min: v.min,
-        max: v.max,
+        head: VarHead::of(v, name, vr, description),
+        range: Range::of(v),
         start,
         string_start,
         dimension: array.map(|_| Dimension {
@@ -225,21 +173,59 @@ pub fn model_description_xml3(info: &ModelInfo) -> String {
     // "s" for the independent variable time
     let used_units: std::collections::BTreeSet<&str> =
         entries.iter().filter_map(|v| v.unit).chain(["s"]).collect();
-    let vars: Vec<Var> = layout
+    let elements = (
+        co_simulation(info),
+        ModelVariables {
+            vars: variables(entries, &layout),
+        },
+        model_structure(entries, &layout),
+    );
+    Md::new(info, FmiVersion::Fmi3, &used_units, elements).text()
+}
+
+/// `CoSimulation`: what this runtime offers (state get/set and serialisation) and does not
+/// (derivatives, intermediate update, early return, event mode).
+fn co_simulation(info: &ModelInfo) -> Cs {
+    Cs {
+        model_identifier: info.model_identifier.clone(),
+        needs_execution_tool: false,
+        once_per_process: false,
+        get_set_state: true,
+        serialize_state: true,
+        directional: false,
+        adjoint: false,
+        per_element: false,
+        variable_step: info.variable_step,
+        max_output_derivative_order: 0,
+        intermediate_update: false,
+        early_return: false,
+        event_mode: false,
+        evaluate_discrete_states: false,
+    }
+}
+
+/// The variable elements in value-reference order: `time` (the independent variable, FMI 3.0
+/// section 2.4.7.5), then one element per run of the layout (an array or a scalar).
+fn variables(entries: &[Variable], layout: &Layout3) -> Vec<Var> {
+    layout
         .vars
         .iter()
         .map(|v| {
             if v.independent {
                 return Var::Float64(Typed {
-                    name: v.name.clone(),
-                    vr: v.vr,
-                    description: "simulation time".into(),
-                    causality: "independent",
-                    variability: "continuous",
-                    initial: None,
-                    unit: Some("s"),
-                    min: None,
-                    max: None,
+                    head: VarHead {
+                        name: v.name.clone(),
+                        vr: v.vr,
+                        description: "simulation time".into(),
+                        causality: "independent",
+                        variability: "continuous",
+                        initial: None,
+                    },
+                    range: Range {
+                        unit: Some("s"),
+                        min: None,
+                        max: None,
+                    },
                     start: None,
                     string_start: vec![],
                     dimension: None,
@@ -252,68 +238,28 @@ pub fn model_description_xml3(info: &ModelInfo) -> String {
                 v.array.as_deref(),
             )
         })
-        .collect();
-    let outputs: Vec<Unknown> = layout
-        .vars
-        .iter()
-        .filter(|v| !v.independent && entries[v.first].causality == Causality::Output)
-        .map(|v| Unknown {
-            vr: v.vr,
-            dependencies: deps(&layout, &entries[v.first].output_dependencies),
-        })
-        .collect();
-    // FMI 3.0 section 2.4.8: InitialUnknown lists the outputs with initial approx/calculated
-    // and the calculated parameters, ordered by value reference.
-    let initial_unknowns: Vec<Unknown> = layout
-        .vars
-        .iter()
-        .filter(|v| !v.independent)
-        .filter(|v| {
-            let e = &entries[v.first];
-            (e.causality == Causality::Output
-                && matches!(e.initial, Some(Initial::Approx) | Some(Initial::Calculated)))
-                || e.causality == Causality::CalculatedParameter
-        })
-        .map(|v| Unknown {
-            vr: v.vr,
-            dependencies: deps(&layout, &entries[v.first].initial_dependencies),
-        })
-        .collect();
-    let md = Md {
-        fmi_version: "3.0",
-        model_name: info.model_name.clone(),
-        token: info.guid(),
-        description: info.description.clone(),
-        generation_tool: GENERATION_TOOL,
-        naming: "structured",
-        co_simulation: Cs {
-            model_identifier: info.model_identifier.clone(),
-            needs_execution_tool: false,
-            once_per_process: false,
-            get_set_state: true,
-            serialize_state: true,
-            directional: false,
-            adjoint: false,
-            per_element: false,
-            variable_step: info.variable_step,
-            max_output_derivative_order: 0,
-            intermediate_update: false,
-            early_return: false,
-            event_mode: false,
-            evaluate_discrete_states: false,
-        },
-        units: units_xml(&used_units),
-        log_categories: log_categories(),
-        default_experiment: default_experiment(info),
-        model_variables: ModelVariables { vars },
-        model_structure: ModelStructure {
-            outputs,
-            initial_unknowns,
-        },
+        .collect()
+}
+
+/// `ModelStructure`: the outputs, then (FMI 3.0 section 2.4.8) the initial unknowns, each
+/// with its dependencies by value reference, ordered by value reference.
+fn model_structure(entries: &[Variable], layout: &Layout3) -> ModelStructure {
+    let unknowns = |keep: fn(&Variable) -> bool, list: fn(&Variable) -> &[usize]| -> Vec<Unknown> {
+        layout
+            .vars
+            .iter()
+            .filter(|v| !v.independent && keep(&entries[v.first]))
+            .map(|v| Unknown {
+                vr: v.vr,
+                dependencies: deps(layout, list(&entries[v.first])),
+            })
+            .collect()
     };
-    let mut body = String::new();
-    let mut ser = quick_xml::se::Serializer::new(&mut body);
-    ser.indent(' ', 2);
-    md.serialize(ser).expect("model description serialises");
-    format!("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n{body}\n")
+    ModelStructure {
+        outputs: unknowns(
+            |e| e.causality == Causality::Output,
+            |e| &e.output_dependencies,
+        ),
+        initial_unknowns: unknowns(is_initial_unknown, |e| &e.initial_dependencies),
+    }
 }
