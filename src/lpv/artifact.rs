@@ -177,6 +177,27 @@ impl AntiWindupCheck {
     }
 }
 
+impl AntiWindupData {
+    /// What [`Artifact::from_json`] checks of a compensator: its matrices' sizes, finite gain
+    /// and `P`, and limits the saturation accepts.
+    fn validate(&self) -> Result<(), ArtifactError> {
+        use ArtifactError::*;
+        if self.gain.len() != 72 || self.p.len() != 144 || self.w.len() != 144 || self.g.len() != 72
+        {
+            return Err(Shape(
+                "anti_windup: gain and g must be 6 x 12, p and w 12 x 12".into(),
+            ));
+        }
+        check_finite("anti_windup.gain", &self.gain).map_err(Invalid)?;
+        check_finite("anti_windup.p", &self.p).map_err(Invalid)?;
+        self.limits
+            .limits()
+            .validated()
+            .map_err(|e| Invalid(format!("anti_windup.limits: {e}")))?;
+        Ok(())
+    }
+}
+
 fn default_state_scaling() -> [f64; 4] {
     super::augmented::STATE_SCALING
 }
@@ -280,72 +301,14 @@ impl Artifact {
         }
         let a: Artifact =
             serde_json::from_value(v).map_err(|e| Shape(format!("controller artifact: {e}")))?;
-        if a.name.is_empty()
-            || !a
-                .name
-                .chars()
-                .all(|c| c.is_ascii_alphanumeric() || c == '_' || c == '-')
-        {
+        if !is_valid_name(&a.name) {
             return Err(Invalid(format!(
                 "controller name '{}' must be non-empty ASCII letters, digits, '_' or '-'",
                 a.name
             )));
         }
         match &a.controller {
-            ControllerData::Lpv(l) => {
-                if l.pairs.len() != 2 {
-                    return Err(Shape(format!(
-                        "LPV artifact has {} Lyapunov pairs, expected 2 (centre, shape)",
-                        l.pairs.len()
-                    )));
-                }
-                for p in &l.pairs {
-                    let n = p.subsystem.size() * 4;
-                    if p.n != n || p.r.len() != n * n || p.s.len() != n * n {
-                        return Err(Shape(format!(
-                            "{:?} pair: expected {n} x {n} matrices",
-                            p.subsystem
-                        )));
-                    }
-                    check_finite("R", &p.r).map_err(Invalid)?;
-                    check_finite("S", &p.s).map_err(Invalid)?;
-                }
-                if l.state_scaling != super::augmented::STATE_SCALING {
-                    return Err(Invalid(format!(
-                        "the artifact's Lyapunov data are in state coordinates scaled by {:?}; this build uses {:?}: re-synthesise it",
-                        l.state_scaling,
-                        super::augmented::STATE_SCALING
-                    )));
-                }
-                if !(l.gamma.is_finite() && l.gamma > 0.0) {
-                    return Err(Invalid(format!(
-                        "gamma = {} must be finite and > 0",
-                        l.gamma
-                    )));
-                }
-                let b = &l.scheduling_box;
-                if !(b.d_min > 0.0 && b.d_max >= b.d_min && b.rho2_max >= b.rho2_min) {
-                    return Err(Invalid("scheduling box is empty or has d_min <= 0".into()));
-                }
-                l.controller().map_err(Unbuildable)?;
-                if let Some(aw) = &l.anti_windup {
-                    if aw.gain.len() != 72
-                        || aw.p.len() != 144
-                        || aw.w.len() != 144
-                        || aw.g.len() != 72
-                    {
-                        return Err(Shape(
-                            "anti_windup: gain and g must be 6 x 12, p and w 12 x 12".into(),
-                        ));
-                    }
-                    check_finite("anti_windup.gain", &aw.gain).map_err(Invalid)?;
-                    check_finite("anti_windup.p", &aw.p).map_err(Invalid)?;
-                    aw.limits
-                        .limits()
-                        .validated()
-                        .map_err(|e| Invalid(format!("anti_windup.limits: {e}")))?;
-                }
-            }
+            ControllerData::Lpv(l) => l.validate()?,
             ControllerData::Pi(p) => {
                 check_finite("kp", &p.kp).map_err(Invalid)?;
                 check_finite("ki", &p.ki).map_err(Invalid)?;
@@ -365,7 +328,61 @@ impl Artifact {
     }
 }
 
+/// A design's or a controller's name: non-empty, ASCII letters, digits, `_` or `-` (it names
+/// files and FMUs).
+pub fn is_valid_name(name: &str) -> bool {
+    !name.is_empty()
+        && name
+            .chars()
+            .all(|c| c.is_ascii_alphanumeric() || c == '_' || c == '-')
+}
+
 impl LpvData {
+    /// What [`Artifact::from_json`] checks of an LPV controller: two Lyapunov pairs of the
+    /// subsystems' sizes, finite, in this build's state scaling; gamma; the scheduling box; that
+    /// the controller can be built; and the anti-windup compensator's data where there is one.
+    fn validate(&self) -> Result<(), ArtifactError> {
+        use ArtifactError::*;
+        if self.pairs.len() != 2 {
+            return Err(Shape(format!(
+                "LPV artifact has {} Lyapunov pairs, expected 2 (centre, shape)",
+                self.pairs.len()
+            )));
+        }
+        for p in &self.pairs {
+            let n = p.subsystem.size() * 4;
+            if p.n != n || p.r.len() != n * n || p.s.len() != n * n {
+                return Err(Shape(format!(
+                    "{:?} pair: expected {n} x {n} matrices",
+                    p.subsystem
+                )));
+            }
+            check_finite("R", &p.r).map_err(Invalid)?;
+            check_finite("S", &p.s).map_err(Invalid)?;
+        }
+        if self.state_scaling != super::augmented::STATE_SCALING {
+            return Err(Invalid(format!(
+                "the artifact's Lyapunov data are in state coordinates scaled by {:?}; this build uses {:?}: re-synthesise it",
+                self.state_scaling,
+                super::augmented::STATE_SCALING
+            )));
+        }
+        if !(self.gamma.is_finite() && self.gamma > 0.0) {
+            return Err(Invalid(format!(
+                "gamma = {} must be finite and > 0",
+                self.gamma
+            )));
+        }
+        let b = &self.scheduling_box;
+        if !(b.d_min > 0.0 && b.d_max >= b.d_min && b.rho2_max >= b.rho2_min) {
+            return Err(Invalid("scheduling box is empty or has d_min <= 0".into()));
+        }
+        self.controller().map_err(Unbuildable)?;
+        if let Some(aw) = &self.anti_windup {
+            aw.validate()?;
+        }
+        Ok(())
+    }
     /// The scheduling variables the controller needs at run time.
     pub fn scheduling_variables(&self) -> [&'static str; 2] {
         match self.model.frame {
