@@ -10,9 +10,11 @@ use super::refusal::Refusal;
 use super::synth::{self, Progress, SynthError, SynthOptions, SynthResult};
 use super::verify::{self, GridCheck};
 use crate::lpv::artifact::{
-    self, Artifact, ControllerData, LpvData, PairData, PiData, SchedulingBox, VerificationSummary,
+    self, AntiWindupData, Artifact, ControllerData, LimitsData, LpvData, PairData, PiData,
+    SchedulingBox, VerificationSummary, WorldFrameCheck,
 };
 use crate::lpv::augmented::{DesignModel, Frame, Regularity, STATE_SCALING};
+use crate::lpv::controller::LpvController;
 use crate::lpv::grid::Grid;
 use crate::lpv::synthesis::design::Design;
 use std::time::Instant;
@@ -129,14 +131,12 @@ pub fn run(design: Design, quick: bool, events: &mut dyn FnMut(Event)) -> Result
             ki,
             tuning,
             hash,
-        } => Ok(Outcome::Pi(Artifact {
-            format: artifact::FORMAT.into(),
-            version: artifact::VERSION,
-            name,
-            description,
-            design_hash: hash,
-            controller: ControllerData::Pi(PiData { kp, ki, tuning }),
-        })),
+        } => Ok(Outcome::Pi(artifact_of(
+            &name,
+            &description,
+            &hash,
+            ControllerData::Pi(PiData { kp, ki, tuning }),
+        ))),
         Design::Lpv {
             name,
             description,
@@ -144,34 +144,112 @@ pub fn run(design: Design, quick: bool, events: &mut dyn FnMut(Event)) -> Result
             grid,
             options,
             hash,
-        } => synthesize_lpv(
-            &name,
-            &description,
-            &model,
-            &grid,
-            &options,
-            &hash,
-            quick,
-            events,
-        )
-        .map(Outcome::Lpv)
-        .map_err(|e| Refusal::from_error(&e, &model, &grid)),
+        } => {
+            let design = LpvDesign {
+                name: &name,
+                description: &description,
+                model: &model,
+                grid: &grid,
+                options: &options,
+                hash: &hash,
+            };
+            synthesize_lpv(&design, quick, events)
+                .map(Outcome::Lpv)
+                .map_err(|e| Refusal::from_error(&e, &model, &grid))
+        }
     }
 }
 
-/// The LPV pipeline: regularity, synthesis, artifact, verification.
-#[allow(clippy::too_many_arguments)]
+/// An LPV design as the pipeline reads it (the fields of [`Design::Lpv`], borrowed).
+pub struct LpvDesign<'a> {
+    pub name: &'a str,
+    pub description: &'a str,
+    pub model: &'a DesignModel,
+    pub grid: &'a Grid,
+    pub options: &'a SynthOptions,
+    /// The design file's hash, which the artifact records.
+    pub hash: &'a str,
+}
+
+/// The artifact of a controller made from the design `name` (its file's hash `hash`).
+fn artifact_of(name: &str, description: &str, hash: &str, controller: ControllerData) -> Artifact {
+    Artifact {
+        format: artifact::FORMAT.into(),
+        version: artifact::VERSION,
+        name: name.to_string(),
+        description: description.to_string(),
+        design_hash: hash.to_string(),
+        controller,
+    }
+}
+
+/// The LPV pipeline: regularity, synthesis (section II), artifact, verification (eq. (27) on
+/// the design grid and on one 3x denser, the world frame of a rotating design), and the
+/// anti-windup compensator of a design with limits.
 pub fn synthesize_lpv(
-    name: &str,
-    description: &str,
-    model: &DesignModel,
-    grid: &Grid,
-    options: &SynthOptions,
-    hash: &str,
+    design: &LpvDesign,
     quick: bool,
     events: &mut dyn FnMut(Event),
 ) -> Result<LpvReport, PipelineError> {
+    let &LpvDesign {
+        model,
+        grid,
+        options,
+        ..
+    } = design;
     super::sdp::single_threaded_blas();
+    check_regularity(model, grid, events)?;
+    let t0 = Instant::now();
+    let res = synth::synthesize(model, grid, options, &mut |p| events(Event::Synth(p)));
+    events(Event::PhaseDone);
+    let res = res.map_err(PipelineError::Synth)?;
+    let synth_time = t0.elapsed().as_secs_f64();
+    let lpv = lpv_data(model, grid, options, &res);
+    let mut k = lpv.controller().map_err(PipelineError::Model)?;
+    // Verification: the design grid and a grid 3x denser in each parameter.
+    let on_grid = check_on(&mut k, grid, "design grid", events)?;
+    let dense = grid.denser(3);
+    let off_grid = if quick {
+        None
+    } else {
+        Some(check_on(&mut k, &dense, "check grid", events)?)
+    };
+    let mut summary = verification_summary(&on_grid, off_grid.as_ref());
+    if model.frame == Frame::Rotating && !quick {
+        summary.world_frame = Some(check_world_frame(&mut k, grid, &dense, events)?);
+    }
+    let anti_windup = match &options.limits {
+        None => None,
+        Some(limits) => Some(design_anti_windup(
+            model,
+            grid,
+            limits,
+            options.aw_decay_rate,
+            events,
+        )?),
+    };
+    let controller = ControllerData::Lpv(LpvData {
+        verification: Some(summary),
+        anti_windup,
+        ..lpv
+    });
+    Ok(LpvReport {
+        artifact: artifact_of(design.name, design.description, design.hash, controller),
+        synth: res,
+        on_grid,
+        off_grid,
+        synth_time,
+        total_time: t0.elapsed().as_secs_f64(),
+    })
+}
+
+/// The augmented plant's regularity (`D12` full column rank, `D21` full row rank, ...), at
+/// the grid's first point, before anything is solved.
+fn check_regularity(
+    model: &DesignModel,
+    grid: &Grid,
+    events: &mut dyn FnMut(Event),
+) -> Result<(), PipelineError> {
     let reg = model
         .regularity(grid.d[0], grid.rho2[0])
         .map_err(|e| PipelineError::Model(e.to_string()))?;
@@ -179,12 +257,20 @@ pub fn synthesize_lpv(
     if !reg.ok() {
         return Err(PipelineError::Regularity);
     }
-    let t0 = Instant::now();
-    let res = synth::synthesize(model, grid, options, &mut |p| events(Event::Synth(p)));
-    events(Event::PhaseDone);
-    let res = res.map_err(PipelineError::Synth)?;
-    let synth_time = t0.elapsed().as_secs_f64();
-    let lpv = LpvData {
+    Ok(())
+}
+
+/// The artifact's LPV data from the synthesis: the Lyapunov pairs, gamma and the bracket of
+/// `gamma_opt`, the grid and the scheduling box it covers; not yet verified.
+fn lpv_data(
+    model: &DesignModel,
+    grid: &Grid,
+    options: &SynthOptions,
+    res: &SynthResult,
+) -> LpvData {
+    let (d0, d1) = grid.d_range();
+    let (t0, t1) = grid.rho2_range();
+    LpvData {
         model: model.clone(),
         gamma_opt: res.gamma_opt,
         gamma_opt_lower: Some(res.gamma_opt_lower),
@@ -205,96 +291,86 @@ pub fn synthesize_lpv(
             .collect(),
         grid: grid.clone(),
         state_scaling: STATE_SCALING,
-        scheduling_box: {
-            let (d0, d1) = grid.d_range();
-            let (t0, t1) = grid.rho2_range();
-            SchedulingBox {
-                d_min: d0,
-                d_max: d1,
-                rho2_min: t0,
-                rho2_max: t1,
-            }
+        scheduling_box: SchedulingBox {
+            d_min: d0,
+            d_max: d1,
+            rho2_min: t0,
+            rho2_max: t1,
         },
         verification: None,
         anti_windup: None,
-    };
-    let mut k = lpv.controller().map_err(PipelineError::Model)?;
-    // Verification: the design grid and a grid 3x denser in each parameter.
-    let mut check = |k: &mut crate::lpv::controller::LpvController,
-                     g: &Grid,
-                     what: &'static str|
-     -> Result<GridCheck, PipelineError> {
-        let total = g.len();
-        let r = verify::check_grid(k, g, &mut |done, _| {
-            events(Event::Verify { what, done, total })
-        });
-        events(Event::PhaseDone);
-        r.map_err(PipelineError::Model)
-    };
-    let on_grid = check(&mut k, grid, "design grid")?;
-    let dense = grid.denser(3);
-    let off_grid = if quick {
-        None
-    } else {
-        Some(check(&mut k, &dense, "check grid")?)
-    };
-    let worst = off_grid.as_ref().unwrap_or(&on_grid);
-    let mut summary = VerificationSummary {
+    }
+}
+
+/// Eq. (27), stability and the H-infinity norm at every point of `g` ([`verify::check_grid`]),
+/// reported as the grid `what`.
+fn check_on(
+    k: &mut LpvController,
+    g: &Grid,
+    what: &'static str,
+    events: &mut dyn FnMut(Event),
+) -> Result<GridCheck, PipelineError> {
+    let total = g.len();
+    let r = verify::check_grid(k, g, &mut |done, _| {
+        events(Event::Verify { what, done, total })
+    });
+    events(Event::PhaseDone);
+    r.map_err(PipelineError::Model)
+}
+
+/// The artifact's summary of the grid checks: the worst eq. (27) eigenvalue of the design grid
+/// and of the check grid (the design grid's where there is none, `quick`).
+fn verification_summary(on_grid: &GridCheck, off_grid: Option<&GridCheck>) -> VerificationSummary {
+    let worst = off_grid.unwrap_or(on_grid);
+    VerificationSummary {
         design_grid_points: on_grid.points,
         design_worst_eq27: on_grid.worst_eq27.eq27_max_eig,
-        check_grid_points: off_grid.as_ref().map(|g| g.points).unwrap_or(0),
+        check_grid_points: off_grid.map(|g| g.points).unwrap_or(0),
         check_worst_eq27: worst.worst_eq27.eq27_max_eig,
         check_worst_at: (worst.worst_eq27.point.d, worst.worst_eq27.point.rho2),
-        all_stable: on_grid.all_stable && off_grid.as_ref().map_or(true, |g| g.all_stable),
+        all_stable: on_grid.all_stable && off_grid.map_or(true, |g| g.all_stable),
         all_hinf_below_gamma: on_grid.all_hinf_below_gamma
-            && off_grid.as_ref().map_or(true, |g| g.all_hinf_below_gamma),
+            && off_grid.map_or(true, |g| g.all_hinf_below_gamma),
         hinf_at_worst: worst.hinf_at_worst,
         world_frame: None,
-    };
-    if model.frame == Frame::Rotating && !quick {
-        let (w0, w1) = grid.rho2_range();
-        let omegas: Vec<f64> = (0..5).map(|i| w0 + (w1 - w0) * i as f64 / 4.0).collect();
-        events(Event::WorldFrame {
-            headings: WORLD_HEADINGS,
-            d_values: dense.d.len(),
-            omega_values: omegas.len(),
-        });
-        let w = verify::check_world_frame(&mut k, WORLD_HEADINGS, &dense.d, &omegas)
-            .map_err(PipelineError::Model)?;
-        events(Event::PhaseDone);
-        summary.world_frame = Some(w);
     }
-    // The anti-windup compensator, for a design that states the rovers' limits: designed on the
-    // same grid with the same solver, then checked without it.
-    let anti_windup = match &options.limits {
-        None => None,
-        Some(limits) => {
-            events(Event::AntiWindup);
-            let mut aw = super::aw_design::synthesize(model, grid, limits, options.aw_decay_rate)
-                .map_err(PipelineError::AntiWindup)?;
-            aw.verification =
-                Some(super::aw_design::verify(model, grid, &aw).map_err(PipelineError::Model)?);
-            events(Event::PhaseDone);
-            Some(aw)
-        }
-    };
-    Ok(LpvReport {
-        artifact: Artifact {
-            format: artifact::FORMAT.into(),
-            version: artifact::VERSION,
-            name: name.to_string(),
-            description: description.to_string(),
-            design_hash: hash.to_string(),
-            controller: ControllerData::Lpv(LpvData {
-                verification: Some(summary),
-                anti_windup,
-                ..lpv
-            }),
-        },
-        synth: res,
-        on_grid,
-        off_grid,
-        synth_time,
-        total_time: t0.elapsed().as_secs_f64(),
-    })
+}
+
+/// A rotating-frame design checked in the world frame ([`verify::check_world_frame`]): every
+/// [`WORLD_HEADINGS`] heading, the check grid's `d`, five heading rates across the interval.
+fn check_world_frame(
+    k: &mut LpvController,
+    grid: &Grid,
+    dense: &Grid,
+    events: &mut dyn FnMut(Event),
+) -> Result<WorldFrameCheck, PipelineError> {
+    let (w0, w1) = grid.rho2_range();
+    let omegas: Vec<f64> = (0..5).map(|i| w0 + (w1 - w0) * i as f64 / 4.0).collect();
+    events(Event::WorldFrame {
+        headings: WORLD_HEADINGS,
+        d_values: dense.d.len(),
+        omega_values: omegas.len(),
+    });
+    let w = verify::check_world_frame(k, WORLD_HEADINGS, &dense.d, &omegas)
+        .map_err(PipelineError::Model)?;
+    events(Event::PhaseDone);
+    Ok(w)
+}
+
+/// The anti-windup compensator, for a design that states the rovers' limits: designed on the
+/// same grid with the same solver ([`super::aw_design::synthesize`]), then checked without it.
+fn design_anti_windup(
+    model: &DesignModel,
+    grid: &Grid,
+    limits: &LimitsData,
+    decay_rate: f64,
+    events: &mut dyn FnMut(Event),
+) -> Result<AntiWindupData, PipelineError> {
+    events(Event::AntiWindup);
+    let mut aw = super::aw_design::synthesize(model, grid, limits, decay_rate)
+        .map_err(PipelineError::AntiWindup)?;
+    aw.verification =
+        Some(super::aw_design::verify(model, grid, &aw).map_err(PipelineError::Model)?);
+    events(Event::PhaseDone);
+    Ok(aw)
 }
