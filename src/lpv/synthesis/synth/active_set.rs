@@ -65,43 +65,6 @@ fn record(
     }
 }
 
-/// One solve of `mode` on the LMIs of the active points, announced to the progress display.
-fn solve_active(
-    phase: &'static str,
-    round: usize,
-    n: usize,
-    mode: Mode,
-    pts: &[PointLmis],
-    active: &[usize],
-    progress: &mut dyn FnMut(Progress),
-) -> SdpOutcome {
-    progress(Progress::Solving {
-        phase,
-        round,
-        active: active.len(),
-        total: pts.len(),
-    });
-    let pairs: Vec<(&ProjectedLmi, &ProjectedLmi)> =
-        active.iter().map(|&i| (&pts[i].x, &pts[i].y)).collect();
-    sdp::solve(&pairs, n, mode)
-}
-
-/// Records a solve that did not succeed and names it as a solver failure.
-fn solver_failure(
-    phase: &'static str,
-    active: usize,
-    gamma: f64,
-    o: &SdpOutcome,
-    solves: &mut Vec<SolveRecord>,
-) -> SynthError {
-    solves.push(record(phase, active, gamma, o, f64::NAN));
-    SynthError::Solver {
-        phase,
-        status: o.status,
-        iterations: o.stats.iterations,
-    }
-}
-
 /// The grid points (other than those `skip` says) whose LMIs the pair of `o` violates at
 /// `gamma`, worst first.
 fn ranked_violations(
@@ -121,86 +84,107 @@ fn ranked_violations(
     viol
 }
 
-/// Runs one phase of the active-set loop; returns the outcome valid on all points.
-#[allow(clippy::too_many_arguments)]
-pub(super) fn active_set_phase(
-    phase: &'static str,
-    n: usize,
-    mode_of: &dyn Fn() -> Mode,
-    gamma_of: &dyn Fn(&SdpOutcome) -> f64,
-    pts: &[PointLmis],
-    active: &mut Vec<usize>,
-    opts: &SynthOptions,
-    solves: &mut Vec<SolveRecord>,
-    progress: &mut dyn FnMut(Progress),
-) -> Result<SdpOutcome, SynthError> {
-    for round in 0..opts.max_rounds {
-        let o = solve_active(phase, round, n, mode_of(), pts, active, progress);
-        let level = gamma_of(&o);
-        if status_infeasible(o.status) {
-            solves.push(record(phase, active.len(), level, &o, f64::NAN));
-            return Err(SynthError::Infeasible {
-                reason: format!(
-                    "Clarabel proves the LMIs infeasible ({:?}) on {} of the grid points",
-                    o.status,
-                    active.len()
-                ),
-            });
-        }
-        if !status_ok(o.status) {
-            return Err(solver_failure(phase, active.len(), level, &o, solves));
-        }
-        let gamma = level;
-        let viol = ranked_violations(pts, &o, gamma, |i| active.contains(&i));
-        let worst = viol.first().map(|v| v.1).unwrap_or(0.0);
-        let rec = record(phase, active.len(), gamma, &o, worst);
-        progress(Progress::Solved(&rec));
-        solves.push(rec);
-        if viol.is_empty() {
-            return Ok(o);
-        }
-        for (i, _) in viol.iter().take(opts.add_per_round) {
-            active.push(*i);
-        }
-    }
-    Err(SynthError::NotConverged {
-        rounds: opts.max_rounds,
-        worst: f64::NAN,
-    })
+/// One subsystem's search (or a set of plants'): the LMIs of its points, the points posed so
+/// far, the options, the record of every solve and the progress display, which every phase
+/// of it reads and extends ([`super::minimum`], the back-off).
+pub(super) struct Search<'a> {
+    /// The size of `R` and `S`.
+    pub(super) n: usize,
+    pub(super) pts: &'a [PointLmis],
+    /// The points whose LMIs are posed (indices into `pts`); the phases add to it.
+    pub(super) active: &'a mut Vec<usize>,
+    pub(super) opts: &'a SynthOptions,
+    pub(super) solves: &'a mut Vec<SolveRecord>,
+    pub(super) progress: &'a mut dyn FnMut(Progress),
 }
 
-/// [`active_set_phase`] with the solve's equilibration `first`, and once more with the other
-/// choice if Clarabel stops without a result ([`SynthError::Solver`]); `mode_of` makes the
-/// mode for an equilibration.
-#[allow(clippy::too_many_arguments)]
-pub(super) fn phase_with_retry(
-    phase: &'static str,
-    n: usize,
-    first: bool,
-    mode_of: &dyn Fn(bool) -> Mode,
-    gamma_of: &dyn Fn(&SdpOutcome) -> f64,
-    pts: &[PointLmis],
-    active: &mut Vec<usize>,
-    opts: &SynthOptions,
-    solves: &mut Vec<SolveRecord>,
-    progress: &mut dyn FnMut(Progress),
-) -> Result<SdpOutcome, SynthError> {
-    let mut solve = |equilibrate: bool, active: &mut Vec<usize>, solves: &mut Vec<SolveRecord>| {
-        active_set_phase(
+impl Search<'_> {
+    /// One solve of `mode` on the LMIs of the active points, announced to the progress display.
+    fn solve_active(&mut self, phase: &'static str, round: usize, mode: Mode) -> SdpOutcome {
+        (self.progress)(Progress::Solving {
             phase,
-            n,
-            &|| mode_of(equilibrate),
-            gamma_of,
-            pts,
-            active,
-            opts,
-            solves,
-            progress,
-        )
-    };
-    match solve(first, active, solves) {
-        Err(SynthError::Solver { .. }) => solve(!first, active, solves),
-        other => other,
+            round,
+            active: self.active.len(),
+            total: self.pts.len(),
+        });
+        let pairs: Vec<(&ProjectedLmi, &ProjectedLmi)> = self
+            .active
+            .iter()
+            .map(|&i| (&self.pts[i].x, &self.pts[i].y))
+            .collect();
+        sdp::solve(&pairs, self.n, mode)
+    }
+
+    /// Records a solve that did not succeed and names it as a solver failure.
+    fn solver_failure(&mut self, phase: &'static str, gamma: f64, o: &SdpOutcome) -> SynthError {
+        let rec = record(phase, self.active.len(), gamma, o, f64::NAN);
+        self.solves.push(rec);
+        SynthError::Solver {
+            phase,
+            status: o.status,
+            iterations: o.stats.iterations,
+        }
+    }
+
+    /// Runs one phase of the active-set loop: solve on the active points, check every point by
+    /// eigenvalues, add the worst violated ones, until none is; returns the outcome valid on
+    /// all points.
+    pub(super) fn phase(
+        &mut self,
+        phase: &'static str,
+        mode_of: &dyn Fn() -> Mode,
+        gamma_of: &dyn Fn(&SdpOutcome) -> f64,
+    ) -> Result<SdpOutcome, SynthError> {
+        for round in 0..self.opts.max_rounds {
+            let o = self.solve_active(phase, round, mode_of());
+            let level = gamma_of(&o);
+            if status_infeasible(o.status) {
+                let rec = record(phase, self.active.len(), level, &o, f64::NAN);
+                self.solves.push(rec);
+                return Err(SynthError::Infeasible {
+                    reason: format!(
+                        "Clarabel proves the LMIs infeasible ({:?}) on {} of the grid points",
+                        o.status,
+                        self.active.len()
+                    ),
+                });
+            }
+            if !status_ok(o.status) {
+                return Err(self.solver_failure(phase, level, &o));
+            }
+            let gamma = level;
+            let viol = ranked_violations(self.pts, &o, gamma, |i| self.active.contains(&i));
+            let worst = viol.first().map(|v| v.1).unwrap_or(0.0);
+            let rec = record(phase, self.active.len(), gamma, &o, worst);
+            (self.progress)(Progress::Solved(&rec));
+            self.solves.push(rec);
+            if viol.is_empty() {
+                return Ok(o);
+            }
+            for (i, _) in viol.iter().take(self.opts.add_per_round) {
+                self.active.push(*i);
+            }
+        }
+        Err(SynthError::NotConverged {
+            rounds: self.opts.max_rounds,
+            worst: f64::NAN,
+        })
+    }
+
+    /// [`Self::phase`] with the solve's equilibration `first`, and once more with the other
+    /// choice if Clarabel stops without a result ([`SynthError::Solver`]); `mode_of` makes the
+    /// mode for an equilibration.
+    pub(super) fn phase_with_retry(
+        &mut self,
+        phase: &'static str,
+        first: bool,
+        mode_of: &dyn Fn(bool) -> Mode,
+        gamma_of: &dyn Fn(&SdpOutcome) -> f64,
+    ) -> Result<SdpOutcome, SynthError> {
+        match self.phase(phase, &|| mode_of(first), gamma_of) {
+            Err(SynthError::Solver { .. }) => self.phase(phase, &|| mode_of(!first), gamma_of),
+            other => other,
+        }
     }
 }
 

@@ -1,8 +1,8 @@
 //! The minimum gamma of one subsystem, bracketed by two certificates: a pair checked by
 //! eigenvalues above, the minimum-gamma solve's dual certificate below.
 
-use super::active_set::{active_set_phase, phase_with_retry, worst_violation, PointLmis};
-use super::{Progress, SolveRecord, SynthError, SynthOptions};
+use super::active_set::{worst_violation, PointLmis, Search};
+use super::{SynthError, SynthOptions};
 use crate::lpv::augmented::GenPlant;
 use crate::lpv::grid::GridPoint;
 use crate::lpv::synthesis::analysis::max_eig_sym;
@@ -108,7 +108,7 @@ fn toward(
     Some((g, r, s))
 }
 
-/// The minimum gamma of the points `pts` with one constant pair.
+/// The minimum gamma of the search's points with one constant pair.
 ///
 /// 1. The minimum-gamma solve (active-set loop, no equilibration, [`Mode::MinGamma`]). Its
 ///    dual point gives the certified lower end; its level is the solver's estimate.
@@ -125,20 +125,15 @@ fn toward(
 /// fifth of the time.
 pub(super) fn minimum(
     (min_phase, anchor_phase): (&'static str, &'static str),
-    n: usize,
-    pts: &[PointLmis],
-    active: &mut Vec<usize>,
-    opts: &SynthOptions,
-    solves: &mut Vec<SolveRecord>,
-    progress: &mut dyn FnMut(Progress),
+    search: &mut Search,
 ) -> Result<Bracket, SynthError> {
-    let (eps, beta) = (opts.eps, opts.beta);
+    let (eps, beta) = (search.opts.eps, search.opts.beta);
+    let pts = search.pts;
     // Without equilibration first (more accurate, see Mode::MinGamma); if Clarabel stops
     // without a result (seen on a few user designs: InsufficientProgress on the centre with
     // W2 gains near 4), once more with it.
-    let min = phase_with_retry(
+    let min = search.phase_with_retry(
         min_phase,
-        n,
         false,
         &|equilibrate| Mode::MinGamma {
             eps,
@@ -146,16 +141,11 @@ pub(super) fn minimum(
             equilibrate,
         },
         &|o| o.value,
-        pts,
-        active,
-        opts,
-        solves,
-        progress,
     )?;
     let lower = min.certificate.infeasible_below();
     let estimate = min.dual_bound.min(min.value);
     let g0 = min.value;
-    let found = certified_pair(anchor_phase, n, &min, pts, active, opts, solves, progress)?;
+    let found = certified_pair(anchor_phase, &min, search)?;
     let Some((level, r, s)) = found else {
         return Err(SynthError::Unverified {
             phase: min_phase,
@@ -187,18 +177,13 @@ type LevelledPair = (f64, DMatrix<f64>, DMatrix<f64>);
 /// with its level: the solve's own pair if it certifies, else the certified point of the
 /// segment from it toward a centred anchor pair at `(1 + span)` times its level nearest to it,
 /// the spans tried in turn; none if no anchor gives one.
-#[allow(clippy::too_many_arguments)]
 fn certified_pair(
     anchor_phase: &'static str,
-    n: usize,
     min: &SdpOutcome,
-    pts: &[PointLmis],
-    active: &mut Vec<usize>,
-    opts: &SynthOptions,
-    solves: &mut Vec<SolveRecord>,
-    progress: &mut dyn FnMut(Progress),
+    search: &mut Search,
 ) -> Result<Option<LevelledPair>, SynthError> {
-    let (eps, beta) = (opts.eps, opts.beta);
+    let (eps, beta) = (search.opts.eps, search.opts.beta);
+    let pts = search.pts;
     let g0 = min.value;
     let mut found = if certifies(pts, &min.r, &min.s, g0, beta) {
         Some((g0, min.r.clone(), min.s.clone()))
@@ -213,9 +198,8 @@ fn certified_pair(
                 break 'anchors;
             }
             let g1 = g0 * (1.0 + span);
-            let anchor = active_set_phase(
+            let anchor = search.phase(
                 anchor_phase,
-                n,
                 &|| Mode::Backoff {
                     gamma: g1,
                     eps,
@@ -223,11 +207,6 @@ fn certified_pair(
                     equilibrate,
                 },
                 &|_| g1,
-                pts,
-                active,
-                opts,
-                solves,
-                progress,
             );
             match anchor {
                 Ok(a) => found = toward(pts, (&min.r, &min.s, g0), (&a.r, &a.s, g1), beta),
@@ -263,14 +242,14 @@ pub fn min_gamma_of_plants(
         .collect();
     let mut active: Vec<usize> = (0..pts.len()).collect();
     let mut solves = Vec::new();
-    let b = minimum(
-        ("min-gamma", "anchor"),
-        first.a.nrows(),
-        &pts,
-        &mut active,
+    let mut search = Search {
+        n: first.a.nrows(),
+        pts: &pts,
+        active: &mut active,
         opts,
-        &mut solves,
-        &mut |_| {},
-    )?;
+        solves: &mut solves,
+        progress: &mut |_| {},
+    };
+    let b = minimum(("min-gamma", "anchor"), &mut search)?;
     Ok((b.upper, b.lower))
 }

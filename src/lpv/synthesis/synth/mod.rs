@@ -26,7 +26,7 @@ use super::lmi;
 use super::sdp::{self, Mode, SdpOutcome};
 use crate::lpv::augmented::{DesignModel, GenPlant, Subsystem};
 use crate::lpv::grid::{Grid, GridPoint};
-use active_set::{initial_subset, phase_with_retry, violation, PointLmis};
+use active_set::{initial_subset, worst_violation, PointLmis, Search};
 use clarabel::solver::SolverStatus;
 use minimum::{certifies, minimum};
 use nalgebra::DMatrix;
@@ -195,6 +195,51 @@ pub struct SubsystemSolution {
     pub points: usize,
 }
 
+/// One subsystem's points and the active set of its search, kept from the minimum gamma to
+/// the back-off.
+struct SubsystemPoints {
+    sub: Subsystem,
+    pts: Vec<PointLmis>,
+    active: Vec<usize>,
+}
+
+impl SubsystemPoints {
+    fn search<'a>(
+        &'a mut self,
+        opts: &'a SynthOptions,
+        solves: &'a mut Vec<SolveRecord>,
+        progress: &'a mut dyn FnMut(Progress),
+    ) -> Search<'a> {
+        Search {
+            n: self.sub.size() * 4,
+            pts: &self.pts,
+            active: &mut self.active,
+            opts,
+            solves,
+            progress,
+        }
+    }
+}
+
+impl SubsystemSolution {
+    /// A subsystem's bracket and shipped pair, with the points of its search.
+    fn new(points: &SubsystemPoints, bracket: Bracket, (r, s): LyapunovPair) -> SubsystemSolution {
+        let SubsystemPoints { sub, pts, active } = points;
+        SubsystemSolution {
+            subsystem: *sub,
+            gamma_opt: bracket.upper,
+            gamma_lower: bracket.lower,
+            gamma_estimate: bracket.estimate,
+            opt_r: bracket.r,
+            opt_s: bracket.s,
+            r,
+            s,
+            active: active.iter().map(|&i| pts[i].point).collect(),
+            points: pts.len(),
+        }
+    }
+}
+
 /// Synthesises the Lyapunov pairs of both subsystems on the grid: `gamma_opt` is the larger
 /// of the two minima, and both pairs are re-solved at `gamma = backoff * gamma_opt`.
 pub fn synthesize(
@@ -213,52 +258,32 @@ pub fn synthesize(
         if active.is_empty() {
             active.push(0);
         }
-        let bracket = subsystem_minimum(sub, grid, &pts, &mut active, opts, &mut solves, progress)?;
-        per_sub.push((sub, pts, active, bracket));
+        let mut points = SubsystemPoints { sub, pts, active };
+        let mut search = points.search(opts, &mut solves, &mut *progress);
+        let bracket = subsystem_minimum(sub, grid, &mut search)?;
+        per_sub.push((points, bracket));
     }
-    let gamma_opt = per_sub.iter().map(|p| p.3.upper).fold(0.0, f64::max);
-    let gamma_opt_lower = per_sub.iter().map(|p| p.3.lower).fold(0.0, f64::max);
-    let gamma_opt_estimate = per_sub.iter().map(|p| p.3.estimate).fold(0.0, f64::max);
+    let gamma_opt = per_sub.iter().map(|p| p.1.upper).fold(0.0, f64::max);
+    let gamma_opt_lower = per_sub.iter().map(|p| p.1.lower).fold(0.0, f64::max);
+    let gamma_opt_estimate = per_sub.iter().map(|p| p.1.estimate).fold(0.0, f64::max);
     let gamma = opts.backoff * gamma_opt;
     let mut subs = Vec::new();
     let mut worst = f64::NEG_INFINITY;
     let mut cmin = f64::INFINITY;
     let mut backoff_beta_used = opts.backoff_beta;
     let mut uncentred = Vec::new();
-    for (sub, pts, mut active, bracket) in per_sub {
-        let (back, centring) = shipped_pair(
-            sub,
-            &pts,
-            &mut active,
-            &bracket,
-            gamma,
-            opts,
-            &mut solves,
-            progress,
-        )?;
+    for (mut points, bracket) in per_sub {
+        let sub = points.sub;
+        let mut search = points.search(opts, &mut solves, &mut *progress);
+        let (back, centring) = shipped_pair(sub, &mut search, &bracket, gamma)?;
         match centring {
             Centring::Within => {}
             Centring::Wide => backoff_beta_used = backoff_beta_used.max(opts.beta),
             Centring::Uncentred => uncentred.push(sub),
         }
-        worst = worst.max(
-            pts.iter()
-                .map(|p| violation(p, &back.0, &back.1, gamma))
-                .fold(f64::NEG_INFINITY, f64::max),
-        );
+        worst = worst.max(worst_violation(&points.pts, &back.0, &back.1, gamma));
         cmin = cmin.min(lmi::coupling_min_eig(&back.0, &back.1));
-        subs.push(SubsystemSolution {
-            subsystem: sub,
-            gamma_opt: bracket.upper,
-            gamma_lower: bracket.lower,
-            gamma_estimate: bracket.estimate,
-            opt_r: bracket.r,
-            opt_s: bracket.s,
-            r: back.0,
-            s: back.1,
-            active: active.iter().map(|&i| pts[i].point).collect(),
-            points: pts.len(),
-        });
+        subs.push(SubsystemSolution::new(&points, bracket, back));
     }
     Ok(SynthResult {
         gamma_opt,
@@ -279,23 +304,17 @@ pub fn synthesize(
 fn subsystem_minimum(
     sub: Subsystem,
     grid: &Grid,
-    pts: &[PointLmis],
-    active: &mut Vec<usize>,
-    opts: &SynthOptions,
-    solves: &mut Vec<SolveRecord>,
-    progress: &mut dyn FnMut(Progress),
+    search: &mut Search,
 ) -> Result<Bracket, SynthError> {
     let phases = match sub {
         Subsystem::Centre => ("min-gamma (centre)", "anchor (centre)"),
         Subsystem::Shape => ("min-gamma (shape)", "anchor (shape)"),
     };
-    minimum(phases, sub.size() * 4, pts, active, opts, solves, progress).map_err(|e| {
-        match (e, antipodal_explanation(grid)) {
-            (SynthError::Infeasible { reason }, Some(why)) => SynthError::Infeasible {
-                reason: format!("{why} ({reason})"),
-            },
-            (e, _) => e,
-        }
+    minimum(phases, search).map_err(|e| match (e, antipodal_explanation(grid)) {
+        (SynthError::Infeasible { reason }, Some(why)) => SynthError::Infeasible {
+            reason: format!("{why} ({reason})"),
+        },
+        (e, _) => e,
     })
 }
 
@@ -365,33 +384,28 @@ enum Centring {
 }
 
 /// The shipped pair of one subsystem at `gamma = backoff * gamma_opt` (section II, step 3).
-#[allow(clippy::too_many_arguments)]
 fn shipped_pair(
     sub: Subsystem,
-    pts: &[PointLmis],
-    active: &mut Vec<usize>,
+    search: &mut Search,
     bracket: &Bracket,
     gamma: f64,
-    opts: &SynthOptions,
-    solves: &mut Vec<SolveRecord>,
-    progress: &mut dyn FnMut(Progress),
 ) -> Result<(LyapunovPair, Centring), SynthError> {
+    let opts = search.opts;
+    let pts = search.pts;
     let beta = opts.backoff_beta;
     let eps = opts.eps;
     let phase = match sub {
         Subsystem::Centre => "back-off (centre)",
         Subsystem::Shape => "back-off (shape)",
     };
-    let n = sub.size() * 4;
-    let mut back_off = |beta: f64, active: &mut Vec<usize>, solves: &mut Vec<SolveRecord>| {
+    let mut back_off = |beta: f64| {
         // with equilibration first, without if Clarabel stops without a result. The centred
         // pair is not unique (the margin's maximum is flat), and which one the solver picks
         // shows in the transients: measured on LPV1 any heading, the equilibrated solve's
         // pair (margin 0.1410) settles the turning scenario's heading to 0.009 rad 3 s after
         // the turn, the unequilibrated one's (margin 0.1431) to 0.029 rad.
-        phase_with_retry(
+        search.phase_with_retry(
             phase,
-            n,
             true,
             &|equilibrate| Mode::Backoff {
                 gamma,
@@ -400,11 +414,6 @@ fn shipped_pair(
                 equilibrate,
             },
             &|_| gamma,
-            pts,
-            active,
-            opts,
-            solves,
-            progress,
         )
     };
     // The centred pair within backoff_beta; where it needs more room (small W2 gains:
@@ -413,9 +422,9 @@ fn shipped_pair(
     // centre it there either, the gamma_opt pair itself, uncentred (the verification
     // decides whether its controller is good).
     let mut centring = Centring::Within;
-    let mut centred = if_centred(back_off(beta, active, solves))?;
+    let mut centred = if_centred(back_off(beta))?;
     if centred.is_none() && opts.beta > beta {
-        centred = if_centred(back_off(opts.beta, active, solves))?;
+        centred = if_centred(back_off(opts.beta))?;
         if centred.is_some() {
             centring = Centring::Wide;
         }
