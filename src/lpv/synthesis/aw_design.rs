@@ -43,7 +43,7 @@
 //! saturation; with the unconstrained command at a fraction `l` of the limits, the same holds on
 //! `E` scaled by `1 - l`.
 
-use super::lmi_sdp::{Lmi, LmiProblem};
+use super::lmi_sdp::{FullVar, Lmi, LmiProblem, LmiSolution, SymVar};
 use crate::lpv::analysis::{max_eig_sym, spectral_abscissa};
 use crate::lpv::artifact::{AntiWindupCheck, AntiWindupData, LimitsData};
 use crate::lpv::augmented::{transformed_jacobian, DesignModel, Frame};
@@ -126,13 +126,41 @@ pub const SATURATED_RATE: f64 = 0.05;
 /// reference step of it leaves behind).
 const REGION_DIRECTION: usize = 3;
 
-/// Designs the compensator for the controller's grid and the rovers' speed limits.
+/// Designs the compensator for the controller's grid and the rovers' speed limits: the LMIs
+/// of the module's head at every distinct deviation plant of the grid, the region `E` made as
+/// large as they allow along `d`.
 pub fn synthesize(
     model: &DesignModel,
     grid: &Grid,
     limits: &LimitsData,
     decay_rate: f64,
 ) -> Result<AntiWindupData, AwError> {
+    check_limits(limits, decay_rate)?;
+    let m = metric(limits);
+    let m_inv = m.clone().try_inverse().expect("a positive diagonal");
+    let mut p = LmiProblem::default();
+    let v = AwVars {
+        w: p.symmetric(12),
+        y: p.full(6, 12),
+        z: p.full(6, 12),
+        tau: p.scalar(),
+        t: p.scalar(),
+    };
+    for (a, b) in &deviation_plants(model, grid)? {
+        p.add(decay_lmi(a, b, &v, decay_rate));
+        p.add(speed_lmi(a, b, &v, FASTEST_RATE * model.k));
+        p.add(sector_lmi(a, b, &v, &m_inv));
+    }
+    p.add(reach_lmi(&v, &m_inv));
+    for l in region_lmis(&v) {
+        p.add(l);
+    }
+    let sol = maximise_region(&p, &v, decay_rate)?;
+    compensator(&sol, &v, limits, decay_rate)
+}
+
+/// The compensator needs both speed limits and a decay rate `>= 0`.
+fn check_limits(limits: &LimitsData, decay_rate: f64) -> Result<(), AwError> {
     if !(limits.v_max_translation > 0.0 && limits.v_max_rotation > 0.0) {
         return Err(AwError::Limits(format!(
             "the compensator needs both speed limits: v_max_translation = {} m/s and v_max_rotation = {} rad/s must be > 0",
@@ -144,14 +172,21 @@ pub fn synthesize(
             "anti_windup.decay_rate = {decay_rate} must be finite and >= 0 (1/s)"
         )));
     }
-    let m = metric(limits);
-    let m_inv = m.clone().try_inverse().expect("a positive diagonal");
-    let mut p = LmiProblem::default();
-    let w = p.symmetric(12);
-    let y = p.full(6, 12);
-    let z = p.full(6, 12);
-    let tau = p.scalar();
-    let t = p.scalar();
+    Ok(())
+}
+
+/// The decision variables: `W = P^-1`, `Y = K_aw W`, `Z = G W`, `tau = 1/s` and the region's
+/// size `t`.
+struct AwVars {
+    w: SymVar,
+    y: FullVar,
+    z: FullVar,
+    tau: usize,
+    t: usize,
+}
+
+/// The deviation plants of the grid's points, each distinct one once.
+fn deviation_plants(model: &DesignModel, grid: &Grid) -> Result<Vec<Plant>, AwError> {
     let mut plants = Vec::new();
     for pt in grid.points() {
         let ab = deviation_plant(model, pt.d, pt.rho2).map_err(AwError::Model)?;
@@ -159,89 +194,102 @@ pub fn synthesize(
             plants.push(ab);
         }
     }
-    for (a, b) in &plants {
-        // the linear deviation loop decays at decay_rate: -(A W + W A' + B Y + Y'B' + 2 alpha W) >= eps I
-        let mut lin = Lmi::new(12);
-        lin.constant = -DMatrix::identity(12, 12) * EPS;
-        for (k, i, j) in w.basis() {
-            let e = w.element(i, j);
-            lin.term(k, -(a * &e + &e * a.transpose() + &e * (2.0 * decay_rate)));
-        }
-        for (k, r, c) in y.basis() {
-            let mut by = DMatrix::zeros(12, 12);
-            for i in 0..12 {
-                by[(i, c)] += b[(i, r)];
-            }
-            lin.term(k, -(&by + by.transpose()));
-        }
-        p.add(lin);
-        // and no faster than FASTEST_RATE times the inner loop: A W + W A' + B Y + Y'B' +
-        // 2 sigma W >= 0 (Chilali & Gahinet's half-plane region, IEEE TAC 41(3), 1996, with the
-        // same W). The compensator runs sampled, its command held over each step: an unbounded
-        // velocity gain makes that discrete loop chatter between the limits (measured: a gain
-        // from the region objective alone did, at h = 1 ms).
-        let sigma = FASTEST_RATE * model.k;
-        let mut slow = Lmi::new(12);
-        for (k, i, j) in w.basis() {
-            let e = w.element(i, j);
-            slow.term(k, a * &e + &e * a.transpose() + &e * (2.0 * sigma));
-        }
-        for (k, r, c) in y.basis() {
-            let mut by = DMatrix::zeros(12, 12);
-            for i in 0..12 {
-                by[(i, c)] += b[(i, r)];
-            }
-            slow.term(k, &by + by.transpose());
-        }
-        p.add(slow);
-        // F = -[M11 M12; M21 M22] - eps I >= 0, at the saturated rate
-        let mut l = Lmi::new(18);
-        l.constant = -DMatrix::identity(18, 18) * EPS;
-        for (k, i, j) in w.basis() {
-            let e = w.element(i, j);
-            let m11 = a * &e + &e * a.transpose() + &e * (2.0 * SATURATED_RATE);
-            let mut f = DMatrix::zeros(18, 18);
-            f.view_mut((0, 0), (12, 12)).copy_from(&(-m11));
-            l.term(k, f);
-        }
-        for (k, r, c) in y.basis() {
-            // B Y + Y'B' with Y = e_r e_c'
-            let mut by = DMatrix::zeros(12, 12);
-            for i in 0..12 {
-                by[(i, c)] += b[(i, r)];
-            }
-            let mut f = DMatrix::zeros(18, 18);
-            f.view_mut((0, 0), (12, 12))
-                .copy_from(&(-(&by + by.transpose())));
-            l.term(k, f);
-        }
-        for (k, r, c) in z.basis() {
-            // M12 = Z' + ...: Z' has a 1 at (c, r)
-            let mut f = DMatrix::zeros(18, 18);
-            f[(c, 12 + r)] = -1.0;
-            f[(12 + r, c)] = -1.0;
-            l.term(k, f);
-        }
-        {
-            // tau: M12 = -B tau M^-1, M22 = -2 tau M^-1
-            let bm = b * &m_inv;
-            let mut f = DMatrix::zeros(18, 18);
-            f.view_mut((0, 12), (12, 6)).copy_from(&bm);
-            f.view_mut((12, 0), (6, 12)).copy_from(&bm.transpose());
-            f.view_mut((12, 12), (6, 6)).copy_from(&(&m_inv * 2.0));
-            l.term(tau, f);
-        }
-        p.add(l);
+    Ok(plants)
+}
+
+/// `(A, B)` of a deviation plant.
+type Plant = (DMatrix<f64>, DMatrix<f64>);
+
+/// `A E + E A' + 2 rate E` for a basis element `E` of `W`.
+fn lyapunov_term(a: &DMatrix<f64>, e: &DMatrix<f64>, rate: f64) -> DMatrix<f64> {
+    a * e + e * a.transpose() + e * (2.0 * rate)
+}
+
+/// `B Y + Y'B'` for the basis element `Y = e_r e_c'`.
+fn input_term(b: &DMatrix<f64>, r: usize, c: usize) -> DMatrix<f64> {
+    let mut by = DMatrix::zeros(12, 12);
+    for i in 0..12 {
+        by[(i, c)] += b[(i, r)];
     }
-    // the region inside the sector's reach: [M^-1, Y - Z; (Y - Z)', W] >= 0
-    let mut reach = Lmi::new(18);
-    reach.constant.view_mut((0, 0), (6, 6)).copy_from(&m_inv);
-    for (k, i, j) in w.basis() {
+    &by + by.transpose()
+}
+
+/// The linear deviation loop decays at `rate`:
+/// `-(A W + W A' + B Y + Y'B' + 2 rate W) >= eps I`.
+fn decay_lmi(a: &DMatrix<f64>, b: &DMatrix<f64>, v: &AwVars, rate: f64) -> Lmi {
+    let mut lin = Lmi::new(12);
+    lin.constant = -DMatrix::identity(12, 12) * EPS;
+    for (k, i, j) in v.w.basis() {
+        lin.term(k, -lyapunov_term(a, &v.w.element(i, j), rate));
+    }
+    for (k, r, c) in v.y.basis() {
+        lin.term(k, -input_term(b, r, c));
+    }
+    lin
+}
+
+/// And no faster than `sigma` (FASTEST_RATE times the inner loop):
+/// `A W + W A' + B Y + Y'B' + 2 sigma W >= 0` (Chilali & Gahinet's half-plane region, IEEE TAC
+/// 41(3), 1996, with the same W). The compensator runs sampled, its command held over each
+/// step: an unbounded velocity gain makes that discrete loop chatter between the limits
+/// (measured: a gain from the region objective alone did, at h = 1 ms).
+fn speed_lmi(a: &DMatrix<f64>, b: &DMatrix<f64>, v: &AwVars, sigma: f64) -> Lmi {
+    let mut slow = Lmi::new(12);
+    for (k, i, j) in v.w.basis() {
+        slow.term(k, lyapunov_term(a, &v.w.element(i, j), sigma));
+    }
+    for (k, r, c) in v.y.basis() {
+        slow.term(k, input_term(b, r, c));
+    }
+    slow
+}
+
+/// The generalised sector condition at the saturated rate:
+/// `-[M11 M12; M21 M22] - eps I >= 0` with `M11 = A W + W A' + B Y + Y'B' + 2 alpha W`,
+/// `M12 = -B T + Z'`, `M22 = -2 T`, `T = tau M^-1`.
+fn sector_lmi(a: &DMatrix<f64>, b: &DMatrix<f64>, v: &AwVars, m_inv: &DMatrix<f64>) -> Lmi {
+    let mut l = Lmi::new(18);
+    l.constant = -DMatrix::identity(18, 18) * EPS;
+    for (k, i, j) in v.w.basis() {
+        let m11 = lyapunov_term(a, &v.w.element(i, j), SATURATED_RATE);
         let mut f = DMatrix::zeros(18, 18);
-        f.view_mut((6, 6), (12, 12)).copy_from(&w.element(i, j));
+        f.view_mut((0, 0), (12, 12)).copy_from(&(-m11));
+        l.term(k, f);
+    }
+    for (k, r, c) in v.y.basis() {
+        // B Y + Y'B' with Y = e_r e_c'
+        let mut f = DMatrix::zeros(18, 18);
+        f.view_mut((0, 0), (12, 12))
+            .copy_from(&(-input_term(b, r, c)));
+        l.term(k, f);
+    }
+    for (k, r, c) in v.z.basis() {
+        // M12 = Z' + ...: Z' has a 1 at (c, r)
+        let mut f = DMatrix::zeros(18, 18);
+        f[(c, 12 + r)] = -1.0;
+        f[(12 + r, c)] = -1.0;
+        l.term(k, f);
+    }
+    // tau: M12 = -B tau M^-1, M22 = -2 tau M^-1
+    let bm = b * m_inv;
+    let mut f = DMatrix::zeros(18, 18);
+    f.view_mut((0, 12), (12, 6)).copy_from(&bm);
+    f.view_mut((12, 0), (6, 12)).copy_from(&bm.transpose());
+    f.view_mut((12, 12), (6, 6)).copy_from(&(m_inv * 2.0));
+    l.term(v.tau, f);
+    l
+}
+
+/// The region inside the sector's reach: `[M^-1, Y - Z; (Y - Z)', W] >= 0`.
+fn reach_lmi(v: &AwVars, m_inv: &DMatrix<f64>) -> Lmi {
+    let mut reach = Lmi::new(18);
+    reach.constant.view_mut((0, 0), (6, 6)).copy_from(m_inv);
+    for (k, i, j) in v.w.basis() {
+        let mut f = DMatrix::zeros(18, 18);
+        f.view_mut((6, 6), (12, 12)).copy_from(&v.w.element(i, j));
         reach.term(k, f);
     }
-    for (var, sign) in [(y, 1.0), (z, -1.0)] {
+    for (var, sign) in [(v.y, 1.0), (v.z, -1.0)] {
         for (k, r, c) in var.basis() {
             let mut f = DMatrix::zeros(18, 18);
             f[(r, 6 + c)] = sign;
@@ -249,26 +297,32 @@ pub fn synthesize(
             reach.term(k, f);
         }
     }
-    p.add(reach);
-    // W >= t e_d e_d' (the region holds every d deviation up to sqrt(t)), W <= REGION_CAP^2 I, tau >= eps
+    reach
+}
+
+/// The region's size and bounds: `W >= t e_d e_d'` (the region holds every `d` deviation up
+/// to `sqrt(t)`), `W <= REGION_CAP^2 I`, `tau >= eps`.
+fn region_lmis(v: &AwVars) -> [Lmi; 3] {
     let mut size = Lmi::new(12);
     let mut cap = Lmi::new(12);
     cap.constant = DMatrix::identity(12, 12) * (REGION_CAP * REGION_CAP);
-    for (k, i, j) in w.basis() {
-        size.term(k, w.element(i, j));
-        cap.term(k, -w.element(i, j));
+    for (k, i, j) in v.w.basis() {
+        size.term(k, v.w.element(i, j));
+        cap.term(k, -v.w.element(i, j));
     }
     let mut nn = DMatrix::zeros(12, 12);
     nn[(REGION_DIRECTION, REGION_DIRECTION)] = -1.0;
-    size.term(t, nn);
-    p.add(size);
-    p.add(cap);
+    size.term(v.t, nn);
     let mut tpos = Lmi::new(1);
     tpos.constant[(0, 0)] = -EPS;
-    tpos.term(tau, DMatrix::identity(1, 1));
-    p.add(tpos);
+    tpos.term(v.tau, DMatrix::identity(1, 1));
+    [size, cap, tpos]
+}
+
+/// Maximises `t` without Ruiz equilibration, and with it if that solve does not succeed.
+fn maximise_region(p: &LmiProblem, v: &AwVars, decay_rate: f64) -> Result<LmiSolution, AwError> {
     let mut c = vec![0.0; p.n_vars];
-    c[t] = -1.0;
+    c[v.t] = -1.0;
     let mut sol = p.minimise(&c, false);
     if !matches!(
         sol.status,
@@ -277,26 +331,34 @@ pub fn synthesize(
         sol = p.minimise(&c, true);
     }
     match sol.status {
-        SolverStatus::Solved | SolverStatus::AlmostSolved => {}
+        SolverStatus::Solved | SolverStatus::AlmostSolved => Ok(sol),
         SolverStatus::PrimalInfeasible | SolverStatus::AlmostPrimalInfeasible => {
-            return Err(AwError::Infeasible { decay_rate })
+            Err(AwError::Infeasible { decay_rate })
         }
-        s => {
-            return Err(AwError::Solver {
-                status: s,
-                detail: format!("{} iterations", sol.iterations),
-            })
-        }
+        s => Err(AwError::Solver {
+            status: s,
+            detail: format!("{} iterations", sol.iterations),
+        }),
     }
-    let wv = w.value(&sol.x);
+}
+
+/// The compensator from the solution: `P = W^-1`, `K_aw = Y P`, `G = Z P`, `s = 1/tau`, and
+/// the region's reach along each cluster deviation.
+fn compensator(
+    sol: &LmiSolution,
+    v: &AwVars,
+    limits: &LimitsData,
+    decay_rate: f64,
+) -> Result<AntiWindupData, AwError> {
+    let wv = v.w.value(&sol.x);
     let pm = wv.clone().try_inverse().ok_or_else(|| AwError::Solver {
         status: sol.status,
         detail: "W is singular".into(),
     })?;
     let pm = (&pm + pm.transpose()) * 0.5;
-    let k = y.value(&sol.x) * &pm;
-    let g = z.value(&sol.x) * &pm;
-    let s = 1.0 / sol.x[tau];
+    let k = v.y.value(&sol.x) * &pm;
+    let g = v.z.value(&sol.x) * &pm;
+    let s = 1.0 / sol.x[v.tau];
     let mut radii = [0.0; 6];
     for (i, r) in radii.iter_mut().enumerate() {
         *r = 1.0 / pm[(i, i)].max(f64::MIN_POSITIVE).sqrt();
