@@ -75,17 +75,18 @@ fn near(x: f64, values: &[f64]) -> bool {
         .any(|v| (x - v).abs() <= 1e-9 * v.abs().max(1.0))
 }
 
+/// What to change for a heading window of `w` degrees near the antipodal limit.
+fn narrow(w: f64) -> String {
+    format!(
+        "The heading window spans {w:.0} deg; one constant Lyapunov pair cannot serve headings 180 deg apart \
+         (docs/conventions.md), and windows this wide approach that limit: narrow grid.theta_c_deg (90 deg \
+         solves with the paper's weights), or design for every heading with grid.omega_max"
+    )
+}
+
 impl Refusal {
     /// The refusal for a pipeline that stopped without a report.
     pub fn from_error(e: &PipelineError, model: &DesignModel, grid: &Grid) -> Refusal {
-        let wide = window_deg(model, grid).filter(|w| *w > WIDE_WINDOW_DEG);
-        let narrow = |w: f64| {
-            format!(
-                "The heading window spans {w:.0} deg; one constant Lyapunov pair cannot serve headings 180 deg apart \
-                 (docs/conventions.md), and windows this wide approach that limit: narrow grid.theta_c_deg (90 deg \
-                 solves with the paper's weights), or design for every heading with grid.omega_max"
-            )
-        };
         match e {
             PipelineError::Regularity => Refusal {
                 kind: RefusalKind::IllPosed,
@@ -112,162 +113,201 @@ impl Refusal {
                 by: m.clone(),
                 remedy: "correct the value named".into(),
             },
-            PipelineError::Synth(s) => match s {
-                SynthError::Design(m) => Refusal {
-                    kind: RefusalKind::IllPosed,
-                    check: "the design's values".into(),
-                    at: "the design file".into(),
-                    by: m.clone(),
-                    remedy: "correct the value named".into(),
+            PipelineError::Synth(s) => Refusal::from_synth_error(s, model, grid),
+        }
+    }
+
+    /// The refusal for a synthesis that gave no controller: a property of the problem
+    /// (infeasible, a window too wide) or a limit of the numerics, told apart.
+    fn from_synth_error(s: &SynthError, model: &DesignModel, grid: &Grid) -> Refusal {
+        let wide = window_deg(model, grid).filter(|w| *w > WIDE_WINDOW_DEG);
+        match s {
+            SynthError::Design(m) => Refusal {
+                kind: RefusalKind::IllPosed,
+                check: "the design's values".into(),
+                at: "the design file".into(),
+                by: m.clone(),
+                remedy: "correct the value named".into(),
+            },
+            SynthError::Infeasible { reason } => Refusal {
+                kind: RefusalKind::Infeasible,
+                check: "the synthesis LMIs".into(),
+                at: "the design grid".into(),
+                by: format!("infeasible: {reason}"),
+                remedy: match (wide, model.frame) {
+                    // the antipodal certificate's reason says what to change
+                    _ if grid_has_antipodes(model, grid) => String::new(),
+                    (Some(w), _) => narrow(w),
+                    (None, Frame::World) => "narrow grid.theta_c_deg or design for every heading with grid.omega_max".into(),
+                    (None, Frame::Rotating) => "lower grid.omega_max (the heading-rate bound) or raise solver.backoff".into(),
                 },
-                SynthError::Infeasible { reason } => Refusal {
-                    kind: RefusalKind::Infeasible,
-                    check: "the synthesis LMIs".into(),
-                    at: "the design grid".into(),
-                    by: format!("infeasible: {reason}"),
-                    remedy: match (wide, model.frame) {
-                        // the antipodal certificate's reason says what to change
-                        _ if grid_has_antipodes(model, grid) => String::new(),
-                        (Some(w), _) => narrow(w),
-                        (None, Frame::World) => "narrow grid.theta_c_deg or design for every heading with grid.omega_max".into(),
-                        (None, Frame::Rotating) => "lower grid.omega_max (the heading-rate bound) or raise solver.backoff".into(),
-                    },
+            },
+            SynthError::Solver { phase, status, iterations } => Refusal {
+                kind: if wide.is_some() { RefusalKind::WindowTooWide } else { RefusalKind::Numerics },
+                check: format!("the {phase} solve"),
+                at: "the design grid".into(),
+                by: format!("Clarabel stopped with {status:?} after {iterations} iterations, with and without equilibration"),
+                remedy: match wide {
+                    Some(w) => narrow(w),
+                    None => "a limit of the numerics, not of the design: a search bound solver.beta of 1e3 is better conditioned (gamma_opt then rises by 0.1-6 %); W2 gains below 0.2 against W1 gains above 10 need the largest pairs".into(),
                 },
-                SynthError::Solver { phase, status, iterations } => Refusal {
-                    kind: if wide.is_some() { RefusalKind::WindowTooWide } else { RefusalKind::Numerics },
-                    check: format!("the {phase} solve"),
-                    at: "the design grid".into(),
-                    by: format!("Clarabel stopped with {status:?} after {iterations} iterations, with and without equilibration"),
-                    remedy: match wide {
-                        Some(w) => narrow(w),
-                        None => "a limit of the numerics, not of the design: a search bound solver.beta of 1e3 is better conditioned (gamma_opt then rises by 0.1-6 %); W2 gains below 0.2 against W1 gains above 10 need the largest pairs".into(),
-                    },
+            },
+            SynthError::Unverified { phase, gamma, worst } => Refusal {
+                kind: if wide.is_some() { RefusalKind::WindowTooWide } else { RefusalKind::Numerics },
+                check: format!("the {phase} solve's pair"),
+                at: "the design grid".into(),
+                by: format!("at gamma = {gamma:.4} its largest LMI eigenvalue is {worst:+.2e}, and no centred pair made it certifiable"),
+                remedy: match wide {
+                    Some(w) => narrow(w),
+                    None => "a limit of the numerics: try solver.beta = 1e3 (better conditioned)".into(),
                 },
-                SynthError::Unverified { phase, gamma, worst } => Refusal {
-                    kind: if wide.is_some() { RefusalKind::WindowTooWide } else { RefusalKind::Numerics },
-                    check: format!("the {phase} solve's pair"),
-                    at: "the design grid".into(),
-                    by: format!("at gamma = {gamma:.4} its largest LMI eigenvalue is {worst:+.2e}, and no centred pair made it certifiable"),
-                    remedy: match wide {
-                        Some(w) => narrow(w),
-                        None => "a limit of the numerics: try solver.beta = 1e3 (better conditioned)".into(),
-                    },
-                },
-                SynthError::NotConverged { rounds, worst } => Refusal {
-                    kind: RefusalKind::Numerics,
-                    check: "the active-set loop".into(),
-                    at: "the design grid".into(),
-                    by: format!("{rounds} rounds, worst violation {worst:e}"),
-                    remedy: "fewer grid points, or report the design".into(),
-                },
-                SynthError::Bracket { .. } => Refusal {
-                    kind: RefusalKind::Defect,
-                    check: "the consistency of the certificates".into(),
-                    at: "the design grid".into(),
-                    by: s.to_string(),
-                    remedy: "a defect of cluster-lpv: please report the design file".into(),
-                },
+            },
+            SynthError::NotConverged { rounds, worst } => Refusal {
+                kind: RefusalKind::Numerics,
+                check: "the active-set loop".into(),
+                at: "the design grid".into(),
+                by: format!("{rounds} rounds, worst violation {worst:e}"),
+                remedy: "fewer grid points, or report the design".into(),
+            },
+            SynthError::Bracket { .. } => Refusal {
+                kind: RefusalKind::Defect,
+                check: "the consistency of the certificates".into(),
+                at: "the design grid".into(),
+                by: s.to_string(),
+                remedy: "a defect of cluster-lpv: please report the design file".into(),
             },
         }
     }
 
-    /// The refusal for a report whose verification failed (`None`: it passed).
+    /// The refusal for a report whose verification failed (`None`: it passed): the first
+    /// failed check of the design grid, the check grid, the compensator, the world frame.
     pub fn from_report(report: &LpvReport, model: &DesignModel, grid: &Grid) -> Option<Refusal> {
-        let on_ok = report.on_grid.passed();
-        let off_ok = report.off_grid.as_ref().map_or(true, |g| g.passed());
-        let world = report.summary().world_frame.as_ref();
-        let point = |p: &GridPoint| format!("(d = {:.3} m, {})", p.d, second_value(model, p.rho2));
-        if !on_ok {
-            let w = &report.on_grid.worst_eq27;
-            let pts: Vec<String> = report.on_grid.failures.iter().take(5).map(point).collect();
-            return Some(Refusal {
-                kind: RefusalKind::Defect,
-                check: "eq. (27) / frozen loops on the design grid".into(),
-                at: pts.join(", "),
-                by: format!(
-                    "worst eq. (27) eigenvalue {:+.2e} where the synthesis LMIs hold (worst {:+.2e})",
-                    w.eq27_max_eig, report.synth.worst_synthesis_eig
-                ),
-                remedy: "the theory says it holds there: a defect of cluster-lpv, please report the design file".into(),
-            });
-        }
-        if !off_ok {
-            let g = report.off_grid.as_ref().expect("checked");
-            let fails: Vec<&GridPoint> = g.failures.iter().collect();
-            let between_d = fails.iter().any(|p| !near(p.d, &grid.d));
-            let between_rho2 = fails.iter().any(|p| !near(p.rho2, &grid.rho2));
-            let pts: Vec<String> = fails.iter().take(5).map(|p| point(p)).collect();
-            let mut what = Vec::new();
-            if between_d {
-                what.push(format!(
-                    "more points in d (grid.d_logspace's count: {} now; try {})",
-                    grid.d.len(),
-                    2 * grid.d.len() - 1
-                ));
-            }
-            if between_rho2 {
-                let step = if grid.rho2.len() > 1 {
-                    (grid.rho2[1] - grid.rho2[0]).abs()
-                } else {
-                    0.0
-                };
-                what.push(match model.frame {
-                    Frame::World => format!(
-                        "a smaller heading step (grid.theta_c_deg's step: {:.0} deg now; try {:.0})",
-                        step.to_degrees(),
-                        (step / 2.0).to_degrees()
-                    ),
-                    Frame::Rotating => "nothing in omega: its vertices cover the interval in theory, so a failure between them is a defect of cluster-lpv (please report the design file)".into(),
-                });
-            }
-            // omega enters affinely: its vertices cover the interval, so only d can be coarse
-            let coarse = between_d || (between_rho2 && model.frame == Frame::World);
-            return Some(Refusal {
-                kind: if coarse { RefusalKind::GridTooCoarse } else { RefusalKind::Defect },
-                check: "eq. (27) / frozen loops between the design grid's points (the 3x denser check grid)".into(),
-                at: pts.join(", "),
-                by: format!(
-                    "worst eq. (27) eigenvalue {:+.2e}; it holds at every design-grid point (worst {:+.2e})",
-                    g.worst_eq27.eq27_max_eig, report.on_grid.worst_eq27.eq27_max_eig
-                ),
-                remedy: format!("the guarantee is proved at the grid's points only and the plant changes too much between them: {}", what.join(" and ")),
-            });
-        }
-        let aw = match &report.artifact.controller {
-            crate::lpv::artifact::ControllerData::Lpv(l) => l.anti_windup.as_ref(),
-            _ => None,
-        };
-        if let Some((aw, c)) = aw.and_then(|a| a.verification.as_ref().map(|c| (a, c))) {
-            if !c.passed(aw.decay_rate) {
-                return Some(Refusal {
-                    kind: RefusalKind::Numerics,
-                    check: "the anti-windup compensator's certificate (checked without the solver)".into(),
-                    at: format!("{} design and {} check points", c.design_points, c.check_points),
-                    by: format!(
-                        "largest eigenvalue {:+.2e} / {:+.2e} (must be < 0), P's smallest {:.2e}, reach {:.4} (<= 1), decay {:+.3} (<= -{})",
-                        c.design_worst, c.check_worst, c.p_min_eig, c.reach, c.max_spectral_abscissa, aw.decay_rate
-                    ),
-                    remedy: "the solver's pair is not a certificate: lower anti_windup.decay_rate".into(),
-                });
-            }
-        }
-        if let Some(w) = world.filter(|w| !w.passed()) {
-            return Some(Refusal {
-                kind: RefusalKind::Defect,
-                check: "eq. (27) in the world frame, at every heading".into(),
-                at: format!(
-                    "theta_c = {:.1} deg, d = {:.3} m, omega = {:+.2} rad/s",
-                    w.worst_at.0.to_degrees(),
-                    w.worst_at.1,
-                    w.worst_at.2
-                ),
-                by: format!(
-                    "eigenvalue {:+.2e} (relative {:.1e}), Jacobi-scaled {:+.2e}; frozen loops max Re lambda {:+.2e}",
-                    w.worst_eq27, w.worst_eq27_relative, w.worst_eq27_scaled, w.max_spectral_abscissa
-                ),
-                remedy: "the rotating-frame checks passed, so the world frame must too: a defect of cluster-lpv (the run-time rotation), please report the design file".into(),
-            });
-        }
-        None
+        Refusal::on_design_grid(report, model)
+            .or_else(|| Refusal::between_points(report, model, grid))
+            .or_else(|| Refusal::anti_windup(report))
+            .or_else(|| Refusal::world_frame(report))
     }
+
+    /// Eq. (27) failing at a point of the design grid, where the synthesis LMIs hold: a defect.
+    fn on_design_grid(report: &LpvReport, model: &DesignModel) -> Option<Refusal> {
+        if report.on_grid.passed() {
+            return None;
+        }
+        let w = &report.on_grid.worst_eq27;
+        let pts: Vec<String> = report
+            .on_grid
+            .failures
+            .iter()
+            .take(5)
+            .map(|p| point(model, p))
+            .collect();
+        Some(Refusal {
+            kind: RefusalKind::Defect,
+            check: "eq. (27) / frozen loops on the design grid".into(),
+            at: pts.join(", "),
+            by: format!(
+                "worst eq. (27) eigenvalue {:+.2e} where the synthesis LMIs hold (worst {:+.2e})",
+                w.eq27_max_eig, report.synth.worst_synthesis_eig
+            ),
+            remedy: "the theory says it holds there: a defect of cluster-lpv, please report the design file".into(),
+        })
+    }
+
+    /// Eq. (27) failing between the design grid's points (on the 3x denser check grid): the
+    /// grid is too coarse in `d` or in the heading (never in `omega`, whose vertices cover the
+    /// interval: a defect there).
+    fn between_points(report: &LpvReport, model: &DesignModel, grid: &Grid) -> Option<Refusal> {
+        let g = report.off_grid.as_ref().filter(|g| !g.passed())?;
+        let fails: Vec<&GridPoint> = g.failures.iter().collect();
+        let between_d = fails.iter().any(|p| !near(p.d, &grid.d));
+        let between_rho2 = fails.iter().any(|p| !near(p.rho2, &grid.rho2));
+        let pts: Vec<String> = fails.iter().take(5).map(|p| point(model, p)).collect();
+        let mut what = Vec::new();
+        if between_d {
+            what.push(format!(
+                "more points in d (grid.d_logspace's count: {} now; try {})",
+                grid.d.len(),
+                2 * grid.d.len() - 1
+            ));
+        }
+        if between_rho2 {
+            let step = if grid.rho2.len() > 1 {
+                (grid.rho2[1] - grid.rho2[0]).abs()
+            } else {
+                0.0
+            };
+            what.push(match model.frame {
+                Frame::World => format!(
+                    "a smaller heading step (grid.theta_c_deg's step: {:.0} deg now; try {:.0})",
+                    step.to_degrees(),
+                    (step / 2.0).to_degrees()
+                ),
+                Frame::Rotating => "nothing in omega: its vertices cover the interval in theory, so a failure between them is a defect of cluster-lpv (please report the design file)".into(),
+            });
+        }
+        // omega enters affinely: its vertices cover the interval, so only d can be coarse
+        let coarse = between_d || (between_rho2 && model.frame == Frame::World);
+        Some(Refusal {
+            kind: if coarse { RefusalKind::GridTooCoarse } else { RefusalKind::Defect },
+            check: "eq. (27) / frozen loops between the design grid's points (the 3x denser check grid)".into(),
+            at: pts.join(", "),
+            by: format!(
+                "worst eq. (27) eigenvalue {:+.2e}; it holds at every design-grid point (worst {:+.2e})",
+                g.worst_eq27.eq27_max_eig, report.on_grid.worst_eq27.eq27_max_eig
+            ),
+            remedy: format!("the guarantee is proved at the grid's points only and the plant changes too much between them: {}", what.join(" and ")),
+        })
+    }
+
+    /// The anti-windup compensator's certificate failing the check without the solver.
+    fn anti_windup(report: &LpvReport) -> Option<Refusal> {
+        let crate::lpv::artifact::ControllerData::Lpv(l) = &report.artifact.controller else {
+            return None;
+        };
+        let aw = l.anti_windup.as_ref()?;
+        let c = aw
+            .verification
+            .as_ref()
+            .filter(|c| !c.passed(aw.decay_rate))?;
+        Some(Refusal {
+            kind: RefusalKind::Numerics,
+            check: "the anti-windup compensator's certificate (checked without the solver)".into(),
+            at: format!("{} design and {} check points", c.design_points, c.check_points),
+            by: format!(
+                "largest eigenvalue {:+.2e} / {:+.2e} (must be < 0), P's smallest {:.2e}, reach {:.4} (<= 1), decay {:+.3} (<= -{})",
+                c.design_worst, c.check_worst, c.p_min_eig, c.reach, c.max_spectral_abscissa, aw.decay_rate
+            ),
+            remedy: "the solver's pair is not a certificate: lower anti_windup.decay_rate".into(),
+        })
+    }
+
+    /// Eq. (27) failing in the world frame of a rotating design whose rotating-frame checks
+    /// passed: a defect of the run-time rotation.
+    fn world_frame(report: &LpvReport) -> Option<Refusal> {
+        let w = report
+            .summary()
+            .world_frame
+            .as_ref()
+            .filter(|w| !w.passed())?;
+        Some(Refusal {
+            kind: RefusalKind::Defect,
+            check: "eq. (27) in the world frame, at every heading".into(),
+            at: format!(
+                "theta_c = {:.1} deg, d = {:.3} m, omega = {:+.2} rad/s",
+                w.worst_at.0.to_degrees(),
+                w.worst_at.1,
+                w.worst_at.2
+            ),
+            by: format!(
+                "eigenvalue {:+.2e} (relative {:.1e}), Jacobi-scaled {:+.2e}; frozen loops max Re lambda {:+.2e}",
+                w.worst_eq27, w.worst_eq27_relative, w.worst_eq27_scaled, w.max_spectral_abscissa
+            ),
+            remedy: "the rotating-frame checks passed, so the world frame must too: a defect of cluster-lpv (the run-time rotation), please report the design file".into(),
+        })
+    }
+}
+
+/// A grid point in words: `d` and the second scheduling value.
+fn point(model: &DesignModel, p: &GridPoint) -> String {
+    format!("(d = {:.3} m, {})", p.d, second_value(model, p.rho2))
 }
