@@ -31,7 +31,7 @@
 //! constant); if one does, [`AffineK::evaluate`] says so and the caller uses the formula.
 
 use super::augmented::{DesignModel, GenPlant, PlantValues, Subsystem, N_VALUES};
-use super::central::{CentralController, ControllerMatrices, FormulaError};
+use super::central::{CentralController, ControllerMatrices, FormulaError, FormulaPieces};
 use nalgebra::DMatrix;
 
 /// The blocks of one subsystem's controller around its reference values.
@@ -61,6 +61,48 @@ fn axpy(y: &mut DMatrix<f64>, alpha: f64, x: &DMatrix<f64>) {
     }
 }
 
+/// Does value `k`'s pattern (the plant `g` at the unit values `e_k`) reach `B`, `C2` or a `D`
+/// matrix, outside the blocks?
+fn reaches_outside(g: &GenPlant, zero: &GenPlant) -> bool {
+    [
+        (&g.b1, &zero.b1),
+        (&g.b2, &zero.b2),
+        (&g.c2, &zero.c2),
+        (&g.d11, &zero.d11),
+        (&g.d12, &zero.d12),
+        (&g.d21, &zero.d21),
+    ]
+    .iter()
+    .any(|(x, z)| x != z)
+}
+
+/// A value `l` in `C1`: `(l, F_l, G_l, H_l, L_l)` (the module's head).
+type C1Term = (
+    usize,
+    DMatrix<f64>,
+    DMatrix<f64>,
+    DMatrix<f64>,
+    DMatrix<f64>,
+);
+
+/// `(l, l', Q_ll')` for every pair `l <= l'` of values in `C1`: `A_K`'s terms quadratic in the
+/// values, `Q_ll = -N^-1 F_l' H_l / gamma`, `Q_ll' = -N^-1 (F_l' H_l' + F_l'' H_l) / gamma`.
+fn quadratic_terms(c_list: &[C1Term], f: &FormulaPieces) -> Vec<(usize, usize, DMatrix<f64>)> {
+    let gi = 1.0 / f.gamma;
+    let mut q_terms = Vec::new();
+    for (i, (l, fl, _, hl, _)) in c_list.iter().enumerate() {
+        for (l2, fl2, _, hl2, _) in &c_list[i..] {
+            let q = if l == l2 {
+                -(f.n_inv * fl.transpose() * hl) * gi
+            } else {
+                -(f.n_inv * (fl.transpose() * hl2 + fl2.transpose() * hl)) * gi
+            };
+            q_terms.push((*l, *l2, q));
+        }
+    }
+    q_terms
+}
+
 impl AffineK {
     /// The blocks of `cc`, the controller of subsystem `sub` of `model` built at the plant of
     /// the values `v0`.
@@ -88,22 +130,12 @@ impl AffineK {
         let z0 = &g0.c1 * f.r + &g0.d12 * f.c_hat_0;
         let mut fixed = Vec::new();
         let mut a_terms = Vec::new();
-        let mut c_list = Vec::new();
+        let mut c_list: Vec<C1Term> = Vec::new();
         for k in 0..N_VALUES {
             let mut unit = [0.0; N_VALUES];
             unit[k] = 1.0;
             let g = plant(&unit);
-            let outside = [
-                (&g.b1, &zero.b1),
-                (&g.b2, &zero.b2),
-                (&g.c2, &zero.c2),
-                (&g.d11, &zero.d11),
-                (&g.d12, &zero.d12),
-                (&g.d21, &zero.d21),
-            ]
-            .iter()
-            .any(|(x, z)| x != z);
-            if outside {
+            if reaches_outside(&g, &zero) {
                 fixed.push(k);
             }
             let e = &g.a - &zero.a;
@@ -121,17 +153,7 @@ impl AffineK {
                 c_list.push((k, fl, gl, hl, ll));
             }
         }
-        let mut q_terms = Vec::new();
-        for (i, (l, fl, _, hl, _)) in c_list.iter().enumerate() {
-            for (l2, fl2, _, hl2, _) in &c_list[i..] {
-                let q = if l == l2 {
-                    -(f.n_inv * fl.transpose() * hl) * gi
-                } else {
-                    -(f.n_inv * (fl.transpose() * hl2 + fl2.transpose() * hl)) * gi
-                };
-                q_terms.push((*l, *l2, q));
-            }
-        }
+        let q_terms = quadratic_terms(&c_list, &f);
         Ok(AffineK {
             v0: *v0,
             ak0: f.k0.clone(),
