@@ -57,6 +57,16 @@ const THETA: [(usize, f64); 4] = [
 ];
 const THETA13: f64 = 5.371920351148152;
 
+/// The coefficients of the [m/m] approximant of degree `deg` (3, 5, 7 or 9).
+fn pade_coefficients(deg: usize) -> &'static [f64] {
+    match deg {
+        3 => &PADE3,
+        5 => &PADE5,
+        7 => &PADE7,
+        _ => &PADE9,
+    }
+}
+
 /// Buffers for `exp` of `n x n` matrices.
 #[derive(Debug, Clone)]
 pub struct Expm {
@@ -168,9 +178,7 @@ impl Expm {
         self.compute_impl(m)
     }
 
-    // Long on purpose (numerical kernel): balancing, the degree and scaling choice, the Pade
-    // solve and the squarings share buffers in `self`; split, each part would re-borrow them
-    // and the target_feature copies above would no longer inline one body.
+    // Every step is `#[inline(always)]`: the target_feature copy above compiles them as one body.
     #[inline(always)]
     fn compute_impl(&mut self, m: &DMatrix<f64>) -> Option<&DMatrix<f64>> {
         let n = self.n;
@@ -203,14 +211,18 @@ impl Expm {
             }
         }
         self.a2.gemm(1.0, &self.a, &self.a, 0.0);
+        let squarings = self.pade_terms(norm);
+        self.solve_and_square(squarings).then_some(&self.x)
+    }
+
+    /// Higham's algorithm 2.3, steps 1-2: the degree from the 1-norm of `A` (in `self.a`, with
+    /// `A^2` in `self.a2`), for degree 13 the scaling `A / 2^s`; the approximant's odd part `U`
+    /// and even part `V` into `self.u`, `self.v`. Returns the number of squarings `s`.
+    #[inline(always)]
+    fn pade_terms(&mut self, norm: f64) -> u32 {
         let mut squarings = 0;
         if let Some(&(deg, _)) = THETA.iter().find(|(_, t)| norm <= *t) {
-            let b: &[f64] = match deg {
-                3 => &PADE3,
-                5 => &PADE5,
-                7 => &PADE7,
-                _ => &PADE9,
-            };
+            let b = pade_coefficients(deg);
             // U = A sum_{k even} b_{k+1} A^k, V = sum_{k even} b_k A^k
             // W (U before the final product with A) and V, from A^0 = I and A^2, A^4, ...
             self.w.fill(0.0);
@@ -261,6 +273,15 @@ impl Expm {
                 [b[12], b[10], b[8], b[6], b[4], b[2], b[0]],
             );
         }
+        squarings
+    }
+
+    /// Steps 3-4: `(V - U) X = V + U` (for rows `top..` zero, block triangular: only the top
+    /// block is factorised), `X` squared `squarings` times and the balancing undone, into
+    /// `self.x`; `false` if `V - U` is singular.
+    #[inline(always)]
+    fn solve_and_square(&mut self, squarings: u32) -> bool {
+        let (n, t) = (self.n, self.top);
         // (V - U) X = V + U
         for ((w, x), (v, u)) in self
             .w
@@ -274,7 +295,7 @@ impl Expm {
         }
         if t == n {
             if !gauss_jordan_solve(&mut self.w, &mut self.x) {
-                return None;
+                return false;
             }
         } else {
             // With rows t.. of the argument zero, U's are zero and V's are b0 [0 I], so
@@ -287,7 +308,7 @@ impl Expm {
                 }
             }
             if !gauss_jordan_solve(&mut self.p, &mut self.rhs) {
-                return None;
+                return false;
             }
             self.x.view_mut((0, 0), (t, n)).copy_from(&self.rhs);
             self.x.view_mut((t, 0), (n - t, n)).fill(0.0);
@@ -306,7 +327,7 @@ impl Expm {
                 *x *= si * sj;
             }
         }
-        Some(&self.x)
+        true
     }
 
     /// The [m/m] Pade approximant without squaring for an argument `[A B; 0 0]` whose rows
@@ -315,17 +336,10 @@ impl Expm {
     /// `(n x n)(n x n)`. With `W = b1 I + sum b_(k+1) A^k` and `V = b0 I + sum b_k A^k`:
     /// `U_top = A_tt W_top + b1 [0 A_top,t..]`, `V_bottom = b0 [0 I]`, `U_bottom = 0`, and
     /// `(V - U) X = V + U` gives `X_top = P^-1 [V_tt + U_tt, 2 U_top,t..]`, `P = V_tt - U_tt`.
-    // Long on purpose (numerical kernel): one pass over the even and odd power sums on the
-    // top rows, kept in one body so the inlined target_feature copy holds it whole.
     #[inline(always)]
     fn pade_top_rows(&mut self, deg: usize) -> Option<&DMatrix<f64>> {
         let (n, t) = (self.n, self.top);
-        let b: &[f64] = match deg {
-            3 => &PADE3,
-            5 => &PADE5,
-            7 => &PADE7,
-            _ => &PADE9,
-        };
+        let b = pade_coefficients(deg);
         let at = self.a.rows(0, t);
         // a2 (top rows) = A_top[:, :t] A_top
         self.rhs.gemm(1.0, &at.columns(0, t), &at, 0.0); // rhs: scratch for A^2_top
@@ -381,7 +395,14 @@ impl Expm {
         if !gauss_jordan_solve(&mut self.p, &mut self.rhs) {
             return None;
         }
-        // exp = D [X_top; 0 I] D^-1, column by column
+        self.unbalance_top_rows();
+        Some(&self.x)
+    }
+
+    /// `exp = D [X_top; 0 I] D^-1` into `self.x`, column by column, from `X_top` in `self.rhs`.
+    #[inline(always)]
+    fn unbalance_top_rows(&mut self) {
+        let (n, t) = (self.n, self.top);
         let (x, rhs) = (self.x.as_mut_slice(), self.rhs.as_slice());
         for j in 0..n {
             let col = &mut x[j * n..(j + 1) * n];
@@ -398,7 +419,6 @@ impl Expm {
                 col[j] = 1.0; // D's factors cancel on the identity block
             }
         }
-        Some(&self.x)
     }
 }
 

@@ -159,8 +159,7 @@ impl ZohAction {
         self.apply_impl(aug, x, e, x_next)
     }
 
-    // Long on purpose (numerical kernel): the truncated Taylor series with its stopping test
-    // and the scaling steps over shared buffers, one body for the target_feature copy.
+    // Every step is `#[inline(always)]`: the target_feature copy above compiles them as one body.
     #[inline(always)]
     fn apply_impl(
         &mut self,
@@ -193,7 +192,6 @@ impl ZohAction {
             dst.copy_from_slice(&src[..n]);
             norm = norm.max(dst.iter().map(|v| v.abs()).sum::<f64>());
         }
-        let top = self.top.as_slice();
         let (deg, s) = degree_and_substeps(norm);
         if deg * s > MAX_PRODUCTS {
             return Err(ActionError::TooCostly { products: deg * s });
@@ -207,6 +205,23 @@ impl ZohAction {
         {
             *b = v * r;
         }
+        self.taylor_substeps(deg, s);
+        if !self.b[..n].iter().all(|v| v.is_finite()) {
+            return Err(ActionError::ResultNotFinite);
+        }
+        for ((y, b), d) in x_next.iter_mut().zip(&self.b[..n]).zip(&self.scale) {
+            *y = b * d;
+        }
+        Ok(())
+    }
+
+    /// `b <- T_deg(M / s)^s b`: `s` sub-steps of the Taylor series truncated at degree `deg`,
+    /// each stopped early once two consecutive terms fall below the unit roundoff of the sum
+    /// (Al-Mohy & Higham's test, algorithm 3.2), with `M`'s top rows in `self.top`.
+    #[inline(always)]
+    fn taylor_substeps(&mut self, deg: usize, s: usize) {
+        let (n, nm) = (self.n, self.b.len());
+        let top = self.top.as_slice();
         let tol = f64::EPSILON / 2.0; // the unit roundoff 2^-53
         let inv_s = 1.0 / s as f64;
         for _ in 0..s {
@@ -236,13 +251,6 @@ impl ZohAction {
             }
             self.b[..n].copy_from_slice(&self.f[..n]);
         }
-        if !self.b[..n].iter().all(|v| v.is_finite()) {
-            return Err(ActionError::ResultNotFinite);
-        }
-        for ((y, b), d) in x_next.iter_mut().zip(&self.b[..n]).zip(&self.scale) {
-            *y = b * d;
-        }
-        Ok(())
     }
 }
 
