@@ -155,45 +155,6 @@ pub fn single_threaded_blas() {
     });
 }
 
-/// The cones of one solve in their row order: an X- and a Y-LMI per active point (`offsets`,
-/// two per point), the coupling `[R I; I S]`, the bounds on `R` and on `S`.
-struct Cones {
-    cones: Vec<SupportedConeT<f64>>,
-    offsets: Vec<usize>,
-    coupling_off: usize,
-    bound_off: usize,
-    rows: usize,
-}
-
-impl Cones {
-    fn new(lmis: &[(&ProjectedLmi, &ProjectedLmi)], n: usize) -> Cones {
-        let mut cones: Vec<SupportedConeT<f64>> = Vec::new();
-        let mut offsets = Vec::new();
-        let mut rows = 0usize;
-        for (x, y) in lmis {
-            for l in [x, y] {
-                offsets.push(rows);
-                cones.push(SupportedConeT::PSDTriangleConeT(l.size()));
-                rows += tri(l.size());
-            }
-        }
-        let coupling_off = rows;
-        cones.push(SupportedConeT::PSDTriangleConeT(2 * n));
-        rows += tri(2 * n);
-        let bound_off = rows;
-        cones.push(SupportedConeT::PSDTriangleConeT(n));
-        cones.push(SupportedConeT::PSDTriangleConeT(n));
-        rows += 2 * tri(n);
-        Cones {
-            cones,
-            offsets,
-            coupling_off,
-            bound_off,
-            rows,
-        }
-    }
-}
-
 impl Mode {
     fn eps(&self) -> f64 {
         match *self {
@@ -224,35 +185,148 @@ impl Mode {
     }
 }
 
-/// `b = svec(-L0 - eps I - gamma Lg)` for every LMI cone (`gamma Lg` only at a fixed level),
-/// `svec([0 I; I 0])` in the coupling cone, `svec(beta I)` in the bound cones.
-fn constant_vector(
-    lmis: &[(&ProjectedLmi, &ProjectedLmi)],
-    layout: &Cones,
+/// One solve's problem: the LMI pairs of the active points, the size of `R` and `S`, the mode,
+/// and the cones in their row order: an X- and a Y-LMI per point (`offsets`, two per point),
+/// the coupling `[R I; I S]`, the bounds on `R` and on `S`.
+struct Posed<'a> {
+    lmis: &'a [(&'a ProjectedLmi, &'a ProjectedLmi)],
     n: usize,
     mode: Mode,
-) -> Vec<f64> {
-    let (eps, gamma_fixed, beta) = (mode.eps(), mode.gamma_fixed(), mode.beta());
-    let mut b = vec![0.0; layout.rows];
-    for_each_lmi_entry(lmis, &layout.offsets, |row, scale, a, bb, l| {
-        let mut v = -l.l0[(a, bb)];
-        if let Some(g) = gamma_fixed {
-            v -= g * l.lg[(a, bb)];
+    cones: Vec<SupportedConeT<f64>>,
+    offsets: Vec<usize>,
+    coupling_off: usize,
+    bound_off: usize,
+    rows: usize,
+}
+
+impl<'a> Posed<'a> {
+    fn new(lmis: &'a [(&'a ProjectedLmi, &'a ProjectedLmi)], n: usize, mode: Mode) -> Self {
+        let mut cones: Vec<SupportedConeT<f64>> = Vec::new();
+        let mut offsets = Vec::new();
+        let mut rows = 0usize;
+        for (x, y) in lmis {
+            for l in [x, y] {
+                offsets.push(rows);
+                cones.push(SupportedConeT::PSDTriangleConeT(l.size()));
+                rows += tri(l.size());
+            }
         }
-        if a == bb {
-            v -= eps;
+        let coupling_off = rows;
+        cones.push(SupportedConeT::PSDTriangleConeT(2 * n));
+        rows += tri(2 * n);
+        let bound_off = rows;
+        cones.push(SupportedConeT::PSDTriangleConeT(n));
+        cones.push(SupportedConeT::PSDTriangleConeT(n));
+        rows += 2 * tri(n);
+        Posed {
+            lmis,
+            n,
+            mode,
+            cones,
+            offsets,
+            coupling_off,
+            bound_off,
+            rows,
         }
-        b[row] = scale * v;
-    });
-    // coupling: s = svec([R I; I S]) (- t svec(I))
-    for i in 0..n {
-        b[layout.coupling_off + sv(i, n + i)] = std::f64::consts::SQRT_2;
     }
-    for i in 0..n {
-        b[layout.bound_off + sv(i, i)] = beta;
-        b[layout.bound_off + tri(n) + sv(i, i)] = beta;
+
+    /// `b = svec(-L0 - eps I - gamma Lg)` for every LMI cone (`gamma Lg` only at a fixed
+    /// level), `svec([0 I; I 0])` in the coupling cone, `svec(beta I)` in the bound cones.
+    fn constant_vector(&self) -> Vec<f64> {
+        let n = self.n;
+        let (eps, gamma_fixed, beta) = (self.mode.eps(), self.mode.gamma_fixed(), self.mode.beta());
+        let mut b = vec![0.0; self.rows];
+        for_each_lmi_entry(self.lmis, &self.offsets, |row, scale, a, bb, l| {
+            let mut v = -l.l0[(a, bb)];
+            if let Some(g) = gamma_fixed {
+                v -= g * l.lg[(a, bb)];
+            }
+            if a == bb {
+                v -= eps;
+            }
+            b[row] = scale * v;
+        });
+        // coupling: s = svec([R I; I S]) (- t svec(I))
+        for i in 0..n {
+            b[self.coupling_off + sv(i, n + i)] = std::f64::consts::SQRT_2;
+        }
+        for i in 0..n {
+            b[self.bound_off + sv(i, i)] = beta;
+            b[self.bound_off + tri(n) + sv(i, i)] = beta;
+        }
+        b
     }
-    b
+
+    /// `A` of `A x + s = b`, column by column: the `svec` coordinates of `R`, then of `S`,
+    /// then the level.
+    fn constraint_matrix(&self) -> CscMatrix<f64> {
+        let n_vars = 2 * tri(self.n) + 1;
+        let mut cols = Columns::new(n_vars);
+        for which in 0..2 {
+            for j in 0..self.n {
+                for i in 0..=j {
+                    self.lyapunov_column(&mut cols, (which, i, j));
+                }
+            }
+        }
+        self.level_column(&mut cols);
+        CscMatrix::new(self.rows, n_vars, cols.colptr, cols.rowval, cols.nzval)
+    }
+
+    /// The column of the coordinate `(i, j)` of `R` (`which = 0`) or `S` (`which = 1`): its
+    /// entries in the X-LMIs (or Y-LMIs) `G E_ij H' + H E_ij G'` ([`ProjectedLmi`]),
+    /// `-svec(E_ij)` in the coupling cone's `R` (or `S`) block, `+svec(E_ij)` in its bound cone.
+    fn lyapunov_column(&self, cols: &mut Columns, (which, i, j): (usize, usize, usize)) {
+        let (n, r2) = (self.n, std::f64::consts::SQRT_2);
+        for (k, (x, y)) in self.lmis.iter().enumerate() {
+            let l = if which == 0 { x } else { y };
+            let off = self.offsets[2 * k + which];
+            let m = l.size();
+            let (gi, hj, gj, hi) = (l.g.column(i), l.h.column(j), l.g.column(j), l.h.column(i));
+            for bb in 0..m {
+                for a in 0..=bb {
+                    let mut v = gi[a] * hj[bb] + hj[a] * gi[bb];
+                    if i != j {
+                        v += gj[a] * hi[bb] + hi[a] * gj[bb];
+                    }
+                    let v = if a == bb { v } else { r2 * v };
+                    cols.push(off + sv(a, bb), v);
+                }
+            }
+        }
+        let (ci, cj) = if which == 0 { (i, j) } else { (n + i, n + j) };
+        let v = if i == j { -1.0 } else { -r2 };
+        cols.push(self.coupling_off + sv(ci, cj), v);
+        let v = if i == j { 1.0 } else { r2 };
+        cols.push(self.bound_off + which * tri(n) + sv(i, j), v);
+        cols.end_column();
+    }
+
+    /// The last variable's column: gamma's is `svec(Lg)` in every LMI cone; the margin t's is
+    /// `+svec(I)` in every LMI cone and in the coupling cone.
+    fn level_column(&self, cols: &mut Columns) {
+        match self.mode {
+            Mode::MinGamma { .. } => {
+                for_each_lmi_entry(self.lmis, &self.offsets, |row, scale, a, bb, l| {
+                    cols.push(row, scale * l.lg[(a, bb)])
+                });
+            }
+            Mode::Backoff { .. } => {
+                for (k, (x, y)) in self.lmis.iter().enumerate() {
+                    for (w, l) in [x, y].into_iter().enumerate() {
+                        let off = self.offsets[2 * k + w];
+                        for i in 0..l.size() {
+                            cols.push(off + sv(i, i), 1.0);
+                        }
+                    }
+                }
+                for i in 0..2 * self.n {
+                    cols.push(self.coupling_off + sv(i, i), 1.0);
+                }
+            }
+        }
+        cols.end_column();
+    }
 }
 
 /// A sparse matrix written column by column (zeros left out).
@@ -285,101 +359,13 @@ impl Columns {
     }
 }
 
-/// The column of the coordinate `(i, j)` of `R` (`which = 0`) or `S` (`which = 1`): its
-/// entries in the X-LMIs (or Y-LMIs) `G E_ij H' + H E_ij G'` ([`ProjectedLmi`]), `-svec(E_ij)`
-/// in the coupling cone's `R` (or `S`) block, `+svec(E_ij)` in its bound cone.
-fn lyapunov_column(
-    cols: &mut Columns,
-    lmis: &[(&ProjectedLmi, &ProjectedLmi)],
-    layout: &Cones,
-    n: usize,
-    (which, i, j): (usize, usize, usize),
-) {
-    let r2 = std::f64::consts::SQRT_2;
-    for (k, (x, y)) in lmis.iter().enumerate() {
-        let l = if which == 0 { x } else { y };
-        let off = layout.offsets[2 * k + which];
-        let m = l.size();
-        let (gi, hj, gj, hi) = (l.g.column(i), l.h.column(j), l.g.column(j), l.h.column(i));
-        for bb in 0..m {
-            for a in 0..=bb {
-                let mut v = gi[a] * hj[bb] + hj[a] * gi[bb];
-                if i != j {
-                    v += gj[a] * hi[bb] + hi[a] * gj[bb];
-                }
-                let v = if a == bb { v } else { r2 * v };
-                cols.push(off + sv(a, bb), v);
-            }
-        }
-    }
-    let (ci, cj) = if which == 0 { (i, j) } else { (n + i, n + j) };
-    let v = if i == j { -1.0 } else { -r2 };
-    cols.push(layout.coupling_off + sv(ci, cj), v);
-    let v = if i == j { 1.0 } else { r2 };
-    cols.push(layout.bound_off + which * tri(n) + sv(i, j), v);
-    cols.end_column();
-}
-
-/// The last variable's column: gamma's is `svec(Lg)` in every LMI cone; the margin t's is
-/// `+svec(I)` in every LMI cone and in the coupling cone.
-fn level_column(
-    cols: &mut Columns,
-    lmis: &[(&ProjectedLmi, &ProjectedLmi)],
-    layout: &Cones,
-    n: usize,
-    mode: Mode,
-) {
-    match mode {
-        Mode::MinGamma { .. } => {
-            for_each_lmi_entry(lmis, &layout.offsets, |row, scale, a, bb, l| {
-                cols.push(row, scale * l.lg[(a, bb)])
-            });
-        }
-        Mode::Backoff { .. } => {
-            for (k, (x, y)) in lmis.iter().enumerate() {
-                for (w, l) in [x, y].into_iter().enumerate() {
-                    let off = layout.offsets[2 * k + w];
-                    for i in 0..l.size() {
-                        cols.push(off + sv(i, i), 1.0);
-                    }
-                }
-            }
-            for i in 0..2 * n {
-                cols.push(layout.coupling_off + sv(i, i), 1.0);
-            }
-        }
-    }
-    cols.end_column();
-}
-
-/// `A` of `A x + s = b`, column by column: the `svec` coordinates of `R`, then of `S`, then
-/// the level.
-fn constraint_matrix(
-    lmis: &[(&ProjectedLmi, &ProjectedLmi)],
-    layout: &Cones,
-    n: usize,
-    mode: Mode,
-) -> CscMatrix<f64> {
-    let n_vars = 2 * tri(n) + 1;
-    let mut cols = Columns::new(n_vars);
-    for which in 0..2 {
-        for j in 0..n {
-            for i in 0..=j {
-                lyapunov_column(&mut cols, lmis, layout, n, (which, i, j));
-            }
-        }
-    }
-    level_column(&mut cols, lmis, layout, n, mode);
-    CscMatrix::new(layout.rows, n_vars, cols.colptr, cols.rowval, cols.nzval)
-}
-
 /// Poses and solves the SDP for the LMI pairs `lmis` (one pair per active grid point).
 pub fn solve(lmis: &[(&ProjectedLmi, &ProjectedLmi)], n: usize, mode: Mode) -> SdpOutcome {
     let nv = tri(n);
     let n_vars = 2 * nv + 1;
-    let layout = Cones::new(lmis, n);
-    let b = constant_vector(lmis, &layout, n, mode);
-    let a = constraint_matrix(lmis, &layout, n, mode);
+    let posed = Posed::new(lmis, n, mode);
+    let b = posed.constant_vector();
+    let a = posed.constraint_matrix();
     let nnz = a.nzval.len();
     let p = CscMatrix::zeros((n_vars, n_vars));
     let mut q = vec![0.0; n_vars];
@@ -388,7 +374,7 @@ pub fn solve(lmis: &[(&ProjectedLmi, &ProjectedLmi)], n: usize, mode: Mode) -> S
         Mode::Backoff { .. } => -1.0,
     };
     let (tol, equilibrate) = mode.tolerance_and_equilibration();
-    let cones = &layout.cones;
+    let cones = &posed.cones;
     let mut solver = DefaultSolver::new(&p, &q, &a, &b, cones, settings(tol, equilibrate))
         .expect("well-formed conic problem");
     solver.solve();
@@ -415,7 +401,7 @@ pub fn solve(lmis: &[(&ProjectedLmi, &ProjectedLmi)], n: usize, mode: Mode) -> S
             r_dual: sol.r_dual,
             n_vars,
             n_cones: cones.len(),
-            n_rows: layout.rows,
+            n_rows: posed.rows,
             nnz,
         },
     }
