@@ -57,8 +57,9 @@ def builds(tmp_path_factory, tool, plant, controller_fmus):
                 cc.c_build(tool, "aarch64-linux", tmp / "pi_arm.so")),
         "rust": (tmp / "rust_plant.so", rust / "binaries" / "linux64" / "ClusterLpv_PI.so"),
         "resources": ("file:///unused", (rust / "resources").as_uri()),
-        "x86_master": cc.build_loop_master(headers, vrs, "x86_64-linux-gnu.2.17", tmp / "loop_x86"),
-        "arm_master": cc.build_loop_master(headers, vrs, "aarch64-linux-gnu.2.17", tmp / "loop_arm"),
+        "x86_master": cc.build_loop_master(headers, "x86_64-linux-gnu.2.17", tmp / "loop_x86"),
+        "arm_master": cc.build_loop_master(headers, "aarch64-linux-gnu.2.17", tmp / "loop_arm"),
+        "vrs": vrs,
     }
 
 
@@ -71,11 +72,11 @@ def worst(r: np.ndarray, offset: int = 0) -> tuple[float, str]:
 def test_aarch64_c_controller_agrees_with_x86(case, builds):
     b = builds
     flags = "limits" if case == "limits" else "-"
-    x86_text = cc.run_loop_text([str(b["x86_master"]), *map(str, b["x86"]), str(STEPS), flags])
+    x86_text = cc.run_loop_text([str(b["x86_master"]), str(b["vrs"]), *map(str, b["x86"]), str(STEPS), flags])
     x86 = cc.parse_table(x86_text)
-    rust = cc.run_loop([str(b["x86_master"]), *map(str, b["rust"]), str(STEPS), flags, *b["resources"]])
-    replay = cc.run_loop([*b["qemu"], str(b["arm_master"]), "-", str(b["arm"][1]), str(STEPS), flags], table_in=x86_text)
-    arm = cc.run_loop([*b["qemu"], str(b["arm_master"]), *map(str, b["arm"]), str(STEPS), flags])
+    rust = cc.run_loop([str(b["x86_master"]), str(b["vrs"]), *map(str, b["rust"]), str(STEPS), flags, *b["resources"]])
+    replay = cc.run_loop([*b["qemu"], str(b["arm_master"]), str(b["vrs"]), "-", str(b["arm"][1]), str(STEPS), flags], table_in=x86_text)
+    arm = cc.run_loop([*b["qemu"], str(b["arm_master"]), str(b["vrs"]), *map(str, b["arm"]), str(STEPS), flags])
     assert x86.shape == arm.shape == rust.shape == replay.shape == (STEPS + 1, len(cc.LOOP_COLUMNS))
     assert np.array_equal(replay[:, :K0], x86[:, :K0]), "the replay fed the x86-64 loop's plant outputs"
     open_loop = worst(cc.relative_difference(x86[:, K0:], replay[:, K0:]), K0)

@@ -96,9 +96,9 @@ def test_serialised_states_are_interchangeable(folders):
 def test_a_state_round_trip_in_the_loop_changes_nothing(tool, plant, controller_fmus, tmp_path):
     headers = cc.c_sources(tool, tmp_path / "sources")
     vrs = cc.write_loop_vrs(plant, controller_fmus["PI"], tmp_path / "vrs")
-    master = cc.build_loop_master(headers, vrs, "x86_64-linux-gnu.2.17", tmp_path / "loop")
+    master = cc.build_loop_master(headers, "x86_64-linux-gnu.2.17", tmp_path / "loop")
     libs = [str(c_plant.c_build(tool, "x86_64-linux", tmp_path / "plant.so")),
             str(cc.c_build(tool, "x86_64-linux", tmp_path / "pi.so"))]
-    plain = cc.run_loop([str(master), *libs, "4000", "limits"])
-    with_state = cc.run_loop([str(master), *libs, "4000", "limits,state"])
+    plain = cc.run_loop([str(master), str(vrs), *libs, "4000", "limits"])
+    with_state = cc.run_loop([str(master), str(vrs), *libs, "4000", "limits,state"])
     assert np.array_equal(plain, with_state)

@@ -23,9 +23,9 @@ def test_valgrind_memcheck_is_clean(tool, plant, controller_fmus, tmp_path):
     lib_k = cc.host_library(ctrl, "controller_pi.c", tmp_path / "pi.so", ["-g"])
     lib_p = cc.host_library(plant_src, "plant.c", tmp_path / "plant.so", ["-g"])
     vrs = cc.write_loop_vrs(plant, controller_fmus["PI"], tmp_path / "vrs")
-    master = cc.build_loop_master(ctrl, vrs, None, tmp_path / "loop", ["-g"])
+    master = cc.build_loop_master(ctrl, None, tmp_path / "loop", ["-g"])
     r = subprocess.run([vg, "--leak-check=full", "--errors-for-leak-kinds=definite,indirect", "--error-exitcode=9",
-                        str(master), str(lib_p), str(lib_k), "3000", "limits,state"], capture_output=True, text=True)
+                        str(master), str(vrs), str(lib_p), str(lib_k), "3000", "limits,state"], capture_output=True, text=True)
     summary = [l for l in r.stderr.splitlines() if "ERROR SUMMARY" in l or "lost:" in l]
     print("\n".join(summary))
     assert r.returncode == 0, r.stderr[-3000:]

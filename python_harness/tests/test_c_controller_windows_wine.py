@@ -42,8 +42,9 @@ def builds(tmp_path_factory, tool, plant, controller_fmus):
                 cc.c_build(tool, "x86_64-windows", tmp / "ClusterLpv_PI.dll")),
         "x86": (c_plant.c_build(tool, "x86_64-linux", tmp / "plant_x86.so"),
                 cc.c_build(tool, "x86_64-linux", tmp / "pi_x86.so")),
-        "win_master": cc.build_loop_master(headers, vrs, "x86_64-windows-gnu", tmp / "loop.exe"),
-        "x86_master": cc.build_loop_master(headers, vrs, "x86_64-linux-gnu.2.17", tmp / "loop_x86"),
+        "win_master": cc.build_loop_master(headers, "x86_64-windows-gnu", tmp / "loop.exe"),
+        "x86_master": cc.build_loop_master(headers, "x86_64-linux-gnu.2.17", tmp / "loop_x86"),
+        "vrs": vrs,
         "tmp": tmp,
     }
 
@@ -70,8 +71,8 @@ def test_windows_c_loop_agrees_with_linux(builds):
         pytest.fail("wine64 is needed to run the Windows DLLs: apt-get install wine64")
     flags = "limits" if case == "limits" else "-"
     env = dict(os.environ, WINEPREFIX=str(builds["tmp"] / "wineprefix"), WINEDEBUG="-all")
-    linux = cc.run_loop([str(builds["x86_master"]), *map(str, builds["x86"]), str(STEPS), flags])
-    win = cc.run_loop([w, str(builds["win_master"]), *map(str, builds["win"]), str(STEPS), flags], cwd=builds["tmp"], env=env)
+    linux = cc.run_loop([str(builds["x86_master"]), str(builds["vrs"]), *map(str, builds["x86"]), str(STEPS), flags])
+    win = cc.run_loop([w, str(builds["win_master"]), str(builds["vrs"]), *map(str, builds["win"]), str(STEPS), flags], cwd=builds["tmp"], env=env)
     assert linux.shape == win.shape == (STEPS + 1, len(cc.LOOP_COLUMNS))
     d = np.abs(linux - win).max(axis=0)
     scale = np.maximum(np.abs(linux).max(axis=0), np.abs(win).max(axis=0))

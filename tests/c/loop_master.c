@@ -1,10 +1,10 @@
 /* A tiny FMI 2.0 co-simulation master for the closed loop of a plant and a controller library
  * on every platform (issue 24): loads both, instantiates them with their GUIDs, runs the paper
  * scenario (d steps from 1 to 5 m at t = 10 s; theta_c pulses to pi/2 over [1, 4) and [15, 18)
- * s; scenarios/paper.toml) with a fixed step of 1 ms and prints, at every point, the plant's 18
- * outputs and the controller's 22 Real outputs as hexadecimal floats ("%a": exact).
+ * s; scenarios/paper.toml) with a fixed step of 1 ms and prints, at every point, the plant's and
+ * the controller's Real outputs as hexadecimal floats ("%a": exact).
  *
- * usage: loop_master PLANT_LIB CONTROLLER_LIB STEPS [FLAGS [PLANT_RESOURCES CONTROLLER_RESOURCES]]
+ * usage: loop_master LOOP_VRS PLANT_LIB CONTROLLER_LIB STEPS [FLAGS [PLANT_RES CONTROLLER_RES]]
  * FLAGS (comma-separated, "-" for none): `limits` sets the rovers' limits on both (speed 0.8 m/s
  * and 1 rad/s, acceleration 2 m/s2 and 3 rad/s2: the controller's allocation, acceleration
  * limit and back-calculation act); `state` saves the controller's and the plant's FMU state
@@ -13,17 +13,19 @@
  * With PLANT_LIB "-" no plant is loaded: the plant's outputs at each point are read from stdin,
  * a table this master printed (the controller alone is then driven with exactly those inputs).
  *
- * The value references and GUIDs come from loop_vrs.h, which the test writes from the two
- * model descriptions (fmpy's parser): the master knows nothing of the exporter's tables. The
- * communication order is the harness's: the controller reads the plant's outputs and the
- * reference at t, the plant reads the controller's command, then both step. */
+ * LOOP_VRS is the connection file the test writes from the two model descriptions (fmpy's
+ * parser; python_harness/tests/c_controller.py write_loop_vrs): the GUIDs, the value references
+ * and the connections by name (each controller input that is a plant output reads it, as the
+ * PI's c.* and an any-heading LPV law's c.* and v.* do; the plant's v_cmd.* read the
+ * controller's). The master knows nothing of the exporter's tables or of which controller it
+ * drives. The communication order is the harness's: the controller reads the plant's outputs
+ * and the reference at t, the plant reads the controller's command, then both step. */
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "fmi2Functions.h"
-#include "loop_vrs.h"
 
 #ifdef _WIN32
 #include <windows.h>
@@ -143,6 +145,74 @@ static void reference(long k, double r[6]) {
     r[5] = 0.0;
 }
 
+/* the connections of LOOP_VRS (see the usage above) */
+#define MAX_VARS 64
+typedef struct {
+    unsigned n;
+    fmi2ValueReference vr[MAX_VARS];
+    unsigned from[MAX_VARS]; /* a connection's source: an index into the other side's outputs */
+} vr_list;
+
+typedef struct {
+    char plant_guid[128], controller_guid[128];
+    vr_list plant_outputs, controller_outputs, reference, measured, commands, plant_limits,
+        controller_limits;
+} connections;
+
+/* one line "KEY N vr... " (or, with pairs, "KEY N vr from ...") of the connection file */
+static int read_list(FILE *f, const char *key, int pairs, unsigned bound, vr_list *l) {
+    char word[64];
+    unsigned j;
+    if (fscanf(f, "%63s %u", word, &l->n) != 2 || strcmp(word, key) != 0 || l->n > MAX_VARS) {
+        fprintf(stderr, "loop vrs: expected \"%s\" and at most %d value references\n", key, MAX_VARS);
+        return 1;
+    }
+    for (j = 0; j < l->n; j++) {
+        if (fscanf(f, "%u", &l->vr[j]) != 1 || (pairs && fscanf(f, "%u", &l->from[j]) != 1)) {
+            fprintf(stderr, "loop vrs: %s: entry %u is not a number\n", key, j);
+            return 1;
+        }
+        if (pairs && l->from[j] >= bound) {
+            fprintf(stderr, "loop vrs: %s: entry %u reads output %u of %u\n", key, j, l->from[j], bound);
+            return 1;
+        }
+    }
+    return 0;
+}
+
+static int read_connections(const char *path, connections *c) {
+    FILE *f = fopen(path, "r");
+    char word[64];
+    int bad;
+    if (f == NULL) {
+        fprintf(stderr, "cannot open %s\n", path);
+        return 1;
+    }
+    bad = fscanf(f, "%63s %127s", word, c->plant_guid) != 2 || strcmp(word, "plant_guid") != 0 ||
+          fscanf(f, "%63s %127s", word, c->controller_guid) != 2 ||
+          strcmp(word, "controller_guid") != 0;
+    if (bad) fprintf(stderr, "loop vrs %s: expected plant_guid and controller_guid\n", path);
+    bad = bad || read_list(f, "plant_outputs", 0, 0, &c->plant_outputs) ||
+          read_list(f, "controller_outputs", 0, 0, &c->controller_outputs) ||
+          read_list(f, "reference", 0, 0, &c->reference) ||
+          read_list(f, "measured", 1, c->plant_outputs.n, &c->measured) ||
+          read_list(f, "commands", 1, c->controller_outputs.n, &c->commands) ||
+          read_list(f, "plant_limits", 0, 0, &c->plant_limits) ||
+          read_list(f, "controller_limits", 0, 0, &c->controller_limits);
+    fclose(f);
+    if (!bad && (c->reference.n != 6 || c->plant_limits.n != 4 || c->controller_limits.n != 4)) {
+        fprintf(stderr, "loop vrs %s: 6 references and 4 limits on each side expected\n", path);
+        bad = 1;
+    }
+    return bad;
+}
+
+/* the values of the connections l, read from the outputs y of the other side */
+static void gather(const vr_list *l, const double *y, double *out) {
+    unsigned j;
+    for (j = 0; j < l->n; j++) out[j] = y[l->from[j]];
+}
+
 /* replay: skips the header line of the table on stdin */
 static int skip_line(void) {
     int ch;
@@ -151,100 +221,118 @@ static int skip_line(void) {
     return ch == EOF;
 }
 
-/* replay: the plant's 18 outputs of the next row of the table on stdin (the time and the
+/* replay: the plant's outputs of the next row of the table on stdin (the time and the
  * controller's columns skipped) */
-static int read_row(double py[18]) {
+static int read_row(const connections *c, double *py) {
     double x;
-    int j;
+    unsigned j;
     if (scanf("%la", &x) != 1) return 1;
-    for (j = 0; j < 18; j++)
+    for (j = 0; j < c->plant_outputs.n; j++)
         if (scanf("%la", &py[j]) != 1) return 1;
-    for (j = 0; j < 22; j++)
+    for (j = 0; j < c->controller_outputs.n; j++)
         if (scanf("%la", &x) != 1) return 1;
+    return 0;
+}
+
+/* one row of the table: t, the plant's outputs, the controller's */
+static void print_row(double t, const connections *c, const double *py, const double *ky) {
+    unsigned j;
+    printf("%a", t);
+    for (j = 0; j < c->plant_outputs.n; j++) printf(" %a", py[j]);
+    for (j = 0; j < c->controller_outputs.n; j++) printf(" %a", ky[j]);
+    printf("\n");
+}
+
+static const double LIMITS[4] = {0.8, 1.0, 2.0, 3.0};
+
+/* instantiates and initialises the controller up to its exit from initialisation mode
+ * (its inputs at t = 0 set: the reference and what it measures) and the plant (unless
+ * replaying), the plant's outputs at t = 0 into py */
+static int start(fmu *p, fmu *k, const connections *c, int limits, int replay, const char *pres,
+                 const char *kres, const fmi2CallbackFunctions *cb, double *py) {
+    double r[6], m[MAX_VARS];
+    k->c = k->instantiate("controller", fmi2CoSimulation, c->controller_guid, kres, cb, fmi2False,
+                          fmi2False);
+    if (k->c == NULL) {
+        fprintf(stderr, "instantiation failed\n");
+        return 3;
+    }
+    CHECK(k->setup(k->c, fmi2False, 0.0, 0.0, fmi2False, 0.0));
+    CHECK(k->enter(k->c));
+    if (limits) CHECK(k->set_real(k->c, c->controller_limits.vr, 4, LIMITS));
+    if (replay) {
+        if (skip_line() != 0 || read_row(c, py) != 0) return 5;
+    } else {
+        p->c = p->instantiate("plant", fmi2CoSimulation, c->plant_guid, pres, cb, fmi2False,
+                              fmi2False);
+        if (p->c == NULL) {
+            fprintf(stderr, "instantiation failed\n");
+            return 3;
+        }
+        CHECK(p->setup(p->c, fmi2False, 0.0, 0.0, fmi2False, 0.0));
+        CHECK(p->enter(p->c));
+        if (limits) CHECK(p->set_real(p->c, c->plant_limits.vr, 4, LIMITS));
+        CHECK(p->exit_init(p->c));
+        CHECK(p->get_real(p->c, c->plant_outputs.vr, c->plant_outputs.n, py));
+    }
+    reference(0, r);
+    CHECK(k->set_real(k->c, c->reference.vr, 6, r));
+    gather(&c->measured, py, m);
+    CHECK(k->set_real(k->c, c->measured.vr, c->measured.n, m));
+    CHECK(k->exit_init(k->c));
     return 0;
 }
 
 int main(int argc, char **argv) {
     const fmi2CallbackFunctions cb = {logger, calloc, free, NULL, NULL};
-    static const fmi2ValueReference p_y[18] = {P_OUTPUTS};
-    static const fmi2ValueReference p_u[6] = {P_INPUTS};
-    static const fmi2ValueReference k_cref[6] = {K_CREF};
-    static const fmi2ValueReference k_c[6] = {K_C};
-    static const fmi2ValueReference k_y[22] = {K_OUTPUTS};
-    static const fmi2ValueReference k_u[6] = {K_VCMD};
-    static const fmi2ValueReference p_lim[4] = {P_LIMITS};
-    static const fmi2ValueReference k_lim[4] = {K_LIMITS};
-    static const double lim[4] = {0.8, 1.0, 2.0, 3.0};
+    static connections c;
     fmu p, k;
-    double h = 1e-3, py[18], ky[22], r[6], u[6];
+    double h = 1e-3, py[MAX_VARS], ky[MAX_VARS], r[6], m[MAX_VARS], u[MAX_VARS];
     long steps, n;
-    int j, limits = 0, state = 0, replay;
+    unsigned j;
+    int e, limits = 0, state = 0, replay;
     const char *pres = NULL, *kres = NULL;
-    if (argc < 4) {
-        fprintf(stderr, "usage: %s PLANT_LIB CONTROLLER_LIB STEPS [FLAGS [PLANT_RES CONTROLLER_RES]]\n",
+    if (argc < 5) {
+        fprintf(stderr,
+                "usage: %s LOOP_VRS PLANT_LIB CONTROLLER_LIB STEPS [FLAGS [PLANT_RES CONTROLLER_RES]]\n",
                 argv[0]);
         return 1;
     }
-    steps = strtol(argv[3], NULL, 10);
-    if (argc > 4) {
-        limits = strstr(argv[4], "limits") != NULL;
-        state = strstr(argv[4], "state") != NULL;
+    if (read_connections(argv[1], &c) != 0) return 1;
+    steps = strtol(argv[4], NULL, 10);
+    if (argc > 5) {
+        limits = strstr(argv[5], "limits") != NULL;
+        state = strstr(argv[5], "state") != NULL;
     }
-    if (argc > 6) {
-        pres = argv[5];
-        kres = argv[6];
+    if (argc > 7) {
+        pres = argv[6];
+        kres = argv[7];
     }
-    replay = strcmp(argv[1], "-") == 0;
-    if ((!replay && !load(&p, argv[1])) || !load(&k, argv[2])) return 2;
-    k.c = k.instantiate("controller", fmi2CoSimulation, K_GUID, kres, &cb, fmi2False, fmi2False);
-    if (k.c == NULL) {
-        fprintf(stderr, "instantiation failed\n");
-        return 3;
-    }
-    CHECK(k.setup(k.c, fmi2False, 0.0, 0.0, fmi2False, 0.0));
-    CHECK(k.enter(k.c));
-    if (limits) CHECK(k.set_real(k.c, k_lim, 4, lim));
-    if (replay) {
-        if (skip_line() != 0 || read_row(py) != 0) return 5;
-    } else {
-        p.c = p.instantiate("plant", fmi2CoSimulation, P_GUID, pres, &cb, fmi2False, fmi2False);
-        if (p.c == NULL) {
-            fprintf(stderr, "instantiation failed\n");
-            return 3;
-        }
-        CHECK(p.setup(p.c, fmi2False, 0.0, 0.0, fmi2False, 0.0));
-        CHECK(p.enter(p.c));
-        if (limits) CHECK(p.set_real(p.c, p_lim, 4, lim));
-        CHECK(p.exit_init(p.c));
-        CHECK(p.get_real(p.c, p_y, 18, py));
-    }
-    reference(0, r);
-    CHECK(k.set_real(k.c, k_cref, 6, r));
-    CHECK(k.set_real(k.c, k_c, 6, py + P_C_OFFSET));
-    CHECK(k.exit_init(k.c));
+    replay = strcmp(argv[2], "-") == 0;
+    if ((!replay && !load(&p, argv[2])) || !load(&k, argv[3])) return 2;
+    e = start(&p, &k, &c, limits, replay, pres, kres, &cb, py);
+    if (e != 0) return e;
     printf("t");
-    for (j = 0; j < 40; j++) printf(" y%d", j);
+    for (j = 0; j < c.plant_outputs.n + c.controller_outputs.n; j++) printf(" y%u", j);
     printf("\n");
     for (n = 0; n <= steps; n++) {
         double t = (double)n * h;
         if (replay) {
-            if (n > 0 && read_row(py) != 0) return 5;
+            if (n > 0 && read_row(&c, py) != 0) return 5;
         } else {
-            CHECK(p.get_real(p.c, p_y, 18, py));
+            CHECK(p.get_real(p.c, c.plant_outputs.vr, c.plant_outputs.n, py));
         }
         reference(n, r);
-        CHECK(k.set_real(k.c, k_cref, 6, r));
-        CHECK(k.set_real(k.c, k_c, 6, py + P_C_OFFSET));
-        CHECK(k.get_real(k.c, k_y, 22, ky));
-        printf("%a", t);
-        for (j = 0; j < 18; j++) printf(" %a", py[j]);
-        for (j = 0; j < 22; j++) printf(" %a", ky[j]);
-        printf("\n");
+        CHECK(k.set_real(k.c, c.reference.vr, 6, r));
+        gather(&c.measured, py, m);
+        CHECK(k.set_real(k.c, c.measured.vr, c.measured.n, m));
+        CHECK(k.get_real(k.c, c.controller_outputs.vr, c.controller_outputs.n, ky));
+        print_row(t, &c, py, ky);
         if (n == steps) break;
-        CHECK(k.get_real(k.c, k_u, 6, u));
-        if (!replay) CHECK(p.set_real(p.c, p_u, 6, u));
+        gather(&c.commands, ky, u);
+        if (!replay) CHECK(p.set_real(p.c, c.commands.vr, c.commands.n, u));
         if (state && n == steps / 2) {
-            int e = round_trip_state(&k);
+            e = round_trip_state(&k);
             if (e == 0 && !replay) e = round_trip_state(&p);
             if (e != 0) return e;
         }
