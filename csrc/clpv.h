@@ -105,8 +105,12 @@ CLPV_INTERNAL void clpv_model_release(clpv_ctx *ctx, clpv_model *m);
 /* the internal state beyond the values, as the Rust model's internal_state() lists it */
 CLPV_INTERNAL size_t clpv_model_internal_len(const clpv_model *m);
 CLPV_INTERNAL void clpv_model_internal(const clpv_model *m, double *out);
-/* restores it (the values already restored); CLPV_ERROR with err, m unchanged */
+/* restores it (the values already restored); CLPV_ERROR with err, m unchanged. `after_init`:
+ * the state was saved after initialisation (Step Complete, Step Failed, Terminated), so the
+ * parameters among the values are checked and applied, as the Rust model's restored() does
+ * only then (a state saved before may hold values that initialisation would refuse) */
 CLPV_INTERNAL int clpv_model_set_internal(clpv_ctx *ctx, clpv_model *m, const clpv_values *v,
-                                          const double *s, size_t len, char *err, size_t n);
+                                          const double *s, size_t len, int after_init, char *err,
+                                          size_t n);
 
 #endif

@@ -953,8 +953,12 @@ static int read_blob(clpv_ctx *ctx, const unsigned char *b, size_t size, clpv_sa
         snprintf(err, n, "%lu unexpected bytes after the state", (unsigned long)(r.len - r.pos));
         ok = 0;
     }
-    if (ok)
-        ok = clpv_model_set_internal(ctx, s->model, &s->values, internal, ni, err, n) == CLPV_OK;
+    if (ok) {
+        int initialized = s->state == CLPV_ST_STEPCOMPLETE || s->state == CLPV_ST_STEPFAILED ||
+                          s->state == CLPV_ST_TERMINATED;
+        ok = clpv_model_set_internal(ctx, s->model, &s->values, internal, ni, initialized, err, n) ==
+             CLPV_OK;
+    }
     clpv_release(ctx, internal);
     return ok;
 }

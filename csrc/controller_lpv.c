@@ -1295,7 +1295,7 @@ void clpv_model_internal(const clpv_model *m, double *out) {
 }
 
 int clpv_model_set_internal(clpv_ctx *ctx, clpv_model *m, const clpv_values *v, const double *s,
-                            size_t len, char *err, size_t n) {
+                            size_t len, int after_init, char *err, size_t n) {
     char a[CLPV_NUM], b[CLPV_NUM];
     int k, all_nan = 1, all_finite = 1, with_rho;
     (void)ctx;
@@ -1354,8 +1354,9 @@ int clpv_model_set_internal(clpv_ctx *ctx, clpv_model *m, const clpv_values *v, 
         m->last_h = s[46];
     }
     /* the configuration is not part of the internal state: it follows from the parameters
-     * restored with the values */
-    if (configure(v, m, err, n) != CLPV_OK) return CLPV_ERROR;
+     * restored with the values (as the Rust model's restored(), for a state saved after
+     * initialisation) */
+    if (after_init && configure(v, m, err, n) != CLPV_OK) return CLPV_ERROR;
     m->meas_valid = 0;
     m->outside = s[47] != 0.0;
     return CLPV_OK;

@@ -666,7 +666,7 @@ void clpv_model_internal(const clpv_model *m, double *out) {
 }
 
 int clpv_model_set_internal(clpv_ctx *ctx, clpv_model *m, const clpv_values *v, const double *s,
-                            size_t len, char *err, size_t n) {
+                            size_t len, int after_init, char *err, size_t n) {
     char a[CLPV_NUM];
     int k, all_nan = 1, all_finite = 1;
     law l = m->l;
@@ -707,10 +707,11 @@ int clpv_model_set_internal(clpv_ctx *ctx, clpv_model *m, const clpv_values *v, 
         return CLPV_ERROR;
     }
     /* the configuration is not part of the internal state: it follows from the parameters
-     * restored with the values (as the Rust model's restored()), and the last command must
-     * fit its speed limits (the next step's box would be empty otherwise) */
-    if (configure(v, &l, err, n) != CLPV_OK) return CLPV_ERROR;
-    if (l.has_last) {
+     * restored with the values (as the Rust model's restored(), for a state saved after
+     * initialisation), and the last command must fit its speed limits (the next step's box
+     * would be empty otherwise) */
+    if (after_init && configure(v, &l, err, n) != CLPV_OK) return CLPV_ERROR;
+    if (after_init && l.has_last) {
         feasible speed = feasible_of(&l, NULL, 0.0);
         for (k = 0; k < 6; k++) {
             if (!(l.last_u[k] >= speed.lo[k] && l.last_u[k] <= speed.hi[k])) {

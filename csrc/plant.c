@@ -550,12 +550,13 @@ void clpv_model_internal(const clpv_model *m, double *out) {
 }
 
 int clpv_model_set_internal(clpv_ctx *ctx, clpv_model *m, const clpv_values *v, const double *s,
-                            size_t len, char *err, size_t n) {
+                            size_t len, int after_init, char *err, size_t n) {
     char buf[CLPV_NUM];
     sensor sn;
     size_t count, cap;
     double samples, *hist = NULL;
     int initialized;
+    (void)after_init; /* the plant's state carries its own initialised flag */
     if (len < INTERNAL_FIXED || (len - INTERNAL_FIXED) % SAMPLE != 0) {
         snprintf(err, n, "plant internal state has 15 + 18 n values (n recorded samples), got %lu",
                  (unsigned long)len);
