@@ -11,13 +11,21 @@
 //! the experiment to fmi3EnterInitializationMode), `CancelStep` is fmi3EnterStepMode (only
 //! allowed in Event Mode, which these FMUs do not have), and there is no StepFailed state. Failing inputs are kept by
 //! proptest under tests/fuzz_capi.proptest-regressions and replayed first on every run.
+//!
+//! The C builds (issue 24: the plant, the PI and the any-heading LPV2 compiled from their C99
+//! sources by the exporter, `cluster-lpv c-build --target x86_64-linux`, in an FMI 2.0 FMU in
+//! place of the Rust runtime) run the same sequences against the same reference state machine,
+//! with fewer cases (each build is another implementation of the rules the Rust runtime's
+//! fuzzing checks at length; these runs are in `cargo test`).
 
 mod common;
 
 use cluster_lpv::cosim::{Fmu, Slave};
 use cluster_lpv::fmi::types::Status;
+use cluster_lpv::fmi::FmiVersion;
 use common::*;
 use proptest::prelude::*;
+use std::path::PathBuf;
 
 #[derive(Debug, Clone, Copy, PartialEq)]
 enum St {
@@ -456,6 +464,102 @@ fn fuzz(fmu: &Fmu, ops: &[Op]) -> Result<(), TestCaseError> {
         standard_run(fmu, &mut fresh)
     );
     Ok(())
+}
+
+/// The FMI 2.0 FMU of the plant (`artifact` None) or of a preset controller with the C build of
+/// its sources (zig, x86-64 Linux: the exporter's `c-build`) as its `linux64` library, packaged
+/// once per process.
+fn c_build_fmu(artifact: Option<&str>) -> PathBuf {
+    use cluster_lpv::fmu::csource::{all_sources, build, controller::controller_sources};
+    use cluster_lpv::models::controller::{export_as, ControllerSpec};
+    let dir = std::env::temp_dir().join(format!("cluster-lpv-fuzz-c-{}", std::process::id()));
+    let name = artifact.unwrap_or("plant");
+    let text = artifact.map(|a| std::fs::read_to_string(artifact_path(a)).unwrap());
+    let (id, files) = match &text {
+        None => {
+            let info = cluster_lpv::models::plant::info();
+            (info.model_identifier.clone(), all_sources(info).unwrap())
+        }
+        Some(t) => {
+            let spec = ControllerSpec::from_artifact_text(t).unwrap();
+            let files = controller_sources(&spec).unwrap();
+            (spec.info.model_identifier.clone(), files)
+        }
+    };
+    let t = build::target("x86_64-linux").unwrap();
+    let lib =
+        build::compile(&files, &id, &t).unwrap_or_else(|e| panic!("the C build of {name}: {e}"));
+    let out = dir.join(name);
+    std::fs::create_dir_all(&out).unwrap();
+    let so = out.join(format!("{id}.so"));
+    std::fs::write(&so, lib).unwrap();
+    match &text {
+        None => cluster_lpv::fmu::write_fmu(
+            &cluster_lpv::fmu::FmuContents {
+                info: cluster_lpv::models::plant::info(),
+                binary: &so,
+                resources: vec![],
+                fmi_version: FmiVersion::Fmi2,
+            },
+            &out,
+        )
+        .unwrap(),
+        Some(t) => export_as(t, &so, &out, FmiVersion::Fmi2).unwrap().0,
+    }
+}
+
+/// The C build of the plant (None) or of a preset, loaded once per process.
+fn c_fmu(artifact: Option<&'static str>) -> &'static Fmu {
+    static FMUS: std::sync::Mutex<Vec<(Option<&str>, &Fmu)>> = std::sync::Mutex::new(Vec::new());
+    let mut fmus = FMUS.lock().unwrap();
+    if let Some((_, f)) = fmus.iter().find(|(a, _)| *a == artifact) {
+        return f;
+    }
+    let f: &'static Fmu = Box::leak(Box::new(Fmu::load(&c_build_fmu(artifact)).unwrap()));
+    fmus.push((artifact, f));
+    f
+}
+
+/// Found by the C builds' fuzzing: a state saved before initialisation holds parameters that
+/// initialisation would refuse (a negative limit; any limit, for the LPV law's C build), and
+/// deserialising it must not check them (the Rust model's `restored` checks them only for a
+/// state saved after initialisation).
+#[test]
+fn c_builds_deserialise_a_state_saved_before_initialisation() {
+    for (artifact, var, value) in [("pi", 1, -1.0), ("lpv2-any-heading", 2, 1.0)] {
+        let ops = [
+            Op::SetReal { var, value },
+            Op::SaveState,
+            Op::RoundTrip { idx: 0, flip: None },
+        ];
+        let fmu = c_fmu(Some(artifact));
+        let reals = fmu.description.model_variables.vars.iter();
+        let name = &reals.filter(|v| v.real.is_some()).nth(var).unwrap().name;
+        assert!(
+            name.starts_with("v_max"),
+            "{artifact}: Real {var} is {name}"
+        );
+        fuzz(fmu, &ops).unwrap_or_else(|e| panic!("{artifact}: {e}"));
+    }
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 60, max_shrink_iters: 2000, ..ProptestConfig::default() })]
+
+    #[test]
+    fn c_plant_survives_random_call_sequences(ops in sequence()) {
+        fuzz(c_fmu(None), &ops)?;
+    }
+
+    #[test]
+    fn c_pi_survives_random_call_sequences(ops in sequence()) {
+        fuzz(c_fmu(Some("pi")), &ops)?;
+    }
+
+    #[test]
+    fn c_lpv_survives_random_call_sequences(ops in sequence()) {
+        fuzz(c_fmu(Some("lpv2-any-heading")), &ops)?;
+    }
 }
 
 proptest! {
