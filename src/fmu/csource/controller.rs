@@ -130,11 +130,38 @@ fn matrix(c: &mut String, name: &str, m: &DMatrix<f64>) -> Result<(), String> {
 /// The blocks of `K(rho)` of each subsystem ([`crate::lpv::affine`]), the robot transform,
 /// the weights and the frame, as the C numerics (`csrc/controller_lpv.c`) read them.
 fn lpv_tables(id: &str, l: &LpvData) -> Result<(String, String), String> {
-    use crate::lpv::augmented::{robot_transform, value, Frame, Subsystem, N_VALUES};
+    use crate::lpv::augmented::{Frame, Subsystem};
     let ctrl = l.controller()?;
-    let (w1, w2) = (&l.model.w1, &l.model.w2);
+    let h = lpv_header(l.model.frame == Frame::Rotating)?;
+    let mut c = String::from(
+        "\n/* the LPV law: the blocks of each subsystem's K(rho) (src/lpv/affine.rs) */\n",
+    );
+    lpv_shared_tables(&mut c, l)?;
+    let subs: Vec<Subsystem> = ctrl.subsystems().collect();
+    let blocks = ctrl.affine_blocks();
+    if subs != [Subsystem::Centre, Subsystem::Shape] || blocks.len() != 2 {
+        return Err(format!(
+            "controller {id}: the C numerics need the centre and shape subsystems, in that order, got {subs:?}"
+        ));
+    }
+    let mut parts = Vec::new();
+    for (k, (sub, a)) in subs.iter().zip(blocks).enumerate() {
+        check_fixed(id, *sub, a, l)?;
+        parts.push(part_tables(&mut c, k, *sub, a)?);
+    }
+    let _ = writeln!(
+        c,
+        "\nconst clpv_lpv_part clpv_lpv_parts[2] = {{\n{}\n}};",
+        parts.join(",\n")
+    );
+    Ok((h, c))
+}
+
+/// The LPV law's part of `clpv_model.h`: the frame, the PI floor on `d`, the scheduled values'
+/// indices and the type of one subsystem's tables.
+fn lpv_header(rotating: bool) -> Result<String, String> {
+    use crate::lpv::augmented::{value, N_VALUES};
     let mut h = String::from("\n/* the LPV law (src/lpv/sampled.rs, affine.rs, augmented.rs) */\n");
-    let rotating = l.model.frame == Frame::Rotating;
     let _ = writeln!(h, "#define CLPV_LPV_ROTATING {}", u8::from(rotating));
     let _ = writeln!(h, "#define CLPV_PI_D_MIN {}", c_double(PI_D_MIN)?);
     let _ = writeln!(h, "#define CLPV_N_VALUES {N_VALUES}");
@@ -170,11 +197,12 @@ extern CLPV_INTERNAL const double clpv_tv_t[36];
 extern CLPV_INTERNAL const double clpv_lpv_weights[12];
 ",
     );
-    let mut c = String::from(
-        "\n/* the LPV law: the blocks of each subsystem's K(rho) (src/lpv/affine.rs) */\n",
-    );
-    let tv = robot_transform();
-    let tvt = tv.transpose();
+    Ok(h)
+}
+
+/// `T_v'` row-major and the weights' coefficients, shared by both subsystems.
+fn lpv_shared_tables(c: &mut String, l: &LpvData) -> Result<(), String> {
+    let tvt = crate::lpv::augmented::robot_transform().transpose();
     let mut rm = Vec::new();
     for i in 0..6 {
         for j in 0..6 {
@@ -182,108 +210,107 @@ extern CLPV_INTERNAL const double clpv_lpv_weights[12];
         }
     }
     let _ = writeln!(c, "const double clpv_tv_t[36] = {{{}}};", list(&rm)?);
-    let wl = [w1, w2]
+    let wl = [&l.model.w1, &l.model.w2]
         .iter()
         .flat_map(|w| [w.n1.c0, w.n1.c1, w.n0.c0, w.n0.c1, w.p.c0, w.p.c1])
         .collect::<Vec<_>>();
     let _ = writeln!(c, "const double clpv_lpv_weights[12] = {{{}}};", list(&wl)?);
-    let subs: Vec<Subsystem> = ctrl.subsystems().collect();
-    let blocks = ctrl.affine_blocks();
-    if subs != [Subsystem::Centre, Subsystem::Shape] || blocks.len() != 2 {
-        return Err(format!(
-            "controller {id}: the C numerics need the centre and shape subsystems, in that order, got {subs:?}"
-        ));
-    }
-    let mut parts = Vec::new();
-    for (k, (sub, a)) in subs.iter().zip(blocks).enumerate() {
-        let (rows, cols) = sub.channels();
-        let m = rows.len();
-        let n = 4 * m;
-        // a value outside the blocks may move only if it is a constant of the design: the
-        // weights' high-frequency gains n1 (D11 = W1's, D12 = W2's)
-        for &f in &a.fixed {
-            let constant = (f == value::W1 + 2 && w1.n1.is_constant())
-                || (f == value::W2 + 2 && w2.n1.is_constant());
-            if !constant {
-                return Err(format!(
-                    "controller {id}: scheduled value {f} of the {sub:?} subsystem reaches B, C2 or a D matrix and depends on rho, so K(rho) has no precomputed blocks there (the Rust runtime evaluates the formula; the C numerics do not)"
-                ));
-            }
+    Ok(())
+}
+
+/// A value outside the blocks may move only if it is a constant of the design: the weights'
+/// high-frequency gains n1 (D11 = W1's, D12 = W2's); `Err` for any other.
+fn check_fixed(
+    id: &str,
+    sub: crate::lpv::augmented::Subsystem,
+    a: &crate::lpv::affine::AffineK,
+    l: &LpvData,
+) -> Result<(), String> {
+    use crate::lpv::augmented::value;
+    let (w1, w2) = (&l.model.w1, &l.model.w2);
+    for &f in &a.fixed {
+        let constant = (f == value::W1 + 2 && w1.n1.is_constant())
+            || (f == value::W2 + 2 && w2.n1.is_constant());
+        if !constant {
+            return Err(format!(
+                "controller {id}: scheduled value {f} of the {sub:?} subsystem reaches B, C2 or a D matrix and depends on rho, so K(rho) has no precomputed blocks there (the Rust runtime evaluates the formula; the C numerics do not)"
+            ));
         }
-        let p = format!("clpv_lpv_p{k}");
-        let u = |c: &mut String, name: &str, x: &[usize]| {
-            let v: Vec<String> = x.iter().map(|i| format!("{i}u")).collect();
-            let v = if v.is_empty() { vec!["0u".into()] } else { v };
-            let _ = writeln!(
-                c,
-                "static const unsigned {name}[{}] = {{{}}};",
-                v.len(),
-                v.join(", ")
-            );
-        };
-        u(&mut c, &format!("{p}_rows"), rows);
-        u(&mut c, &format!("{p}_cols"), cols);
-        let _ = writeln!(
-            c,
-            "static const double {p}_v0[{N_VALUES}] = {{{}}};",
-            list(&a.v0)?
-        );
-        u(&mut c, &format!("{p}_fixed"), &a.fixed);
-        matrix(&mut c, &format!("{p}_ak0"), &a.ak0)?;
-        matrix(&mut c, &format!("{p}_ck0"), &a.ck0)?;
-        matrix(&mut c, &format!("{p}_bk"), &a.bk)?;
-        let tvp = DMatrix::from_fn(8, m, |r, ii| if r < 6 { tv[(cols[ii], r)] } else { 0.0 });
-        matrix(&mut c, &format!("{p}_tv"), &tvp)?;
-        let stack = |ms: Vec<&DMatrix<f64>>, rows: usize, cols: usize| {
-            let mut all = DMatrix::zeros(rows, cols * ms.len().max(1));
-            for (i, x) in ms.iter().enumerate() {
-                all.columns_mut(i * cols, cols).copy_from(*x);
-            }
-            all
-        };
-        let ak: Vec<usize> = a.a_terms.iter().map(|t| t.0).collect();
-        u(&mut c, &format!("{p}_a_k"), &ak);
-        matrix(
-            &mut c,
-            &format!("{p}_a_p"),
-            &stack(a.a_terms.iter().map(|t| &t.1).collect(), n, n),
-        )?;
-        let cl: Vec<usize> = a.c_terms.iter().map(|t| t.0).collect();
-        u(&mut c, &format!("{p}_c_l"), &cl);
-        matrix(
-            &mut c,
-            &format!("{p}_c_ll"),
-            &stack(a.c_terms.iter().map(|t| &t.1).collect(), n, n),
-        )?;
-        matrix(
-            &mut c,
-            &format!("{p}_c_gl"),
-            &stack(a.c_terms.iter().map(|t| &t.2).collect(), m, n),
-        )?;
-        let ql: Vec<usize> = a.q_terms.iter().map(|t| t.0).collect();
-        let ql2: Vec<usize> = a.q_terms.iter().map(|t| t.1).collect();
-        u(&mut c, &format!("{p}_q_l"), &ql);
-        u(&mut c, &format!("{p}_q_l2"), &ql2);
-        matrix(
-            &mut c,
-            &format!("{p}_q"),
-            &stack(a.q_terms.iter().map(|t| &t.2).collect(), n, n),
-        )?;
-        parts.push(format!(
-            "    {{{}, {m}u, {n}u, {p}_rows, {p}_cols, {p}_v0, {}u, {p}_fixed, {p}_ak0, {p}_ck0, {p}_bk, {p}_tv,\n     {}u, {p}_a_k, {p}_a_p, {}u, {p}_c_l, {p}_c_ll, {p}_c_gl, {}u, {p}_q_l, {p}_q_l2, {p}_q}}",
-            c_literal(&format!("{sub:?}").to_lowercase()),
-            a.fixed.len(),
-            a.a_terms.len(),
-            a.c_terms.len(),
-            a.q_terms.len(),
-        ));
     }
+    Ok(())
+}
+
+/// `static const unsigned` of indices (one 0 when there are none: C has no empty arrays).
+fn unsigned_table(c: &mut String, name: &str, x: &[usize]) {
+    let v: Vec<String> = x.iter().map(|i| format!("{i}u")).collect();
+    let v = if v.is_empty() { vec!["0u".into()] } else { v };
     let _ = writeln!(
         c,
-        "\nconst clpv_lpv_part clpv_lpv_parts[2] = {{\n{}\n}};",
-        parts.join(",\n")
+        "static const unsigned {name}[{}] = {{{}}};",
+        v.len(),
+        v.join(", ")
     );
-    Ok((h, c))
+}
+
+/// The matrices `ms` (each `rows x cols`) side by side.
+fn stacked(ms: Vec<&DMatrix<f64>>, rows: usize, cols: usize) -> DMatrix<f64> {
+    let mut all = DMatrix::zeros(rows, cols * ms.len().max(1));
+    for (i, x) in ms.iter().enumerate() {
+        all.columns_mut(i * cols, cols).copy_from(*x);
+    }
+    all
+}
+
+/// The tables of subsystem `sub` (the `k`-th part) into `c`; its `clpv_lpv_part` initialiser.
+fn part_tables(
+    c: &mut String,
+    k: usize,
+    sub: crate::lpv::augmented::Subsystem,
+    a: &crate::lpv::affine::AffineK,
+) -> Result<String, String> {
+    use crate::lpv::augmented::N_VALUES;
+    let (rows, cols) = sub.channels();
+    let m = rows.len();
+    let n = 4 * m;
+    let p = format!("clpv_lpv_p{k}");
+    unsigned_table(c, &format!("{p}_rows"), rows);
+    unsigned_table(c, &format!("{p}_cols"), cols);
+    let _ = writeln!(
+        c,
+        "static const double {p}_v0[{N_VALUES}] = {{{}}};",
+        list(&a.v0)?
+    );
+    unsigned_table(c, &format!("{p}_fixed"), &a.fixed);
+    matrix(c, &format!("{p}_ak0"), &a.ak0)?;
+    matrix(c, &format!("{p}_ck0"), &a.ck0)?;
+    matrix(c, &format!("{p}_bk"), &a.bk)?;
+    let tv = crate::lpv::augmented::robot_transform();
+    let tvp = DMatrix::from_fn(8, m, |r, ii| if r < 6 { tv[(cols[ii], r)] } else { 0.0 });
+    matrix(c, &format!("{p}_tv"), &tvp)?;
+    let ak: Vec<usize> = a.a_terms.iter().map(|t| t.0).collect();
+    unsigned_table(c, &format!("{p}_a_k"), &ak);
+    let a_p = stacked(a.a_terms.iter().map(|t| &t.1).collect(), n, n);
+    matrix(c, &format!("{p}_a_p"), &a_p)?;
+    let cl: Vec<usize> = a.c_terms.iter().map(|t| t.0).collect();
+    unsigned_table(c, &format!("{p}_c_l"), &cl);
+    let c_ll = stacked(a.c_terms.iter().map(|t| &t.1).collect(), n, n);
+    matrix(c, &format!("{p}_c_ll"), &c_ll)?;
+    let c_gl = stacked(a.c_terms.iter().map(|t| &t.2).collect(), m, n);
+    matrix(c, &format!("{p}_c_gl"), &c_gl)?;
+    let ql: Vec<usize> = a.q_terms.iter().map(|t| t.0).collect();
+    let ql2: Vec<usize> = a.q_terms.iter().map(|t| t.1).collect();
+    unsigned_table(c, &format!("{p}_q_l"), &ql);
+    unsigned_table(c, &format!("{p}_q_l2"), &ql2);
+    let q = stacked(a.q_terms.iter().map(|t| &t.2).collect(), n, n);
+    matrix(c, &format!("{p}_q"), &q)?;
+    Ok(format!(
+        "    {{{}, {m}u, {n}u, {p}_rows, {p}_cols, {p}_v0, {}u, {p}_fixed, {p}_ak0, {p}_ck0, {p}_bk, {p}_tv,\n     {}u, {p}_a_k, {p}_a_p, {}u, {p}_c_l, {p}_c_ll, {p}_c_gl, {}u, {p}_q_l, {p}_q_l2, {p}_q}}",
+        c_literal(&format!("{sub:?}").to_lowercase()),
+        a.fixed.len(),
+        a.a_terms.len(),
+        a.c_terms.len(),
+        a.q_terms.len(),
+    ))
 }
 
 /// Packages the controller FMU of an artifact as `models::controller::export_as` does, plus,
