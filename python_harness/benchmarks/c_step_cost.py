@@ -5,12 +5,16 @@ ns per step and the ratio C / Rust; asserts nothing.
 
     python python_harness/benchmarks/c_step_cost.py --dostep /path/to/dostep_cost.c [--steps 200000]
 
-For each model with C sources (the plant; the PI controller): the Rust FMU of dist/ and a copy
+For the plant, the PI controller and the any-heading LPV2 controller: the Rust FMU of dist/ and a copy
 of it whose binaries/linux64 library is the C build (`cluster-lpv c-build --target
 x86_64-linux`, zig, -O2 -ffp-contract=off). The two are timed alternately, three rounds each
 (each round: the median of five batches), and the ratio is of the medians over the rounds, so a
 machine that is slower in one part of the run biases neither. Moving inputs: the plant's six
-velocity commands, the controller's measured d and theta_c and their references.
+velocity commands, the PI's measured d and theta_c and their references; the LPV controller
+twice: with rho moving (the measured d and the robot velocities, so the heading rate omega moves:
+K(rho) is re-evaluated and the sampled law's matrices re-formed whenever rho moves more than
+rho_tolerance), and with rho fixed (only the measured and reference centre xc move: the law
+keeps its matrices after the first steps).
 """
 
 from __future__ import annotations
@@ -40,6 +44,19 @@ MODELS = [
         "controllers/pi.controller.json",
         {"c.d": (2.0, 1.0, 0.2), "c.theta_c": (0.5, 0.5, 0.3), "c_ref.d": (2.5, 1.0, 0.1), "c_ref.theta_c": (0.4, 0.4, 0.2)},
     ),
+    (
+        "LPV2 rho moving",
+        "ClusterLpv_LPV2_any_heading",
+        "controllers/lpv2-any-heading.controller.json",
+        {"c.d": (2.0, 1.0, 0.2), "c_ref.d": (2.5, 1.0, 0.1), "v.x1": (0.0, 0.5, 0.3), "v.y1": (0.0, 0.5, 0.2),
+         "v.x2": (0.0, -0.5, 0.3), "v.y2": (0.0, -0.5, 0.2)},
+    ),
+    (
+        "LPV2 rho fixed",
+        "ClusterLpv_LPV2_any_heading",
+        "controllers/lpv2-any-heading.controller.json",
+        {"c.xc": (0.0, 0.5, 0.2), "c_ref.xc": (0.5, 0.5, 0.1)},
+    ),
 ]
 
 
@@ -52,6 +69,8 @@ def zig_env() -> dict:
 def prepare(tool: Path, dist: Path, work: Path, fmu_name: str, artifact: str | None) -> tuple[Path, Path, object]:
     """The Rust FMU extracted, and a copy with the C library in its place."""
     rust, c = work / f"{fmu_name}-rust", work / f"{fmu_name}-c"
+    if c.is_dir():  # a second row of the same FMU (other moving inputs)
+        return rust, c, read_model_description(str(rust))
     with zipfile.ZipFile(dist / f"{fmu_name}.fmu") as z:
         z.extractall(rust)
     shutil.copytree(rust, c)
