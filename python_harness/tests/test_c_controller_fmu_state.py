@@ -18,7 +18,6 @@ from __future__ import annotations
 
 import json
 import math
-import struct
 
 import numpy as np
 import pytest
@@ -31,7 +30,6 @@ import c_plant
 H = 1e-3
 PI_INPUTS = [f"c_ref.{n}" for n in cc.CLUSTER] + [f"c.{n}" for n in cc.CLUSTER]
 LPV_INPUTS = PI_INPUTS + [f"v.{n}" for n in cc.ROBOT]
-LPV_INTERNAL = 48  # the LPV law's internal state: the last values of a blob before its checksum
 LPV_TARGET = 1e-11  # the Rust FMU binary's rounding of the LPV step: see the docstring
 
 
@@ -160,17 +158,13 @@ def test_lpv_serialised_states_are_interchangeable(folders):
         assert np.ptp(rho) > 0.01, "rho moves (the law is re-scheduled)"
         blobs = [blob(p) for p in (rust, c)]
         assert len(blobs[0]) == len(blobs[1])
-        # each holds the other's state whole: restored, it serialises the other's bytes; the
-        # Rust runtime but for the scheduled rho, which it forgets on a restore (set_internal_state
-        # schedules at the saved rho, then restored() -> apply_rho_tolerance -> forget_schedule)
+        # each holds the other's state whole: restored, it serialises the other's bytes, the
+        # scheduled rho included (the Rust runtime once forgot it on a restore:
+        # tests/controller_state_keeps_its_schedule.rs)
         restore(c, blobs[0])
         assert blob(c) == blobs[0], "the C build restored from the Rust blob serialises other bytes"
         restore(rust, blobs[1])
-        back, rho_at = blob(rust), len(blobs[1]) - 8 - 8 * LPV_INTERNAL + 8 * 24
-        assert back[:rho_at] == blobs[1][:rho_at] and back[rho_at + 16:-8] == blobs[1][rho_at + 16:-8], \
-            "the Rust FMU restored from the C blob serialises other bytes (beyond the scheduled rho)"
-        print(json.dumps({"rust_restored_scheduled_rho": struct.unpack("<2d", back[rho_at:rho_at + 16]),
-                          "c_blob_scheduled_rho": struct.unpack("<2d", blobs[1][rho_at:rho_at + 16])}))
+        assert blob(rust) == blobs[1], "the Rust FMU restored from the C blob serialises other bytes"
         # and goes on from it as the other does from its own
         out = {}
         for i, p in enumerate((rust, c)):

@@ -322,10 +322,12 @@ impl SampledLpv {
         Ok(())
     }
 
-    /// The relative change of `rho` below which `K` is kept.
+    /// The relative change of `rho` below which `K` is kept. The schedule stays: at
+    /// initialisation `set_state` forgets it; after an FMU-state restore it is the saved one
+    /// ([`Self::set_memory`]), which forgetting here undid (the next step then re-evaluated `K` at
+    /// the measured `rho`, and a restored run left the run it continues).
     pub fn set_tolerance(&mut self, tolerance: f64) {
         self.tolerance = tolerance;
-        self.forget_schedule();
     }
 
     /// How many times `K(rho)` was evaluated, how many subsystem exponentials were formed

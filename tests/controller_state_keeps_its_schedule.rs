@@ -1,0 +1,72 @@
+//! An LPV controller's FMU state holds the `rho` its `K(rho)` was last evaluated at (with the
+//! default `rho_tolerance`, `K` is kept while `rho` moves less): restored, in a fresh instance,
+//! the state keeps that schedule: it serialises back to the same bytes, and the run goes on bit
+//! for bit as the original one, also while `rho` creeps within the tolerance. (The runtime once
+//! forgot the schedule on a restore: the saved `rho` came back as NaN and the next step
+//! re-evaluated `K` at the measured `rho`; found by the C build's state test.)
+
+mod common;
+
+use cluster_lpv::cosim::Fmu;
+use common::*;
+
+const H: f64 = 1e-3;
+
+/// The loop from `t0` for `n` steps (the separation step 1 -> 5 m at 0.1 s); the commands.
+fn run(lp: &mut HandLoop, t0: f64, n: usize, fmu: &Fmu) -> Vec<[f64; 6]> {
+    let cv: Vec<u32> = names("v_cmd", &ROBOT)
+        .iter()
+        .map(|x| fmu.vr(x).unwrap())
+        .collect();
+    let mut out = Vec::new();
+    for k in 0..n {
+        let t = t0 + k as f64 * H;
+        let r = [0.0, 0.0, 0.0, if t >= 0.1 { 5.0 } else { 1.0 }, 0.0, 0.0];
+        lp.step(t, &r);
+        let mut u = [0.0; 6];
+        lp.ctrl.get_real_into(&cv, &mut u).unwrap();
+        out.push(u);
+    }
+    out
+}
+
+#[test]
+fn a_restored_lpv_state_keeps_its_schedule() {
+    let plant = Fmu::load(&plant_fmu()).unwrap();
+    for name in ["lpv2-any-heading", "lpv1"] {
+        let fmu = Fmu::load(&controller_fmu(name)).unwrap();
+        let mk = |tag: &str| {
+            let c = fmu.instantiate(tag, false).unwrap();
+            let p = plant.instantiate(&format!("{tag}-p"), false).unwrap();
+            HandLoop::new(&fmu, &plant, c, p)
+        };
+        let mut a = mk("a");
+        // the end of the separation's transient: d still creeps towards 5 m
+        run(&mut a, 0.0, 2500, &fmu);
+        let (cs, ps) = (
+            a.ctrl.get_fmu_state().unwrap(),
+            a.plant.get_fmu_state().unwrap(),
+        );
+        let (cb, pb) = (
+            a.ctrl.serialize_fmu_state(&cs).unwrap(),
+            a.plant.serialize_fmu_state(&ps).unwrap(),
+        );
+        let ahead = run(&mut a, 2.5, 500, &fmu);
+        let mut b = mk("b");
+        let (cs2, ps2) = (
+            b.ctrl.deserialize_fmu_state(&cb).unwrap(),
+            b.plant.deserialize_fmu_state(&pb).unwrap(),
+        );
+        b.ctrl.set_fmu_state(&cs2).unwrap();
+        b.plant.set_fmu_state(&ps2).unwrap();
+        let again_state = b.ctrl.get_fmu_state().unwrap();
+        let again_bytes = b.ctrl.serialize_fmu_state(&again_state).unwrap();
+        assert!(
+            again_bytes == cb,
+            "{name}: the restored state serialises other bytes (at {:?})",
+            again_bytes.iter().zip(&cb).position(|(x, y)| x != y)
+        );
+        let again = run(&mut b, 2.5, 500, &fmu);
+        assert_eq!(ahead, again, "{name}: the restored run differs");
+    }
+}
