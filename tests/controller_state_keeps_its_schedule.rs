@@ -10,26 +10,6 @@ mod common;
 use cluster_lpv::cosim::Fmu;
 use common::*;
 
-const H: f64 = 1e-3;
-
-/// The loop from `t0` for `n` steps (the separation step 1 -> 5 m at 0.1 s); the commands.
-fn run(lp: &mut HandLoop, t0: f64, n: usize, fmu: &Fmu) -> Vec<[f64; 6]> {
-    let cv: Vec<u32> = names("v_cmd", &ROBOT)
-        .iter()
-        .map(|x| fmu.vr(x).unwrap())
-        .collect();
-    let mut out = Vec::new();
-    for k in 0..n {
-        let t = t0 + k as f64 * H;
-        let r = [0.0, 0.0, 0.0, if t >= 0.1 { 5.0 } else { 1.0 }, 0.0, 0.0];
-        lp.step(t, &r);
-        let mut u = [0.0; 6];
-        lp.ctrl.get_real_into(&cv, &mut u).unwrap();
-        out.push(u);
-    }
-    out
-}
-
 #[test]
 fn a_restored_lpv_state_keeps_its_schedule() {
     let plant = Fmu::load(&plant_fmu()).unwrap();
@@ -42,7 +22,7 @@ fn a_restored_lpv_state_keeps_its_schedule() {
         };
         let mut a = mk("a");
         // the end of the separation's transient: d still creeps towards 5 m
-        run(&mut a, 0.0, 2500, &fmu);
+        a.separation(0.0, 2500);
         let (cs, ps) = (
             a.ctrl.get_fmu_state().unwrap(),
             a.plant.get_fmu_state().unwrap(),
@@ -51,7 +31,7 @@ fn a_restored_lpv_state_keeps_its_schedule() {
             a.ctrl.serialize_fmu_state(&cs).unwrap(),
             a.plant.serialize_fmu_state(&ps).unwrap(),
         );
-        let ahead = run(&mut a, 2.5, 500, &fmu);
+        let ahead = a.separation(2.5, 500);
         let mut b = mk("b");
         let (cs2, ps2) = (
             b.ctrl.deserialize_fmu_state(&cb).unwrap(),
@@ -66,7 +46,7 @@ fn a_restored_lpv_state_keeps_its_schedule() {
             "{name}: the restored state serialises other bytes (at {:?})",
             again_bytes.iter().zip(&cb).position(|(x, y)| x != y)
         );
-        let again = run(&mut b, 2.5, 500, &fmu);
+        let again = b.separation(2.5, 500);
         assert_eq!(ahead, again, "{name}: the restored run differs");
     }
 }

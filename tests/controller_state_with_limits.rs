@@ -10,8 +10,6 @@ mod common;
 use cluster_lpv::cosim::{Fmu, Slave};
 use common::*;
 
-const H: f64 = 1e-3;
-
 fn limit(fmu: &Fmu, s: &mut Slave, aw: i32) {
     let vr = |n: &str| fmu.vr(n).unwrap();
     s.set_real(
@@ -25,24 +23,6 @@ fn limit(fmu: &Fmu, s: &mut Slave, aw: i32) {
     )
     .unwrap();
     s.set_integer(&[vr("anti_windup")], &[aw]).unwrap();
-}
-
-/// The loop from `t0` for `n` steps; the commands at every step.
-fn run(lp: &mut HandLoop, t0: f64, n: usize, fmu: &Fmu) -> Vec<[f64; 6]> {
-    let cv: Vec<u32> = names("v_cmd", &ROBOT)
-        .iter()
-        .map(|x| fmu.vr(x).unwrap())
-        .collect();
-    let mut out = Vec::new();
-    for k in 0..n {
-        let t = t0 + k as f64 * H;
-        let r = [0.0, 0.0, 0.0, if t >= 0.1 { 5.0 } else { 1.0 }, 0.0, 0.0];
-        lp.step(t, &r);
-        let mut u = [0.0; 6];
-        lp.ctrl.get_real_into(&cv, &mut u).unwrap();
-        out.push(u);
-    }
-    out
 }
 
 #[test]
@@ -63,7 +43,7 @@ fn a_saved_state_continues_bit_for_bit_with_limits_and_anti_windup() {
             HandLoop::new(&fmu, &plant, c, p)
         };
         let mut a = mk("a");
-        run(&mut a, 0.0, 700, &fmu); // into the saturated separation step
+        a.separation(0.0, 700); // into the saturated separation step
         let (cs, ps) = (
             a.ctrl.get_fmu_state().unwrap(),
             a.plant.get_fmu_state().unwrap(),
@@ -72,7 +52,7 @@ fn a_saved_state_continues_bit_for_bit_with_limits_and_anti_windup() {
             a.ctrl.serialize_fmu_state(&cs).unwrap(),
             a.plant.serialize_fmu_state(&ps).unwrap(),
         );
-        let ahead = run(&mut a, 0.7, 800, &fmu);
+        let ahead = a.separation(0.7, 800);
         let mut b = mk("b");
         let (cs2, ps2) = (
             b.ctrl.deserialize_fmu_state(&cb).unwrap(),
@@ -80,7 +60,7 @@ fn a_saved_state_continues_bit_for_bit_with_limits_and_anti_windup() {
         );
         b.ctrl.set_fmu_state(&cs2).unwrap();
         b.plant.set_fmu_state(&ps2).unwrap();
-        let again = run(&mut b, 0.7, 800, &fmu);
+        let again = b.separation(0.7, 800);
         assert_eq!(ahead, again, "{name}: the restored run differs");
         // and the state held something: the commands were at the limits
         assert!(
@@ -110,12 +90,12 @@ fn the_limits_come_with_the_state_into_an_instance_with_other_or_no_settings() {
         let mut c = fmu.instantiate("a", false).unwrap();
         limit(&fmu, &mut c, aw);
         let mut a = HandLoop::new(&fmu, &plant, c, plant_limited("a-p"));
-        run(&mut a, 0.0, 700, &fmu);
+        a.separation(0.0, 700);
         let cs = a.ctrl.get_fmu_state().unwrap();
         let ps = a.plant.get_fmu_state().unwrap();
         let cb = a.ctrl.serialize_fmu_state(&cs).unwrap();
         let pb = a.plant.serialize_fmu_state(&ps).unwrap();
-        let ahead = run(&mut a, 0.7, 300, &fmu);
+        let ahead = a.separation(0.7, 300);
         // (1) initialised with the defaults (no limits, no anti-windup); (2) never initialised
         for initialise in [true, false] {
             let c = fmu.instantiate("b", false).unwrap();
@@ -129,7 +109,7 @@ fn the_limits_come_with_the_state_into_an_instance_with_other_or_no_settings() {
             let ps2 = b.plant.deserialize_fmu_state(&pb).unwrap();
             b.ctrl.set_fmu_state(&cs2).unwrap();
             b.plant.set_fmu_state(&ps2).unwrap();
-            let again = run(&mut b, 0.7, 300, &fmu);
+            let again = b.separation(0.7, 300);
             assert_eq!(
                 ahead,
                 again,

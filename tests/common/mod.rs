@@ -181,6 +181,21 @@ impl HandLoop {
         self.plant.do_step(t, 1e-3).unwrap();
         y
     }
+
+    /// `n` steps of 1 ms from `t0` of the separation step (`d` from 1 to 5 m at 0.1 s, all else
+    /// at rest); the controller's commands `v_cmd` after each step.
+    pub fn separation(&mut self, t0: f64, n: usize) -> Vec<[f64; 6]> {
+        let mut out = Vec::new();
+        for k in 0..n {
+            let t = t0 + k as f64 * 1e-3;
+            let r = [0.0, 0.0, 0.0, if t >= 0.1 { 5.0 } else { 1.0 }, 0.0, 0.0];
+            self.step(t, &r);
+            let mut u = [0.0; 6];
+            self.ctrl.get_real_into(&self.cv, &mut u).unwrap();
+            out.push(u);
+        }
+        out
+    }
 }
 
 /// Value references of `prefix.part` for each part.
