@@ -119,7 +119,7 @@ pub fn rotation_pairs(sub: Option<Subsystem>) -> &'static [(usize, usize)] {
     }
 }
 
-fn subtract_rotation(a: &mut DMatrix<f64>, pairs: &[(usize, usize)], omega: f64) {
+pub(crate) fn subtract_rotation(a: &mut DMatrix<f64>, pairs: &[(usize, usize)], omega: f64) {
     for &(i, j) in pairs {
         a[(i, j)] += omega; // -omega * S, S(i, j) = -1
         a[(j, i)] -= omega; // S(j, i) = +1
@@ -405,7 +405,13 @@ impl DesignModel {
     }
 
     /// Fills the augmented plant of `m = g.b2.ncols()` channels with Jacobian block `j(r, c)`.
-    fn fill(&self, j: impl Fn(usize, usize) -> f64, w1: WeightSs, w2: WeightSs, g: &mut GenPlant) {
+    pub(crate) fn fill(
+        &self,
+        j: impl Fn(usize, usize) -> f64,
+        w1: WeightSs,
+        w2: WeightSs,
+        g: &mut GenPlant,
+    ) {
         let m = g.b2.ncols();
         let (ic, iv, iw1, iw2) = (0, m, 2 * m, 3 * m);
         let GenPlant {

@@ -19,6 +19,7 @@ pub mod affine;
 pub mod antiwindup;
 pub mod artifact;
 pub mod augmented;
+pub mod augmented3;
 pub mod central;
 pub mod controller;
 pub mod grid;
