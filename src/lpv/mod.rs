@@ -18,10 +18,12 @@
 pub mod affine;
 pub mod antiwindup;
 pub mod artifact;
+pub mod artifact3;
 pub mod augmented;
 pub mod augmented3;
 pub mod central;
 pub mod controller;
+pub mod controller3;
 pub mod grid;
 pub mod law;
 pub mod limited;

@@ -17,6 +17,8 @@ mod plan;
 mod ssp;
 #[cfg(feature = "synth")]
 mod synth;
+#[cfg(feature = "synth")]
+mod synth3;
 
 #[derive(Parser)]
 #[command(

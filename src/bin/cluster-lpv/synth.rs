@@ -31,7 +31,7 @@ impl Synth {
     }
 }
 
-fn peak_rss_mib() -> Option<f64> {
+pub(crate) fn peak_rss_mib() -> Option<f64> {
     let s = std::fs::read_to_string("/proc/self/status").ok()?;
     let line = s.lines().find(|l| l.starts_with("VmHWM:"))?;
     let kb: f64 = line.split_whitespace().nth(1)?.parse().ok()?;
@@ -41,6 +41,10 @@ fn peak_rss_mib() -> Option<f64> {
 fn run(design_path: &Path, out: &Path, reuse: bool, quick: bool) -> Result<(), String> {
     let text = std::fs::read_to_string(design_path)
         .map_err(|e| format!("cannot read {}: {e}", design_path.display()))?;
+    if cluster_lpv::lpv::synthesis::design3::is_lpv3(&text) {
+        let mut display = Display::new();
+        return super::synth3::run(&text, design_path, out, reuse, &mut display.events());
+    }
     let design = design::parse(&text, &design_path.display().to_string())?;
     if reuse {
         if let Ok(old) = std::fs::read_to_string(out) {

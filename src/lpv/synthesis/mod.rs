@@ -8,15 +8,20 @@ pub mod analysis;
 pub mod lmi;
 pub mod pi_tuning;
 pub mod verify;
+pub mod verify3;
 
 #[cfg(feature = "synth")]
 pub mod aw_design;
 #[cfg(feature = "synth")]
 pub mod design;
 #[cfg(feature = "synth")]
+pub mod design3;
+#[cfg(feature = "synth")]
 pub mod lmi_sdp;
 #[cfg(feature = "synth")]
 pub mod pipeline;
+#[cfg(feature = "synth")]
+pub mod pipeline3;
 #[cfg(feature = "synth")]
 pub mod refusal;
 #[cfg(feature = "synth")]

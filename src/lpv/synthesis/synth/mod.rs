@@ -18,6 +18,7 @@
 mod active_set;
 mod antipodal;
 mod minimum;
+pub mod plants;
 
 pub use antipodal::{antipodal_certificate, antipodal_explanation};
 pub use minimum::{min_gamma_of_plants, Bracket};
@@ -226,8 +227,12 @@ pub fn synthesize(
     let mut backoff_beta_used = opts.backoff_beta;
     let mut uncentred = Vec::new();
     for (sub, pts, mut active, bracket) in per_sub {
+        let phase = match sub {
+            Subsystem::Centre => "back-off (centre)",
+            Subsystem::Shape => "back-off (shape)",
+        };
         let (back, centring) = shipped_pair(
-            sub,
+            (phase, sub.size() * 4),
             &pts,
             &mut active,
             &bracket,
@@ -364,10 +369,11 @@ enum Centring {
     Uncentred,
 }
 
-/// The shipped pair of one subsystem at `gamma = backoff * gamma_opt` (section II, step 3).
+/// The shipped pair of one subsystem (`phase` names its solves, `n` its states) at
+/// `gamma = backoff * gamma_opt` (section II, step 3).
 #[allow(clippy::too_many_arguments)]
 fn shipped_pair(
-    sub: Subsystem,
+    (phase, n): (&'static str, usize),
     pts: &[PointLmis],
     active: &mut Vec<usize>,
     bracket: &Bracket,
@@ -378,11 +384,6 @@ fn shipped_pair(
 ) -> Result<(LyapunovPair, Centring), SynthError> {
     let beta = opts.backoff_beta;
     let eps = opts.eps;
-    let phase = match sub {
-        Subsystem::Centre => "back-off (centre)",
-        Subsystem::Shape => "back-off (shape)",
-    };
-    let n = sub.size() * 4;
     let mut back_off = |beta: f64, active: &mut Vec<usize>, solves: &mut Vec<SolveRecord>| {
         // with equilibration first, without if Clarabel stops without a result. The centred
         // pair is not unique (the margin's maximum is flat), and which one the solver picks
