@@ -8,32 +8,13 @@
 //! triangles `beta > 0` only: the clockwise ones are the same problem.
 
 mod cluster_common;
+mod lpv3_common;
 
 use cluster_common::Rng;
 use cluster_lpv::lpv::augmented::GenPlant;
-use cluster_lpv::lpv::augmented3::{mirror, swap_2_3, DesignModel3, Point3, Subsystem3, Symmetry};
-use cluster_lpv::lpv::weights::{Affine, FirstOrderWeight};
+use cluster_lpv::lpv::augmented3::{mirror, swap_2_3, Point3, Subsystem3, Symmetry};
+use lpv3_common::{model, rel};
 use nalgebra::DMatrix;
-
-fn model() -> DesignModel3 {
-    DesignModel3 {
-        k: 20.0,
-        w1: FirstOrderWeight {
-            n1: Affine::constant(0.0),
-            n0: Affine::constant(10.0),
-            p: Affine::constant(0.01),
-        },
-        w2: FirstOrderWeight {
-            n1: Affine::constant(0.5),
-            n0: Affine::constant(0.0),
-            p: Affine::constant(200.0),
-        },
-    }
-}
-
-fn rel(a: &DMatrix<f64>, b: &DMatrix<f64>) -> f64 {
-    (a - b).abs().max() / b.abs().max().max(1.0)
-}
 
 fn random_point(rng: &mut Rng) -> Point3 {
     loop {

@@ -8,31 +8,16 @@
 //! (the rotating frame removes the heading).
 
 mod cluster_common;
+mod lpv3_common;
 
 use cluster_common::Rng;
 use cluster_lpv::lpv::augmented3::{
     cluster_transform, jacobian_at, robot_transform, scaling_inverse, state_transform,
-    transformed_jacobian, DesignModel3, Point3, Subsystem3, CLUSTER_PAIRS3, NX3, ROBOT_PAIRS3,
+    transformed_jacobian, Point3, Subsystem3, CLUSTER_PAIRS3, NX3, ROBOT_PAIRS3,
 };
 use cluster_lpv::lpv::rotating::rotation;
-use cluster_lpv::lpv::weights::{Affine, FirstOrderWeight};
+use lpv3_common::{model, rel};
 use nalgebra::DMatrix;
-
-fn model() -> DesignModel3 {
-    DesignModel3 {
-        k: 20.0,
-        w1: FirstOrderWeight {
-            n1: Affine::constant(0.0),
-            n0: Affine::constant(10.0),
-            p: Affine::constant(0.01),
-        },
-        w2: FirstOrderWeight {
-            n1: Affine::constant(0.5),
-            n0: Affine::constant(0.0),
-            p: Affine::constant(200.0),
-        },
-    }
-}
 
 /// Random shapes well inside the regular set (both handedness, ratios 1/3..3) and heading rates.
 fn points(n: usize) -> Vec<Point3> {
@@ -50,10 +35,6 @@ fn points(n: usize) -> Vec<Point3> {
         }
     }
     v
-}
-
-fn rel(a: &DMatrix<f64>, b: &DMatrix<f64>) -> f64 {
-    (a - b).abs().max() / b.abs().max().max(1.0)
 }
 
 #[test]

@@ -391,6 +391,39 @@ impl CentralController {
     }
 }
 
+/// The constant closed-loop Lyapunov matrix of eq. (27) of a controller assembled from
+/// decoupled subsystems, in coordinates `(x, x_K)`: each part's `P = [S N; N' -N' R]`
+/// ([`CentralController::lyapunov_blocks`]) placed block diagonally (controller state in the
+/// parts' order), the plant block taken back to `x` through the subsystem states `x~ = q x`.
+pub fn assembled_lyapunov<'a>(
+    parts: impl Iterator<Item = &'a CentralController>,
+    q: &DMatrix<f64>,
+) -> DMatrix<f64> {
+    let n = q.nrows();
+    let (mut s_s, mut n_s, mut w_s) = (
+        DMatrix::zeros(n, n),
+        DMatrix::zeros(n, n),
+        DMatrix::zeros(n, n),
+    );
+    let mut off = 0;
+    for cc in parts {
+        let (s, nm, w) = cc.lyapunov_blocks();
+        let m = s.nrows();
+        s_s.view_mut((off, off), (m, m)).copy_from(&s);
+        n_s.view_mut((off, off), (m, m)).copy_from(&nm);
+        w_s.view_mut((off, off), (m, m)).copy_from(&w);
+        off += m;
+    }
+    let mut p = DMatrix::zeros(2 * n, 2 * n);
+    p.view_mut((0, 0), (n, n))
+        .copy_from(&(q.transpose() * &s_s * q));
+    let qn = q.transpose() * &n_s;
+    p.view_mut((n, 0), (n, n)).copy_from(&qn.transpose());
+    p.view_mut((0, n), (n, n)).copy_from(&qn);
+    p.view_mut((n, n), (n, n)).copy_from(&w_s);
+    p
+}
+
 impl ControllerMatrices {
     /// Zero matrices of a controller with `nk` states, `ny` inputs and `nu` outputs.
     pub fn zeros_sized(nk: usize, ny: usize, nu: usize) -> Self {

@@ -5,7 +5,7 @@
 
 use super::affine::AffineK;
 use super::augmented::{
-    robot_transform, state_transform, DesignModel, GenPlant, PlantValues, Subsystem, NX,
+    robot_transform, state_transform, DesignModel, GenPlant, PlantValues, Subsystem,
 };
 pub use super::central::{CentralController, ControllerMatrices, FormulaError};
 use nalgebra::DMatrix;
@@ -191,30 +191,9 @@ impl LpvController {
     /// The constant closed-loop Lyapunov matrix of eq. (27), in coordinates
     /// `(x in the paper's order, x_K)`, built from the subsystems' `(R, S)`.
     pub fn closed_loop_lyapunov(&self) -> DMatrix<f64> {
-        let n = NX;
-        let mut s_s = DMatrix::zeros(n, n);
-        let mut n_s = DMatrix::zeros(n, n);
-        let mut w_s = DMatrix::zeros(n, n);
-        let mut off = 0;
-        for (_, cc) in &self.parts {
-            let (s, nm, w) = cc.lyapunov_blocks();
-            let m = s.nrows();
-            s_s.view_mut((off, off), (m, m)).copy_from(&s);
-            n_s.view_mut((off, off), (m, m)).copy_from(&nm);
-            w_s.view_mut((off, off), (m, m)).copy_from(&w);
-            off += m;
-        }
         // subsystem (scaled) states from the paper's: x~ = T^-1 Q x
         let q = super::augmented::scaling_inverse() * state_transform();
-        let mut p = DMatrix::zeros(2 * n, 2 * n);
-        p.view_mut((0, 0), (n, n))
-            .copy_from(&(q.transpose() * &s_s * &q));
-        p.view_mut((0, n), (n, n))
-            .copy_from(&(q.transpose() * &n_s));
-        p.view_mut((n, 0), (n, n))
-            .copy_from(&(n_s.transpose() * &q));
-        p.view_mut((n, n), (n, n)).copy_from(&w_s);
-        p
+        super::central::assembled_lyapunov(self.parts.iter().map(|(_, cc)| cc), &q)
     }
 }
 

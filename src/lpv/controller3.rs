@@ -116,30 +116,8 @@ impl Lpv3Controller {
     /// ([`CentralController::lyapunov_blocks`]), the plant block taken back through
     /// `x~ = T^-1 Q x`.
     pub fn closed_loop_lyapunov(&self) -> DMatrix<f64> {
-        let n = NX3;
-        let (mut s_s, mut n_s, mut w_s) = (
-            DMatrix::zeros(n, n),
-            DMatrix::zeros(n, n),
-            DMatrix::zeros(n, n),
-        );
-        let mut off = 0;
-        for (_, cc) in &self.parts {
-            let (s, nm, w) = cc.lyapunov_blocks();
-            let m = s.nrows();
-            s_s.view_mut((off, off), (m, m)).copy_from(&s);
-            n_s.view_mut((off, off), (m, m)).copy_from(&nm);
-            w_s.view_mut((off, off), (m, m)).copy_from(&w);
-            off += m;
-        }
         let q = scaling_inverse() * state_transform();
-        let mut p = DMatrix::zeros(2 * n, 2 * n);
-        p.view_mut((0, 0), (n, n))
-            .copy_from(&(q.transpose() * &s_s * &q));
-        let qn = q.transpose() * &n_s;
-        p.view_mut((0, n), (n, n)).copy_from(&qn);
-        p.view_mut((n, 0), (n, n)).copy_from(&qn.transpose());
-        p.view_mut((n, n), (n, n)).copy_from(&w_s);
-        p
+        super::central::assembled_lyapunov(self.parts.iter().map(|(_, cc)| cc), &q)
     }
 }
 

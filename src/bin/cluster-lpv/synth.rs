@@ -31,6 +31,16 @@ impl Synth {
     }
 }
 
+/// The artifact `out` was made from the design file (same hash) and is kept.
+pub(crate) fn say_reused(out: &Path, design_path: &Path, hash: &str) {
+    println!(
+        "{}: up to date with {} (design hash {}), reused",
+        out.display(),
+        design_path.display(),
+        &hash[..12.min(hash.len())]
+    );
+}
+
 pub(crate) fn peak_rss_mib() -> Option<f64> {
     let s = std::fs::read_to_string("/proc/self/status").ok()?;
     let line = s.lines().find(|l| l.starts_with("VmHWM:"))?;
@@ -50,12 +60,7 @@ fn run(design_path: &Path, out: &Path, reuse: bool, quick: bool) -> Result<(), S
         if let Ok(old) = std::fs::read_to_string(out) {
             if let Ok(a) = Artifact::from_json(&old) {
                 if a.design_hash == design.hash() {
-                    println!(
-                        "{}: up to date with {} (design hash {}), reused",
-                        out.display(),
-                        design_path.display(),
-                        &a.design_hash[..12]
-                    );
+                    say_reused(out, design_path, &a.design_hash);
                     return Ok(());
                 }
             }

@@ -21,12 +21,7 @@ pub fn run(
             .and_then(|t| Artifact3::from_json(&t).map_err(|e| e.to_string()))
         {
             if a.design_hash == design.hash {
-                println!(
-                    "{}: up to date with {} (design hash {}), reused",
-                    out.display(),
-                    design_path.display(),
-                    &a.design_hash[..12]
-                );
+                super::synth::say_reused(out, design_path, &a.design_hash);
                 return Ok(());
             }
         }

@@ -11,14 +11,14 @@ use sha2::{Digest, Sha256};
 
 #[derive(Debug, Clone, Deserialize)]
 #[serde(deny_unknown_fields)]
-struct PlantToml {
+pub(crate) struct PlantToml {
     #[serde(rename = "K")]
-    k: f64,
+    pub(crate) k: f64,
 }
 
 #[derive(Debug, Clone, Deserialize)]
 #[serde(deny_unknown_fields)]
-struct WeightToml {
+pub(crate) struct WeightToml {
     /// `W(s) = (n1 s + n0)/(s + p)`; each coefficient `{ c0 = .., c1 = .. }` means `c0 + c1 d`.
     #[serde(default)]
     n1: Option<Affine>,
@@ -29,11 +29,11 @@ struct WeightToml {
 
 #[derive(Debug, Clone, Deserialize)]
 #[serde(deny_unknown_fields)]
-struct WeightsToml {
+pub(crate) struct WeightsToml {
     #[serde(rename = "W1")]
-    w1: WeightToml,
+    pub(crate) w1: WeightToml,
     #[serde(rename = "W2")]
-    w2: WeightToml,
+    pub(crate) w2: WeightToml,
 }
 
 #[derive(Debug, Clone, Deserialize)]
@@ -49,12 +49,12 @@ struct GridToml {
 
 #[derive(Debug, Clone, Deserialize, Default)]
 #[serde(deny_unknown_fields)]
-struct SolverToml {
-    backoff: Option<f64>,
-    eps: Option<f64>,
-    beta: Option<f64>,
-    backoff_beta: Option<f64>,
-    gamma_tol: Option<f64>,
+pub(crate) struct SolverToml {
+    pub(crate) backoff: Option<f64>,
+    pub(crate) eps: Option<f64>,
+    pub(crate) beta: Option<f64>,
+    pub(crate) backoff_beta: Option<f64>,
+    pub(crate) gamma_tol: Option<f64>,
 }
 
 /// The rovers' limits the controller is designed for (the plant's names and units).
@@ -135,7 +135,7 @@ impl Design {
     }
 }
 
-fn weight(w: &WeightToml) -> FirstOrderWeight {
+pub(crate) fn weight(w: &WeightToml) -> FirstOrderWeight {
     FirstOrderWeight {
         n1: w.n1.unwrap_or(Affine::constant(0.0)),
         n0: w.n0.unwrap_or(Affine::constant(0.0)),
@@ -164,11 +164,26 @@ impl From<DesignError> for String {
     }
 }
 
-fn invalid(field: &str, message: String) -> DesignError {
+pub(crate) fn invalid(field: &str, message: String) -> DesignError {
     DesignError::Invalid {
         field: field.to_string(),
         message,
     }
+}
+
+/// Refuses a design name that is not ASCII letters, digits, '_' or '-' (it names the FMU).
+pub(crate) fn check_name(name: &str, source: &str) -> Result<(), DesignError> {
+    if name.is_empty()
+        || !name
+            .chars()
+            .all(|c| c.is_ascii_alphanumeric() || c == '_' || c == '-')
+    {
+        return Err(invalid(
+            "name",
+            format!("{source}: field 'name' = '{name}' must be ASCII letters, digits, '_' or '-'"),
+        ));
+    }
+    Ok(())
 }
 
 pub fn parse(text: &str, source: &str) -> Result<Design, DesignError> {
@@ -176,20 +191,7 @@ pub fn parse(text: &str, source: &str) -> Result<Design, DesignError> {
         DesignError::Syntax(format!("{source} {}", crate::text::toml_error(text, &e)))
     })?;
     let hash = format!("{:x}", Sha256::digest(text.as_bytes()));
-    if t.name.is_empty()
-        || !t
-            .name
-            .chars()
-            .all(|c| c.is_ascii_alphanumeric() || c == '_' || c == '-')
-    {
-        return Err(invalid(
-            "name",
-            format!(
-                "{source}: field 'name' = '{}' must be ASCII letters, digits, '_' or '-'",
-                t.name
-            ),
-        ));
-    }
+    check_name(&t.name, source)?;
     match t.kind.as_str() {
         "lpv" => {
             let p = t.plant.ok_or_else(|| {

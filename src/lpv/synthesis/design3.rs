@@ -21,45 +21,18 @@
 //! [grid]
 //! kappa_points = 5        # s and omega need only their ends (the LMIs are affine in 1/s, omega)
 //! beta_points = 14
-//! [solver]                # as for two rovers: backoff, eps, beta, backoff_beta
+//! [solver]                # as for two rovers: backoff, eps, beta, backoff_beta (gamma_tol unused)
 //! ```
 
-use super::design::DesignError;
+use super::design::{check_name, invalid, weight, DesignError, PlantToml, SolverToml, WeightsToml};
 use super::synth::SynthOptions;
 use crate::lpv::augmented3::{Box3, DesignModel3, Grid3};
-use crate::lpv::weights::{Affine, FirstOrderWeight};
 use serde::Deserialize;
 use sha2::{Digest, Sha256};
 
 /// The smallest distance to the singular set the box must keep (m): robot 1 from the centroid,
 /// and robot 1 from robots 2 and 3.
 pub const SINGULAR_MARGIN: f64 = 0.01;
-
-#[derive(Debug, Clone, Deserialize)]
-#[serde(deny_unknown_fields)]
-struct PlantToml {
-    #[serde(rename = "K")]
-    k: f64,
-}
-
-#[derive(Debug, Clone, Deserialize)]
-#[serde(deny_unknown_fields)]
-struct WeightToml {
-    #[serde(default)]
-    n1: Option<Affine>,
-    #[serde(default)]
-    n0: Option<Affine>,
-    p: Affine,
-}
-
-#[derive(Debug, Clone, Deserialize)]
-#[serde(deny_unknown_fields)]
-struct WeightsToml {
-    #[serde(rename = "W1")]
-    w1: WeightToml,
-    #[serde(rename = "W2")]
-    w2: WeightToml,
-}
 
 #[derive(Debug, Clone, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -75,15 +48,6 @@ struct BoxToml {
 struct GridToml {
     kappa_points: usize,
     beta_points: usize,
-}
-
-#[derive(Debug, Clone, Deserialize, Default)]
-#[serde(deny_unknown_fields)]
-struct SolverToml {
-    backoff: Option<f64>,
-    eps: Option<f64>,
-    beta: Option<f64>,
-    backoff_beta: Option<f64>,
 }
 
 #[derive(Debug, Clone, Deserialize)]
@@ -123,21 +87,6 @@ pub fn is_lpv3(text: &str) -> bool {
         .unwrap_or(false)
 }
 
-fn invalid(field: &str, message: String) -> DesignError {
-    DesignError::Invalid {
-        field: field.to_string(),
-        message,
-    }
-}
-
-fn weight(w: &WeightToml) -> FirstOrderWeight {
-    FirstOrderWeight {
-        n1: w.n1.unwrap_or(Affine::constant(0.0)),
-        n0: w.n0.unwrap_or(Affine::constant(0.0)),
-        p: w.p,
-    }
-}
-
 /// Parses a three-rover design file's text (`source` names it in errors).
 pub fn parse(text: &str, source: &str) -> Result<Design3, DesignError> {
     let t: Design3Toml = toml::from_str(text).map_err(|e| {
@@ -152,20 +101,7 @@ pub fn parse(text: &str, source: &str) -> Result<Design3, DesignError> {
             ),
         ));
     }
-    if t.name.is_empty()
-        || !t
-            .name
-            .chars()
-            .all(|c| c.is_ascii_alphanumeric() || c == '_' || c == '-')
-    {
-        return Err(invalid(
-            "name",
-            format!(
-                "{source}: field 'name' = '{}' must be ASCII letters, digits, '_' or '-'",
-                t.name
-            ),
-        ));
-    }
+    check_name(&t.name, source)?;
     let b = &t.bx;
     let (s0, s1) = b.size;
     let (b0, b1) = b.beta_deg;
@@ -212,7 +148,7 @@ pub fn parse(text: &str, source: &str) -> Result<Design3, DesignError> {
             return Err(invalid(
                 field,
                 format!(
-                    "{source}: {}: closer to the singular set than the margin {SINGULAR_MARGIN} m",
+                    "{source}: {field}: {}: closer to the singular set than the margin {SINGULAR_MARGIN} m",
                     what.replace("{m}", &format!("{margin:.4}"))
                 ),
             ));

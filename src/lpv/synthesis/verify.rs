@@ -120,6 +120,56 @@ pub fn check_grid(
 
 pub use crate::lpv::artifact::WorldFrameCheck;
 
+/// The rotating frame's constant Lyapunov matrix `p` seen from the world at heading `th`:
+/// `P_w = Theta P Theta'` and its rate `dP_w / dtheta_c = Theta (S~ P - P S~) Theta'`, with
+/// `Theta` turning the plant's planar `pairs` (among its first `nx` states) by `th` and `S~`
+/// their rotation generator (`dTheta / dtheta_c = Theta S~`); controller states do not turn.
+pub fn world_certificate(
+    p: &DMatrix<f64>,
+    nx: usize,
+    pairs: &[(usize, usize)],
+    th: f64,
+) -> (DMatrix<f64>, DMatrix<f64>) {
+    let n = p.nrows();
+    let mut s_gen = DMatrix::zeros(n, n);
+    for &(i, j) in pairs {
+        s_gen[(i, j)] = -1.0;
+        s_gen[(j, i)] = 1.0;
+    }
+    let mut theta = DMatrix::identity(n, n);
+    theta
+        .view_mut((0, 0), (nx, nx))
+        .copy_from(&rotation(nx, pairs, th));
+    let p_w = &theta * p * theta.transpose();
+    let dp = &theta * (&s_gen * p - p * &s_gen) * theta.transpose();
+    (p_w, dp)
+}
+
+/// The world-frame closed loop of the plant `g` with the rotating-frame controller `km` as it
+/// runs (error turned by `r_in`, command by `r_out`), and its eq. (27) matrix with the
+/// certificate `P_w` and its rate term `omega dP_w` ([`world_certificate`]) in the first block.
+pub fn world_eq27(
+    g: &crate::lpv::augmented::GenPlant,
+    km: &ControllerMatrices,
+    (r_in, r_out): (&DMatrix<f64>, &DMatrix<f64>),
+    (p_w, dp): (&DMatrix<f64>, &DMatrix<f64>),
+    omega: f64,
+    gamma: f64,
+) -> (super::analysis::ClosedLoop, DMatrix<f64>) {
+    let kw = ControllerMatrices {
+        ak: km.ak.clone(),
+        bk: &km.bk * r_in,
+        ck: r_out * &km.ck,
+        dk: r_out * &km.dk * r_in,
+    };
+    let cl = closed_loop(g, &kw);
+    let mut m = eq27_matrix(&cl, p_w, gamma);
+    let n = p_w.nrows();
+    let mut blk = m.view_mut((0, 0), (n, n));
+    blk += dp * omega;
+    (cl, m)
+}
+
 /// Verifies a rotating-frame design where it is used: in the WORLD frame, with the paper's
 /// world-frame plant `G(theta_c, d)` (no rotation terms) and the controller as the FMU runs it,
 /// `K_w = (A_K, B_K R(-theta_c), R(theta_c) C_K)(d, omega)` (see [`crate::lpv::rotating`]).
@@ -147,14 +197,6 @@ pub fn check_world_frame(
     let mut world = k.model().clone();
     world.frame = Frame::World;
     let p = k.closed_loop_lyapunov();
-    let nk = p.nrows() - NX;
-    let n = NX + nk;
-    // dTheta/dtheta_c = Theta S~, S~ = diag(S, 0)
-    let mut s_gen = DMatrix::zeros(n, n);
-    for &(i, j) in rotation_pairs(None) {
-        s_gen[(i, j)] = -1.0;
-        s_gen[(j, i)] = 1.0;
-    }
     let mut km = ControllerMatrices::zeros();
     let mut out = WorldFrameCheck {
         headings,
@@ -170,30 +212,14 @@ pub fn check_world_frame(
     };
     for h in 0..headings {
         let th = -std::f64::consts::PI + (h as f64 + 0.5) * std::f64::consts::TAU / headings as f64;
-        let mut theta = DMatrix::identity(n, n);
-        theta
-            .view_mut((0, 0), (NX, NX))
-            .copy_from(&rotation(NX, rotation_pairs(None), th));
-        let p_w = &theta * &p * theta.transpose();
-        let dp = &theta * (&s_gen * &p - &p * &s_gen) * theta.transpose();
+        let (p_w, dp) = world_certificate(&p, NX, rotation_pairs(None), th);
         let r_in = rotation(6, CLUSTER_PAIRS, -th);
         let r_out = rotation(6, ROBOT_PAIRS, th);
         for &d in d_values {
             let g = world.plant(d, th).map_err(|e| e.to_string())?;
             for &w in omegas {
                 k.evaluate(d, w, &mut km).map_err(|e| e.to_string())?;
-                let kw = ControllerMatrices {
-                    ak: km.ak.clone(),
-                    bk: &km.bk * &r_in,
-                    ck: &r_out * &km.ck,
-                    dk: &r_out * &km.dk * &r_in,
-                };
-                let cl = closed_loop(&g, &kw);
-                let mut m = eq27_matrix(&cl, &p_w, k.gamma());
-                {
-                    let mut blk = m.view_mut((0, 0), (n, n));
-                    blk += &dp * w;
-                }
+                let (cl, m) = world_eq27(&g, &km, (&r_in, &r_out), (&p_w, &dp), w, k.gamma());
                 let e = max_eig_sym(&m);
                 out.worst_eq27_scaled = out.worst_eq27_scaled.max(max_eig_sym_scaled(&m));
                 out.worst_eq27_relative = out.worst_eq27_relative.max(e / m.norm());

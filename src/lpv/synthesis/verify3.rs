@@ -10,9 +10,9 @@ use super::analysis::{
     closed_loop, eq27_matrix, hinf_below, hinf_norm, max_eig_sym, max_eig_sym_scaled,
     spectral_abscissa, ClosedLoop,
 };
+use super::verify::{world_certificate, world_eq27};
 use crate::lpv::artifact3::PointsCheck3;
 use crate::lpv::augmented3::{Point3, CLUSTER_PAIRS3, NX3, ROBOT_PAIRS3, ROTATION_PAIRS};
-use crate::lpv::central::ControllerMatrices;
 use crate::lpv::controller3::{zero_matrices, Lpv3Controller};
 use crate::lpv::rotating::rotation;
 use nalgebra::DMatrix;
@@ -121,40 +121,18 @@ pub fn check_world_frame(
     progress: &mut dyn FnMut(usize, usize),
 ) -> Result<PointsCheck3, String> {
     let p = k.closed_loop_lyapunov();
-    let n = p.nrows();
-    let mut s_gen = DMatrix::zeros(n, n);
-    for &(i, j) in &ROTATION_PAIRS {
-        s_gen[(i, j)] = -1.0;
-        s_gen[(j, i)] = 1.0;
-    }
     let mut km = zero_matrices();
     let mut worst = Worst::new();
     let total = headings * pts.len();
     for h in 0..headings {
         let th = -std::f64::consts::PI + (h as f64 + 0.5) * std::f64::consts::TAU / headings as f64;
-        let mut theta = DMatrix::identity(n, n);
-        theta
-            .view_mut((0, 0), (NX3, NX3))
-            .copy_from(&rotation(NX3, &ROTATION_PAIRS, th));
-        let p_w = &theta * &p * theta.transpose();
-        let dp = &theta * (&s_gen * &p - &p * &s_gen) * theta.transpose();
+        let (p_w, dp) = world_certificate(&p, NX3, &ROTATION_PAIRS, th);
         let r_in = rotation(9, &CLUSTER_PAIRS3, -th);
         let r_out = rotation(9, &ROBOT_PAIRS3, th);
         for (i, pt) in pts.iter().enumerate() {
             let g = k.model().world_plant(th, pt).map_err(|e| e.to_string())?;
             k.evaluate(pt, &mut km).map_err(|e| e.to_string())?;
-            let kw = ControllerMatrices {
-                ak: km.ak.clone(),
-                bk: &km.bk * &r_in,
-                ck: &r_out * &km.ck,
-                dk: &r_out * &km.dk * &r_in,
-            };
-            let cl = closed_loop(&g, &kw);
-            let mut m = eq27_matrix(&cl, &p_w, k.gamma());
-            {
-                let mut blk = m.view_mut((0, 0), (n, n));
-                blk += &dp * pt.omega;
-            }
+            let (cl, m) = world_eq27(&g, &km, (&r_in, &r_out), (&p_w, &dp), pt.omega, k.gamma());
             worst.add(pt, th, cl, &m, k.gamma(), pt.omega == 0.0);
             progress(h * pts.len() + i + 1, total);
         }
