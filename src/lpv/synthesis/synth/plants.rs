@@ -3,7 +3,7 @@
 //! subsystems ([`super::synthesize`]), for designs whose scheduling set is not `(d, rho2)` (the
 //! three-rover design, `crate::lpv::synthesis::pipeline3`).
 
-use super::active_set::{worst_violation, PointLmis};
+use super::active_set::{worst_violation, PointLmis, Search};
 use super::minimum::{minimum, Bracket};
 use super::{shipped_pair, Centring, Progress, SolveRecord, SynthError, SynthOptions};
 use crate::lpv::augmented::GenPlant;
@@ -87,6 +87,23 @@ impl PlantSet {
         self.pts.is_empty()
     }
 
+    /// The search over these plants (the active set kept from one phase to the next).
+    fn search<'a>(
+        &'a mut self,
+        opts: &'a SynthOptions,
+        solves: &'a mut Vec<SolveRecord>,
+        progress: &'a mut dyn FnMut(Progress),
+    ) -> Search<'a> {
+        Search {
+            n: self.n,
+            pts: &self.pts,
+            active: &mut self.active,
+            opts,
+            solves,
+            progress,
+        }
+    }
+
     /// The minimum gamma over all the plants with one constant pair, bracketed.
     pub fn minimum(
         &mut self,
@@ -95,15 +112,7 @@ impl PlantSet {
         progress: &mut dyn FnMut(Progress),
     ) -> Result<Bracket, SynthError> {
         let phases = (self.phases.min, self.phases.anchor);
-        minimum(
-            phases,
-            self.n,
-            &self.pts,
-            &mut self.active,
-            opts,
-            solves,
-            progress,
-        )
+        minimum(phases, &mut self.search(opts, solves, progress))
     }
 
     /// The shipped pair at `gamma` (at least the bracket's upper end), centred as for two
@@ -116,15 +125,12 @@ impl PlantSet {
         solves: &mut Vec<SolveRecord>,
         progress: &mut dyn FnMut(Progress),
     ) -> Result<ShippedPair, SynthError> {
+        let phase = self.phases.backoff;
         let ((r, s), centring) = shipped_pair(
-            (self.phases.backoff, self.n),
-            &self.pts,
-            &mut self.active,
+            phase,
+            &mut self.search(opts, solves, progress),
             bracket,
             gamma,
-            opts,
-            solves,
-            progress,
         )?;
         Ok(ShippedPair {
             r,
