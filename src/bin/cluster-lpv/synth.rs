@@ -31,7 +31,17 @@ impl Synth {
     }
 }
 
-fn peak_rss_mib() -> Option<f64> {
+/// The artifact `out` was made from the design file (same hash) and is kept.
+pub(crate) fn say_reused(out: &Path, design_path: &Path, hash: &str) {
+    println!(
+        "{}: up to date with {} (design hash {}), reused",
+        out.display(),
+        design_path.display(),
+        &hash[..12.min(hash.len())]
+    );
+}
+
+pub(crate) fn peak_rss_mib() -> Option<f64> {
     let s = std::fs::read_to_string("/proc/self/status").ok()?;
     let line = s.lines().find(|l| l.starts_with("VmHWM:"))?;
     let kb: f64 = line.split_whitespace().nth(1)?.parse().ok()?;
@@ -41,17 +51,16 @@ fn peak_rss_mib() -> Option<f64> {
 fn run(design_path: &Path, out: &Path, reuse: bool, quick: bool) -> Result<(), String> {
     let text = std::fs::read_to_string(design_path)
         .map_err(|e| format!("cannot read {}: {e}", design_path.display()))?;
+    if cluster_lpv::lpv::synthesis::design3::is_lpv3(&text) {
+        let mut display = Display::new();
+        return super::synth3::run(&text, design_path, out, reuse, &mut display.events());
+    }
     let design = design::parse(&text, &design_path.display().to_string())?;
     if reuse {
         if let Ok(old) = std::fs::read_to_string(out) {
             if let Ok(a) = Artifact::from_json(&old) {
                 if a.design_hash == design.hash() {
-                    println!(
-                        "{}: up to date with {} (design hash {}), reused",
-                        out.display(),
-                        design_path.display(),
-                        &a.design_hash[..12]
-                    );
+                    say_reused(out, design_path, &a.design_hash);
                     return Ok(());
                 }
             }

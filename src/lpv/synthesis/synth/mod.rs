@@ -18,6 +18,7 @@
 mod active_set;
 mod antipodal;
 mod minimum;
+pub mod plants;
 
 pub use antipodal::{antipodal_certificate, antipodal_explanation};
 pub use minimum::{min_gamma_of_plants, Bracket};
@@ -275,7 +276,11 @@ pub fn synthesize(
     for (mut points, bracket) in per_sub {
         let sub = points.sub;
         let mut search = points.search(opts, &mut solves, &mut *progress);
-        let (back, centring) = shipped_pair(sub, &mut search, &bracket, gamma)?;
+        let phase = match sub {
+            Subsystem::Centre => "back-off (centre)",
+            Subsystem::Shape => "back-off (shape)",
+        };
+        let (back, centring) = shipped_pair(phase, &mut search, &bracket, gamma)?;
         match centring {
             Centring::Within => {}
             Centring::Wide => backoff_beta_used = backoff_beta_used.max(opts.beta),
@@ -383,9 +388,10 @@ enum Centring {
     Uncentred,
 }
 
-/// The shipped pair of one subsystem at `gamma = backoff * gamma_opt` (section II, step 3).
+/// The shipped pair of one subsystem (`phase` names its solves) at
+/// `gamma = backoff * gamma_opt` (section II, step 3).
 fn shipped_pair(
-    sub: Subsystem,
+    phase: &'static str,
     search: &mut Search,
     bracket: &Bracket,
     gamma: f64,
@@ -394,10 +400,6 @@ fn shipped_pair(
     let pts = search.pts;
     let beta = opts.backoff_beta;
     let eps = opts.eps;
-    let phase = match sub {
-        Subsystem::Centre => "back-off (centre)",
-        Subsystem::Shape => "back-off (shape)",
-    };
     let mut back_off = |beta: f64| {
         // with equilibration first, without if Clarabel stops without a result. The centred
         // pair is not unique (the margin's maximum is flat), and which one the solver picks
