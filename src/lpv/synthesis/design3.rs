@@ -102,7 +102,41 @@ pub fn parse(text: &str, source: &str) -> Result<Design3, DesignError> {
         ));
     }
     check_name(&t.name, source)?;
-    let b = &t.bx;
+    let scheduling_box = scheduling_box(&t.bx, source)?;
+    let g = &t.grid;
+    if g.kappa_points < 1 || g.beta_points < 1 {
+        return Err(invalid(
+            "grid",
+            format!(
+                "{source}: grid.kappa_points = {} and grid.beta_points = {} must be >= 1",
+                g.kappa_points, g.beta_points
+            ),
+        ));
+    }
+    let grid = Grid3::design(&scheduling_box, g.kappa_points, g.beta_points);
+    let model = DesignModel3 {
+        k: t.plant.k,
+        w1: weight(&t.weights.w1),
+        w2: weight(&t.weights.w2),
+    };
+    model
+        .validate()
+        .map_err(|e| invalid("weights", format!("{source}: {e}")))?;
+    let options = solver_options(&t.solver, source)?;
+    Ok(Design3 {
+        name: t.name,
+        description: t.description,
+        model,
+        scheduling_box,
+        grid,
+        options,
+        hash: format!("{:x}", Sha256::digest(text.as_bytes())),
+    })
+}
+
+/// The `[box]` table: each bound checked (the field, its value and the rule in the error), then
+/// the box kept off the singular set by [`SINGULAR_MARGIN`].
+fn scheduling_box(b: &BoxToml, source: &str) -> Result<Box3, DesignError> {
     let (s0, s1) = b.size;
     let (b0, b1) = b.beta_deg;
     let checks: [(&str, bool, String); 4] = [
@@ -154,27 +188,12 @@ pub fn parse(text: &str, source: &str) -> Result<Design3, DesignError> {
             ));
         }
     }
-    let g = &t.grid;
-    if g.kappa_points < 1 || g.beta_points < 1 {
-        return Err(invalid(
-            "grid",
-            format!(
-                "{source}: grid.kappa_points = {} and grid.beta_points = {} must be >= 1",
-                g.kappa_points, g.beta_points
-            ),
-        ));
-    }
-    let grid = Grid3::design(&scheduling_box, g.kappa_points, g.beta_points);
-    let model = DesignModel3 {
-        k: t.plant.k,
-        w1: weight(&t.weights.w1),
-        w2: weight(&t.weights.w2),
-    };
-    model
-        .validate()
-        .map_err(|e| invalid("weights", format!("{source}: {e}")))?;
+    Ok(scheduling_box)
+}
+
+/// The `[solver]` table over the defaults, each value checked.
+fn solver_options(s: &SolverToml, source: &str) -> Result<SynthOptions, DesignError> {
     let mut options = SynthOptions::default();
-    let s = &t.solver;
     for (field, value, min, target) in [
         ("solver.backoff", s.backoff, 1.0, &mut options.backoff),
         ("solver.eps", s.eps, 0.0, &mut options.eps),
@@ -202,13 +221,5 @@ pub fn parse(text: &str, source: &str) -> Result<Design3, DesignError> {
             *target = x;
         }
     }
-    Ok(Design3 {
-        name: t.name,
-        description: t.description,
-        model,
-        scheduling_box,
-        grid,
-        options,
-        hash: format!("{:x}", Sha256::digest(text.as_bytes())),
-    })
+    Ok(options)
 }

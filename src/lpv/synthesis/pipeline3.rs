@@ -123,12 +123,7 @@ fn distinct_plants(
 pub fn run(d: &Design3, events: &mut dyn FnMut(Event)) -> Result<Report3, String> {
     super::sdp::single_threaded_blas();
     let t0 = Instant::now();
-    let first = d.grid.points()[0];
-    let reg = d.model.regularity(&first).map_err(|e| e.to_string())?;
-    events(Event::Regularity(&reg));
-    if !reg.ok() {
-        return Err("the augmented plant fails the regularity conditions above".into());
-    }
+    check_regularity(d, events)?;
     let opts = &d.options;
     let mut solves = Vec::new();
     let mut sets = Vec::new();
@@ -181,7 +176,33 @@ pub fn run(d: &Design3, events: &mut dyn FnMut(Event)) -> Result<Report3, String
         });
     }
     let synth_time = t0.elapsed().as_secs_f64();
-    let mut artifact = Artifact3 {
+    let mut artifact = unverified(d, [gamma_opt, gamma_opt_lower, gamma], backoff_beta, pairs);
+    artifact.verification = verify(&artifact, events)?;
+    Ok(Report3 {
+        artifact,
+        solves,
+        subsystems,
+        synth_time,
+        total_time: t0.elapsed().as_secs_f64(),
+    })
+}
+
+/// The regularity conditions of the 36-state plant at the grid's first point (reported).
+fn check_regularity(d: &Design3, events: &mut dyn FnMut(Event)) -> Result<(), String> {
+    let first = d.grid.points()[0];
+    let reg = d.model.regularity(&first).map_err(|e| e.to_string())?;
+    events(Event::Regularity(&reg));
+    if !reg.ok() {
+        return Err("the augmented plant fails the regularity conditions above".into());
+    }
+    Ok(())
+}
+
+/// The artifact of `d` with its pairs and `[gamma_opt, gamma_opt_lower, gamma]`, before its
+/// verification (a placeholder until [`verify`] fills it).
+fn unverified(d: &Design3, gammas: [f64; 3], backoff_beta: f64, pairs: Vec<Pair3>) -> Artifact3 {
+    let [gamma_opt, gamma_opt_lower, gamma] = gammas;
+    Artifact3 {
         format: FORMAT3.into(),
         version: VERSION3,
         name: d.name.clone(),
@@ -193,21 +214,13 @@ pub fn run(d: &Design3, events: &mut dyn FnMut(Event)) -> Result<Report3, String
         gamma_opt,
         gamma_opt_lower,
         gamma,
-        backoff: opts.backoff,
-        beta: opts.beta,
+        backoff: d.options.backoff,
+        beta: d.options.beta,
         backoff_beta,
         state_scaling: STATE_SCALING,
         pairs,
         verification: placeholder(),
-    };
-    artifact.verification = verify(&artifact, events)?;
-    Ok(Report3 {
-        artifact,
-        solves,
-        subsystems,
-        synth_time,
-        total_time: t0.elapsed().as_secs_f64(),
-    })
+    }
 }
 
 /// The points of the world-frame check: three ratios, five angles (between the design grid's
