@@ -23,28 +23,16 @@ fn a_restored_lpv_state_keeps_its_schedule() {
         let mut a = mk("a");
         // the end of the separation's transient: d still creeps towards 5 m
         a.separation(0.0, 2500);
-        let (cs, ps) = (
-            a.ctrl.get_fmu_state().unwrap(),
-            a.plant.get_fmu_state().unwrap(),
-        );
-        let (cb, pb) = (
-            a.ctrl.serialize_fmu_state(&cs).unwrap(),
-            a.plant.serialize_fmu_state(&ps).unwrap(),
-        );
+        let saved = a.save();
         let ahead = a.separation(2.5, 500);
         let mut b = mk("b");
-        let (cs2, ps2) = (
-            b.ctrl.deserialize_fmu_state(&cb).unwrap(),
-            b.plant.deserialize_fmu_state(&pb).unwrap(),
-        );
-        b.ctrl.set_fmu_state(&cs2).unwrap();
-        b.plant.set_fmu_state(&ps2).unwrap();
+        b.restore(&saved);
         let again_state = b.ctrl.get_fmu_state().unwrap();
         let again_bytes = b.ctrl.serialize_fmu_state(&again_state).unwrap();
         assert!(
-            again_bytes == cb,
+            again_bytes == saved.0,
             "{name}: the restored state serialises other bytes (at {:?})",
-            again_bytes.iter().zip(&cb).position(|(x, y)| x != y)
+            again_bytes.iter().zip(&saved.0).position(|(x, y)| x != y)
         );
         let again = b.separation(2.5, 500);
         assert_eq!(ahead, again, "{name}: the restored run differs");

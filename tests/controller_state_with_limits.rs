@@ -44,22 +44,10 @@ fn a_saved_state_continues_bit_for_bit_with_limits_and_anti_windup() {
         };
         let mut a = mk("a");
         a.separation(0.0, 700); // into the saturated separation step
-        let (cs, ps) = (
-            a.ctrl.get_fmu_state().unwrap(),
-            a.plant.get_fmu_state().unwrap(),
-        );
-        let (cb, pb) = (
-            a.ctrl.serialize_fmu_state(&cs).unwrap(),
-            a.plant.serialize_fmu_state(&ps).unwrap(),
-        );
+        let saved = a.save();
         let ahead = a.separation(0.7, 800);
         let mut b = mk("b");
-        let (cs2, ps2) = (
-            b.ctrl.deserialize_fmu_state(&cb).unwrap(),
-            b.plant.deserialize_fmu_state(&pb).unwrap(),
-        );
-        b.ctrl.set_fmu_state(&cs2).unwrap();
-        b.plant.set_fmu_state(&ps2).unwrap();
+        b.restore(&saved);
         let again = b.separation(0.7, 800);
         assert_eq!(ahead, again, "{name}: the restored run differs");
         // and the state held something: the commands were at the limits
@@ -91,10 +79,7 @@ fn the_limits_come_with_the_state_into_an_instance_with_other_or_no_settings() {
         limit(&fmu, &mut c, aw);
         let mut a = HandLoop::new(&fmu, &plant, c, plant_limited("a-p"));
         a.separation(0.0, 700);
-        let cs = a.ctrl.get_fmu_state().unwrap();
-        let ps = a.plant.get_fmu_state().unwrap();
-        let cb = a.ctrl.serialize_fmu_state(&cs).unwrap();
-        let pb = a.plant.serialize_fmu_state(&ps).unwrap();
+        let saved = a.save();
         let ahead = a.separation(0.7, 300);
         // (1) initialised with the defaults (no limits, no anti-windup); (2) never initialised
         for initialise in [true, false] {
@@ -105,10 +90,7 @@ fn the_limits_come_with_the_state_into_an_instance_with_other_or_no_settings() {
             } else {
                 HandLoop::as_they_are(&fmu, &plant, c, p)
             };
-            let cs2 = b.ctrl.deserialize_fmu_state(&cb).unwrap();
-            let ps2 = b.plant.deserialize_fmu_state(&pb).unwrap();
-            b.ctrl.set_fmu_state(&cs2).unwrap();
-            b.plant.set_fmu_state(&ps2).unwrap();
+            b.restore(&saved);
             let again = b.separation(0.7, 300);
             assert_eq!(
                 ahead,

@@ -182,6 +182,28 @@ impl HandLoop {
         y
     }
 
+    /// Both instances' FMU states, serialised (controller, plant).
+    pub fn save(&mut self) -> (Vec<u8>, Vec<u8>) {
+        let (cs, ps) = (
+            self.ctrl.get_fmu_state().unwrap(),
+            self.plant.get_fmu_state().unwrap(),
+        );
+        (
+            self.ctrl.serialize_fmu_state(&cs).unwrap(),
+            self.plant.serialize_fmu_state(&ps).unwrap(),
+        )
+    }
+
+    /// Restores both instances from the bytes [`Self::save`] gave (of this loop or another).
+    pub fn restore(&mut self, (cb, pb): &(Vec<u8>, Vec<u8>)) {
+        let (cs, ps) = (
+            self.ctrl.deserialize_fmu_state(cb).unwrap(),
+            self.plant.deserialize_fmu_state(pb).unwrap(),
+        );
+        self.ctrl.set_fmu_state(&cs).unwrap();
+        self.plant.set_fmu_state(&ps).unwrap();
+    }
+
     /// `n` steps of 1 ms from `t0` of the separation step (`d` from 1 to 5 m at 0.1 s, all else
     /// at rest); the controller's commands `v_cmd` after each step.
     pub fn separation(&mut self, t0: f64, n: usize) -> Vec<[f64; 6]> {
